@@ -1,0 +1,27 @@
+#pragma once
+// The `gesturegen` Python module is assembled from one bind_*.cpp per area of the core.
+// Conventions: numpy in, numpy out (float32, C-contiguous), no copies of large arrays where
+// numpy can view C++ memory; C++ InputError → gesturegen.InputError (a ValueError subclass)
+// carrying the same message, which names the file, the field and the problem.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "core/skeleton/pose_sequence.h"
+
+namespace gesturegen::python {
+
+namespace py = pybind11;
+
+void bind_clip(py::module_& m);
+void bind_metrics(py::module_& m);
+
+// (frames, 9, 3) float32 array that owns `poses` (moved in; no copy).
+py::array_t<float> to_numpy(PoseSequence&& poses);
+
+// Reads a (frames, 9, 3) or (frames, 27) array of direction vectors; `what` names it in errors.
+PoseSequence pose_sequence_from_numpy(const py::handle& array, const char* what);
+
+// A 1-D float32 array that owns `values` (moved in; no copy).
+py::array_t<float> to_numpy(std::vector<float>&& values);
+
+}  // namespace gesturegen::python

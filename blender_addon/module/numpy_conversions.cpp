@@ -1,0 +1,40 @@
+#include <string>
+
+#include "blender_addon/module/bindings.h"
+#include "core/common/input_error.h"
+
+namespace gesturegen::python {
+
+py::array_t<float> to_numpy(PoseSequence&& poses) {
+  auto* owned = new PoseSequence(std::move(poses));
+  py::capsule free_when_done(owned, [](void* p) { delete static_cast<PoseSequence*>(p); });
+  const py::ssize_t frames = owned->rows();
+  return py::array_t<float>({frames, py::ssize_t(9), py::ssize_t(3)},
+                            {py::ssize_t(27 * sizeof(float)), py::ssize_t(3 * sizeof(float)),
+                             py::ssize_t(sizeof(float))},
+                            owned->data(), free_when_done);
+}
+
+py::array_t<float> to_numpy(std::vector<float>&& values) {
+  auto* owned = new std::vector<float>(std::move(values));
+  py::capsule free_when_done(owned, [](void* p) { delete static_cast<std::vector<float>*>(p); });
+  return py::array_t<float>({py::ssize_t(owned->size())}, {py::ssize_t(sizeof(float))},
+                            owned->data(), free_when_done);
+}
+
+PoseSequence pose_sequence_from_numpy(const py::handle& object, const char* what) {
+  auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(object);
+  if (!array) throw InputError(what, "", "must be an array of numbers");
+  const bool frames_bones_xyz = array.ndim() == 3 && array.shape(1) == 9 && array.shape(2) == 3;
+  const bool frames_flat = array.ndim() == 2 && array.shape(1) == 27;
+  if (!frames_bones_xyz && !frames_flat) {
+    std::string shape = "(";
+    for (py::ssize_t i = 0; i < array.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(array.shape(i));
+    throw InputError(what, "shape", "is " + shape + ") but must be (frames, 9, 3) or (frames, 27)");
+  }
+  PoseSequence poses(array.shape(0), 27);
+  std::copy(array.data(), array.data() + array.size(), poses.data());
+  return poses;
+}
+
+}  // namespace gesturegen::python

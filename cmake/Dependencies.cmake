@@ -1,0 +1,29 @@
+# Every dependency is a Debian 12 package installed by scripts/setup.sh (DESIGN §2).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+
+pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+
+# pybind11 must target Blender's Python, /usr/bin/python3 (3.11): the pyenv python3 on PATH
+# breaks pybind11's interpreter finder.
+if(NOT PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+endif()
+find_package(pybind11 2.10 REQUIRED)
+
+if(GESTUREGEN_WITH_TORCH)
+  find_package(Torch REQUIRED)
+endif()
+
+if(GESTUREGEN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

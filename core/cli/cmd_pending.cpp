@@ -1,0 +1,45 @@
+#include <string>
+#include <vector>
+
+#include "core/cli/commands.h"
+#include "core/cli/exit_codes.h"
+
+namespace gesturegen::cli {
+
+namespace {
+struct Pending {
+  const char* name;
+  const char* description;
+  const char* issue;
+};
+}  // namespace
+
+void add_pending_commands(CLI::App& app) {
+  // Remove a line here when its subcommand lands in its own cmd_*.cpp.
+  static const std::vector<Pending> pending = {
+      {"corpus", "Build the synthetic speech-gesture corpus", "the data issue"},
+      {"dataset", "Build and inspect training datasets", "the data issue"},
+      {"import-bvh", "Convert BVH motion capture to a ted10 clip", "the data issue"},
+      {"train", "Train the memory-network generator or a baseline", "the generator issue"},
+      {"generate", "Generate a gesture clip from speech", "the generator issue"},
+      {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},
+      {"retarget", "Retarget a clip onto a skinned rig (glTF)", "the retargeting issue"},
+      {"export-bvh", "Export a clip as BVH", "the retargeting issue"},
+      {"export-texture", "Bake a clip into an OpenEXR animation texture", "the retargeting issue"},
+      {"rig", "Make the default rig, inspect a rig", "the retargeting issue"},
+      {"figure", "Stick-figure strips of clips (PNG/EXR)", "the user-study issue"},
+      {"study", "Plan, render and analyse a user study", "the user-study issue"},
+      {"bench", "Benchmarks of the generator and the dictionary", "the generator issue"},
+      {"demo", "Speech to gestures to a rigged character, on the bundled defaults", "the retargeting issue"},
+  };
+  for (const Pending& command : pending) {
+    CLI::App* sub = app.add_subcommand(command.name, std::string(command.description) + " (not built yet)");
+    sub->allow_extras();
+    const std::string name = command.name;
+    const std::string message = std::string("not built yet: it arrives with ") + command.issue +
+                                "; nothing was done";
+    sub->callback([name, message] { throw PendingCommand(name, message); });
+  }
+}
+
+}  // namespace gesturegen::cli

@@ -1,0 +1,14 @@
+#pragma once
+// Each gesturegen subcommand is one file in core/cli that adds itself to the app. The CLI only
+// parses arguments and reports; the work is done by the libraries.
+#include <CLI/CLI.hpp>
+
+namespace gesturegen::cli {
+
+void add_metrics_command(CLI::App& app);
+
+// Subcommands that later work fills in: they exist so that `--help` lists the whole tool, and
+// say plainly that they are not built yet (exit 3) instead of producing anything.
+void add_pending_commands(CLI::App& app);
+
+}  // namespace gesturegen::cli

@@ -1,0 +1,36 @@
+// gesturegen: co-speech gestures from speech audio and word-timed text.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "core/cli/commands.h"
+#include "core/cli/exit_codes.h"
+#include "core/common/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace gesturegen;
+  CLI::App app{"gesturegen: co-speech gestures from speech audio and word-timed text"};
+  app.set_version_flag("--version", GESTUREGEN_VERSION);
+  app.require_subcommand(1);
+
+  cli::add_metrics_command(app);
+  cli::add_pending_commands(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const cli::PendingCommand& pending) {
+    fmt::print(stderr, "gesturegen {}: {}\n", pending.command, pending.what());
+    return cli::kExitNotBuilt;
+  } catch (const InputError& error) {
+    fmt::print(stderr, "gesturegen: error: {}\n", error.what());
+    return cli::kExitBadInput;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "gesturegen: failed: {}\n", error.what());
+    return cli::kExitFailure;
+  }
+  return cli::kExitOk;
+}

@@ -1,0 +1,174 @@
+#include "core/data/clip.h"
+
+#include <cmath>
+
+#include "core/common/atomic_file.h"
+#include "core/common/input_error.h"
+
+namespace gesturegen {
+
+using nlohmann::json;
+
+namespace {
+
+// Tolerance on the length of a stored direction vector: loose enough for float16 or 4-digit
+// exports, tight enough to catch positions or unnormalised model output stored by mistake.
+constexpr float kUnitLengthTolerance = 0.05f;
+
+std::string frame_field(Eigen::Index frame, int bone) {
+  return "dir_vecs[" + std::to_string(frame) + "][" + std::to_string(bone) + "]";
+}
+
+const json& require(const json& document, const char* key, const std::string& source) {
+  auto it = document.find(key);
+  if (it == document.end()) throw InputError(source, key, "is missing");
+  return *it;
+}
+
+double finite_number(const json& value, const std::string& source, const std::string& field) {
+  if (!value.is_number()) throw InputError(source, field, "must be a number");
+  const double number = value.get<double>();
+  if (!std::isfinite(number)) throw InputError(source, field, "must be a finite number");
+  return number;
+}
+
+Transcript parse_transcript_field(const json& words, const std::string& source) {
+  if (!words.is_array()) throw InputError(source, "transcript", "must be a list of words");
+  Transcript transcript;
+  double previous_start = -INFINITY;
+  for (size_t i = 0; i < words.size(); ++i) {
+    const std::string field = "transcript[" + std::to_string(i) + "]";
+    const json& entry = words[i];
+    if (!entry.is_object() || !entry.contains("word") || !entry["word"].is_string())
+      throw InputError(source, field, "must be an object with a \"word\" string");
+    TimedWord word{entry["word"].get<std::string>(),
+                   finite_number(require(entry, "start", source + " " + field), source, field + ".start"),
+                   finite_number(require(entry, "end", source + " " + field), source, field + ".end")};
+    if (word.start_s < 0) throw InputError(source, field + ".start", "is negative");
+    if (word.end_s < word.start_s) throw InputError(source, field + ".end", "is before its start");
+    if (word.start_s < previous_start)
+      throw InputError(source, field + ".start", "runs backwards (earlier than the word before)");
+    previous_start = word.start_s;
+    transcript.push_back(std::move(word));
+  }
+  return transcript;
+}
+
+}  // namespace
+
+void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source) {
+  for (Eigen::Index f = 0; f < dir_vecs.rows(); ++f)
+    for (int b = 0; b < ted10::kBoneCount; ++b) {
+      auto v = bone_vector(dir_vecs, f, b);
+      if (!v.allFinite()) throw InputError(source, frame_field(f, b), "is not a finite number");
+      const float length = v.norm();
+      if (std::abs(length - 1.0f) > kUnitLengthTolerance)
+        throw InputError(source, frame_field(f, b),
+                         "is not a unit direction vector (length " + std::to_string(length) + ")");
+      v /= length;
+    }
+}
+
+Clip parse_clip(const json& document, const std::string& source) {
+  if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
+  const json& format = require(document, "format", source);
+  if (format != "gesturegen-clip")
+    throw InputError(source, "format", "must be \"gesturegen-clip\", found " + format.dump());
+  const json& version = require(document, "version", source);
+  if (!version.is_number_integer() || version.get<int>() != kClipFormatVersion)
+    throw InputError(source, "version",
+                     "is " + version.dump() + "; this gesturegen reads version " +
+                         std::to_string(kClipFormatVersion));
+
+  Clip clip;
+  clip.fps = finite_number(require(document, "fps", source), source, "fps");
+  if (clip.fps <= 0) throw InputError(source, "fps", "must be positive");
+
+  const json& skeleton = require(document, "skeleton", source);
+  if (skeleton != "ted10")
+    throw InputError(source, "skeleton", "is " + skeleton.dump() + "; only \"ted10\" is supported");
+  clip.skeleton = "ted10";
+
+  const json& frame = require(document, "frame", source);
+  const auto parsed_frame = frame.is_string() ? parse_frame_name(frame.get<std::string>()) : std::nullopt;
+  if (!parsed_frame) throw InputError(source, "frame", "must be \"dataset\" or \"gltf\", found " + frame.dump());
+  clip.frame = *parsed_frame;
+
+  const json& frames = require(document, "dir_vecs", source);
+  if (!frames.is_array()) throw InputError(source, "dir_vecs", "must be a list of frames");
+  if (frames.empty()) throw InputError(source, "dir_vecs", "has no frames");
+  clip.dir_vecs.resize(static_cast<Eigen::Index>(frames.size()), ted10::kPoseDims);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const json& pose = frames[f];
+    const std::string field = "dir_vecs[" + std::to_string(f) + "]";
+    if (!pose.is_array() || pose.size() != ted10::kBoneCount)
+      throw InputError(source, field, "must hold 9 direction vectors (ted10 bones)");
+    for (int b = 0; b < ted10::kBoneCount; ++b) {
+      const json& vector = pose[b];
+      if (!vector.is_array() || vector.size() != 3)
+        throw InputError(source, frame_field(f, b), "must be [x, y, z]");
+      for (int c = 0; c < 3; ++c) {
+        if (!vector[c].is_number() || !std::isfinite(vector[c].get<double>()))
+          throw InputError(source, frame_field(f, b), "is not a finite number");
+        clip.dir_vecs(static_cast<Eigen::Index>(f), 3 * b + c) = vector[c].get<float>();
+      }
+    }
+  }
+  validate_dir_vecs(clip.dir_vecs, source);
+
+  if (auto it = document.find("audio"); it != document.end() && !it->is_null()) {
+    if (!it->is_object() || !it->contains("path") || !(*it)["path"].is_string())
+      throw InputError(source, "audio", "must be an object with a \"path\" string");
+    AudioReference audio{(*it)["path"].get<std::string>(), 0.0};
+    if (it->contains("offset_s")) audio.offset_s = finite_number((*it)["offset_s"], source, "audio.offset_s");
+    clip.audio = audio;
+  }
+  if (auto it = document.find("transcript"); it != document.end() && !it->is_null())
+    clip.transcript = parse_transcript_field(*it, source);
+  if (auto it = document.find("provenance"); it != document.end() && !it->is_null()) {
+    if (!it->is_object()) throw InputError(source, "provenance", "must be an object");
+    clip.provenance = *it;
+  }
+  return clip;
+}
+
+Clip read_clip(const std::filesystem::path& path) {
+  const std::string text = read_whole_file(path);
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& error) {
+    throw InputError(path.string(), "", std::string("is not valid JSON (") + error.what() + ")");
+  }
+  return parse_clip(document, path.string());
+}
+
+json clip_to_json(const Clip& clip) {
+  json frames = json::array();
+  for (Eigen::Index f = 0; f < clip.dir_vecs.rows(); ++f) {
+    json pose = json::array();
+    for (int b = 0; b < ted10::kBoneCount; ++b) {
+      const Eigen::Vector3f v = bone_vector(clip.dir_vecs, f, b);
+      pose.push_back({v.x(), v.y(), v.z()});
+    }
+    frames.push_back(std::move(pose));
+  }
+  json document = {{"format", "gesturegen-clip"}, {"version", kClipFormatVersion},
+                   {"fps", clip.fps}, {"skeleton", clip.skeleton},
+                   {"frame", std::string(frame_name(clip.frame))}, {"dir_vecs", std::move(frames)}};
+  if (clip.audio) document["audio"] = {{"path", clip.audio->path}, {"offset_s", clip.audio->offset_s}};
+  if (clip.transcript) {
+    json words = json::array();
+    for (const TimedWord& w : *clip.transcript)
+      words.push_back({{"word", w.word}, {"start", w.start_s}, {"end", w.end_s}});
+    document["transcript"] = std::move(words);
+  }
+  if (!clip.provenance.empty()) document["provenance"] = clip.provenance;
+  return document;
+}
+
+void write_clip(const std::filesystem::path& path, const Clip& clip) {
+  write_text_atomically(path, clip_to_json(clip).dump() + "\n");
+}
+
+}  // namespace gesturegen

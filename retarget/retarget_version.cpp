@@ -1,0 +1,1 @@
+namespace gesturegen::retarget { const char* version() { return "0"; } }

@@ -1,0 +1,69 @@
+include(GoogleTest)
+
+# Real third-party samples (non-commercial, never copied into the repo) live beside the
+# checkout; tests that use them skip when the folder is absent.
+set(GESTUREGEN_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of optional third-party samples (speech, bvh, rigs)")
+
+set(GESTUREGEN_TEST_ENV
+  "GESTUREGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "GESTUREGEN_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  "GESTUREGEN_CLI=${CMAKE_BINARY_DIR}/bin/gesturegen"
+  "GESTUREGEN_SHARED_DATA=${GESTUREGEN_SHARED_DATA}"
+  "PYTHONPATH=${GESTUREGEN_PYTHON_DIR}")
+
+# Unit tests mirror the source tree: tests/unit/<area>/*.cpp become one executable per area.
+file(GLOB UNIT_AREAS LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/unit"
+     CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*")
+foreach(area IN LISTS UNIT_AREAS)
+  if(NOT IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}")
+    continue()
+  endif()
+  file(GLOB area_sources CONFIGURE_DEPENDS "unit/${area}/*.cpp")
+  if(NOT area_sources)
+    continue()
+  endif()
+  set(needs_torch FALSE)
+  if(area MATCHES "^(model|train|generate)$")
+    set(needs_torch TRUE)
+    if(NOT TARGET gesture_model)
+      continue()
+    endif()
+  endif()
+  add_executable(unit_${area} ${area_sources} test_support/test_paths.cpp)
+  target_include_directories(unit_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(unit_${area} PRIVATE gesture_core gesture_retarget GTest::gtest_main
+                        TinyGLTF::TinyGLTF OpenEXR::OpenEXR)
+  if(needs_torch)
+    target_link_libraries(unit_${area} PRIVATE gesture_model ${TORCH_LIBRARIES})
+  endif()
+  gtest_discover_tests(unit_${area} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}")
+endforeach()
+
+# Integration tests drive the CLI and the Python module as a user would, with /usr/bin/python3
+# (Blender's interpreter, the one the module is built for).
+file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS "integration/test_*.py")
+foreach(script IN LISTS INTEGRATION_TESTS)
+  get_filename_component(name "${script}" NAME_WE)
+  add_test(NAME integration.${name}
+           COMMAND /usr/bin/python3 -m unittest -v "${name}"
+           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/integration")
+  set_tests_properties(integration.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}")
+endforeach()
+
+# Blender tests run inside headless Blender; a raised exception must fail the test, hence
+# --python-exit-code 1.
+find_program(BLENDER_EXECUTABLE blender)
+file(GLOB BLENDER_TESTS CONFIGURE_DEPENDS "blender/test_*.py")
+foreach(script IN LISTS BLENDER_TESTS)
+  get_filename_component(name "${script}" NAME_WE)
+  if(BLENDER_EXECUTABLE)
+    add_test(NAME blender.${name}
+             COMMAND "${BLENDER_EXECUTABLE}" -b --factory-startup --python-exit-code 1
+                     --python "${script}")
+  else()
+    add_test(NAME blender.${name} COMMAND sh -c "echo 'blender is not installed: run scripts/setup.sh'; exit 1")
+  endif()
+  set_tests_properties(blender.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600)
+endforeach()

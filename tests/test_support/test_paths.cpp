@@ -1,0 +1,31 @@
+#include "test_support/test_paths.h"
+
+#include <cstdlib>
+#include <string>
+
+namespace gesturegen::test {
+
+namespace fs = std::filesystem;
+
+static fs::path from_env(const char* name, const fs::path& fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? fs::path(value) : fallback;
+}
+
+fs::path source_dir() { return from_env("GESTUREGEN_SOURCE_DIR", GESTUREGEN_SOURCE_DIR); }
+fs::path build_dir() { return from_env("GESTUREGEN_BUILD_DIR", source_dir() / "build"); }
+
+fs::path scratch_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("gesturegen-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::optional<fs::path> shared_data_dir() {
+  const fs::path dir = from_env("GESTUREGEN_SHARED_DATA", source_dir() / ".." / "shared" / "data");
+  if (fs::is_directory(dir)) return dir;
+  return std::nullopt;
+}
+
+}  // namespace gesturegen::test

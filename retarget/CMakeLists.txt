@@ -1,9 +1,6 @@
 # libgesture_retarget: rigs, bone maps, dir-vecs → joint rotations, glTF/BVH/EXR export.
 # Depends on the skeleton code only; never on libtorch.
 file(GLOB GESTURE_RETARGET_SOURCES CONFIGURE_DEPENDS *.cpp)
-if(NOT GESTURE_RETARGET_SOURCES)
-  set(GESTURE_RETARGET_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/retarget_version.cpp)
-endif()
 add_library(gesture_retarget STATIC ${GESTURE_RETARGET_SOURCES})
 target_include_directories(gesture_retarget PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_retarget

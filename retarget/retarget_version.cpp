@@ -1,1 +1,0 @@
-namespace gesturegen::retarget { const char* version() { return "0"; } }

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace gesturegen::retarget {
+namespace gesturegen {
 
 struct RigJoint {
   std::string name;     // may be empty (unnamed glTF nodes are addressed as "#<node index>")
@@ -26,4 +26,4 @@ struct Rig {
   int find(const std::string& name) const;
 };
 
-}  // namespace gesturegen::retarget
+}  // namespace gesturegen

@@ -1,5 +1,5 @@
 #pragma once
-// Bone maps: which rig joint sits at each ted10 joint (DESIGN §8).
+// Bone maps (shared by BVH import in core/data and retargeting in retarget/): which rig joint sits at each ted10 joint (DESIGN §8).
 //   {"format": "gesturegen-bonemap", "version": 1, "joints": {"spine": NAME, "neck": NAME,
 //    "nose": NAME|null, "head": NAME|null, "l_shoulder": …, "l_elbow": …, "l_wrist": …,
 //    "r_shoulder": …, "r_elbow": …, "r_wrist": …}}
@@ -13,7 +13,7 @@
 
 #include "core/skeleton/ted10.h"
 
-namespace gesturegen::retarget {
+namespace gesturegen {
 
 struct BoneMap {
   // ted10 joint index → rig joint name; nose and head may be absent.
@@ -33,4 +33,4 @@ BoneMap bone_map_preset(const std::string& name);
 // it could not find.
 BoneMap detect_bone_map(const std::vector<std::string>& joint_names, const std::string& source);
 
-}  // namespace gesturegen::retarget
+}  // namespace gesturegen

@@ -6,4 +6,5 @@ target_include_directories(gesture_retarget PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_retarget
   PUBLIC gesture_core Eigen3::Eigen
   PRIVATE TinyGLTF::TinyGLTF OpenEXR::OpenEXR)
+set_target_properties(gesture_retarget PROPERTIES LINKER_LANGUAGE CXX)
 gesturegen_warnings(gesture_retarget)

@@ -12,7 +12,8 @@ PoseSequence subtract_mean_pose(const PoseSequence& dir_vecs);
 // length, so the result is a valid pose whatever the network produced.
 PoseSequence add_mean_pose(const PoseSequence& model_output);
 
-// The mean pose itself as one frame.
+// The mean pose itself as one frame, raw: each vector is a mean of unit vectors, so its length
+// is below 1 (0.86 for the forearms to 0.97 for the spine). Normalise it to draw it.
 PoseSequence mean_pose_frame();
 
 }  // namespace gesturegen

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Set-up (when something is missing) and build into build/ at the repo root.
+#   build/bin/gesturegen        the CLI
+#   build/python/gesturegen*.so the Python module (for /usr/bin/python3, Blender's Python)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev >/dev/null 2>&1 \
+   || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]]; then
+  scripts/setup.sh
+fi
+
+jobs=${GESTUREGEN_JOBS:-$(nproc)}
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
+cmake --build build -j "$jobs"

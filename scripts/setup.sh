@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs everything gesturegen needs on Debian 12: the Debian packages of DESIGN §2 and the
+# test-only npm tools (into tools/node_modules, git-ignored). Idempotent and non-interactive:
+# it runs `apt-get update` once, and only when a package is missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake ccache pkg-config git
+  libtorch-dev libopenblas0-pthread          # neural nets; OpenBLAS or libtorch runs 15x slower
+  libeigen3-dev libtinygltf-dev nlohmann-json3-dev
+  libsndfile1-dev libsamplerate0-dev libespeak-ng-dev espeak-ng-data
+  libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
+  pybind11-dev python3-dev python3-numpy python3-matplotlib
+  libgtest-dev googletest
+  blender ffmpeg sox
+  nodejs npm
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$package")
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all Debian packages present"
+fi
+
+# Khronos glTF-Validator (npm, a JS API) for the conformance tests.
+if [[ ! -f tools/node_modules/gltf-validator/package.json ]]; then
+  echo "setup: installing test tools with npm into tools/node_modules"
+  (cd tools && npm ci --no-audit --no-fund --loglevel=error)
+fi
+
+echo "setup: done"

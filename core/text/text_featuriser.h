@@ -4,7 +4,9 @@
 // L2-normalises: deterministic, needs no download; the same words give the same vector and
 // segments sharing words give nearby vectors (cosine grows with the shared words).
 #include <array>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gesturegen {
@@ -19,9 +21,32 @@ class TextFeaturiser {
   virtual TextFeature featurise(const std::vector<std::string>& words) const = 0;
 };
 
+// The exact rule (changing any step changes every feature, so trained models depend on it):
+//  1. Each frame's word is lower-cased (lower_case in utf8_text.h: ASCII, Latin-1, Latin
+//     Extended-A, Greek, Cyrillic; no locale).
+//  2. Runs of equal consecutive frames collapse to one token, so a word spoken over 5 frames
+//     counts once; runs of pad frames collapse to one pad. The result is the token sequence
+//     t_1 … t_n, in which no two neighbours are equal.
+//  3. Unigrams: every non-pad token t_i adds weight 1 (a word said twice, apart, counts twice).
+//     Bigrams: every pair of neighbours (t_i, t_{i+1}) that are both non-pad adds weight 0.5;
+//     a pause (pad) between two words breaks the pair.
+//  4. A unigram is hashed over its UTF-8 bytes, a bigram over the bytes of t_i, one 0xFF byte
+//     (which never occurs in UTF-8, so a bigram can never hash like a word), then t_{i+1}:
+//     h = fnv1a_64(bytes) (fnv1a_hash.h). Its bucket is ((h >> 32) XOR (h & 0xFFFFFFFF)) mod 384
+//     (the fold brings FNV's well-mixed high bits into the low ones) and its sign is + when
+//     bit 63 of h is 0, − when it is 1. The weight × sign is added to that bucket (in double).
+//  5. The vector is divided by its Euclidean length, then stored as float. When the length is
+//     0 (no word at all, or every weight cancelled) the feature is all zeros.
 class HashedTextFeaturiser : public TextFeaturiser {
  public:
   TextFeature featurise(const std::vector<std::string>& words) const override;
+
+  struct Bucket {
+    int index;   // 0 … kTextFeatureDims − 1
+    float sign;  // +1 or −1
+  };
+  // Step 4 for one hash key (a word's bytes, or a bigram's bytes with the 0xFF separator).
+  static Bucket bucket_of(std::string_view key);
 };
 
 }  // namespace gesturegen

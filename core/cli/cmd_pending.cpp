@@ -19,7 +19,6 @@ void add_pending_commands(CLI::App& app) {
   static const std::vector<Pending> pending = {
       {"corpus", "Build the synthetic speech-gesture corpus", "the data issue"},
       {"dataset", "Build and inspect training datasets", "the data issue"},
-      {"import-bvh", "Convert BVH motion capture to a ted10 clip", "the data issue"},
       {"train", "Train the memory-network generator or a baseline", "the generator issue"},
       {"generate", "Generate a gesture clip from speech", "the generator issue"},
       {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},

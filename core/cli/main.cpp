@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   cli::add_metrics_command(app);
+  cli::add_import_bvh_command(app);
   cli::add_pending_commands(app);
 
   try {

@@ -138,6 +138,12 @@ Clip read_clip(const std::filesystem::path& path) {
   try {
     document = json::parse(text);
   } catch (const json::parse_error& error) {
+    // Python's json module writes NaN/Infinity literals, which are not JSON: say so plainly.
+    const size_t at = error.byte > 0 ? error.byte - 1 : 0;
+    const std::string token = text.substr(at >= 8 ? at - 8 : 0, 16);
+    if (token.find("NaN") != std::string::npos || token.find("Infinity") != std::string::npos)
+      throw InputError(path.string(), "byte " + std::to_string(error.byte),
+                       "holds NaN or Infinity; a clip's numbers must be finite");
     throw InputError(path.string(), "", std::string("is not valid JSON (") + error.what() + ")");
   }
   return parse_clip(document, path.string());

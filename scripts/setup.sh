@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev
   libsndfile1-dev libsamplerate0-dev libespeak-ng-dev espeak-ng-data
   libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
-  pybind11-dev python3-dev python3-numpy python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-matplotlib python3-jsonschema
   libgtest-dev googletest
   blender ffmpeg sox
   nodejs npm

@@ -11,7 +11,9 @@
 //           (text_position, length; punctuation after the word is not part of it). When
 //           espeak-ng speaks one written token as several words ("123" → "one hundred twenty
 //           three"), its later events point inside the same token and are folded into one
-//           TimedWord for the written token.
+//           TimedWord for the written token. The same folding applies when espeak-ng speaks
+//           a dictionary phrase as one unit: in "déjà vu" its second event points inside
+//           "déjà", so the transcript has one word "déjà" covering both.
 #include <string>
 
 #include "core/audio/audio_io.h"

@@ -1,0 +1,26 @@
+#include "core/model/discriminator.h"
+
+#include "core/skeleton/ted10.h"
+
+namespace gesturegen {
+
+namespace nn = torch::nn;
+
+DiscriminatorImpl::DiscriminatorImpl(const DiscriminatorConfig& config) {
+  const int64_t c = config.channels;
+  auto leaky = [] { return nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.2)); };
+  features_ = register_module("features", nn::Sequential(
+      nn::Conv1d(nn::Conv1dOptions(ted10::kPoseDims, c, 3).padding(1)), leaky(),
+      nn::Conv1d(nn::Conv1dOptions(c, 2 * c, 4).stride(2).padding(1)), nn::BatchNorm1d(2 * c), leaky(),
+      nn::Conv1d(nn::Conv1dOptions(2 * c, 2 * c, 3).padding(1)), nn::BatchNorm1d(2 * c), leaky()));
+  head_ = register_module("head", nn::Linear(2 * c, 1));
+}
+
+torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& poses) {
+  const int64_t frames = poses.size(1);
+  auto velocity = poses.narrow(1, 1, frames - 1) - poses.narrow(1, 0, frames - 1);
+  auto features = features_->forward(velocity.transpose(1, 2)).mean(2);
+  return head_->forward(features).squeeze(1);
+}
+
+}  // namespace gesturegen

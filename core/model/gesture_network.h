@@ -1,0 +1,55 @@
+#pragma once
+// The whole model of DESIGN §5 built from one ModelConfig: the pose autoencoder, the dictionary
+// network (absent when config.dictionary.enabled is false: the Speech2Gesture ablation), the
+// pose generation network and the discriminator. Every tensor (weights, BatchNorm statistics,
+// the memory's keys/values/ages) is in named_parameters()/named_buffers() under the prefixes
+// pose_autoencoder., dictionary., generator., discriminator. — which the checkpoint writes.
+//
+// Inputs, all batched: log_mel B × 128 × 70 (dB), text_feature B × 384, seed B × 4 × 27 and
+// seed_mask B (see pose_generator.h). Poses are mean-subtracted dir-vecs in the dataset frame.
+#include <optional>
+
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "core/model/dictionary_network.h"
+#include "core/model/discriminator.h"
+#include "core/model/model_config.h"
+#include "core/model/pose_autoencoder.h"
+#include "core/model/pose_generator.h"
+
+namespace gesturegen {
+
+struct GeneratedSegments {
+  torch::Tensor poses;                    // B × 34 × 27, mean-subtracted
+  std::optional<DictionaryLookup> lookup; // what the dictionary returned (read before any update)
+};
+
+class GestureNetworkImpl : public torch::nn::Module {
+ public:
+  explicit GestureNetworkImpl(const ModelConfig& config);
+
+  // Reads the memory (never changes it) and runs the generator.
+  GeneratedSegments generate(const torch::Tensor& log_mel, const torch::Tensor& text_feature,
+                             const torch::Tensor& seed, const torch::Tensor& seed_mask);
+
+  const ModelConfig& config() const { return config_; }
+  PoseAutoencoder& pose_autoencoder() { return pose_autoencoder_; }
+  DictionaryNetwork& dictionary() { return dictionary_; }   // null without a dictionary
+  PoseGenerator& generator() { return generator_; }
+  Discriminator& discriminator() { return discriminator_; }
+
+  // {"audio_encoder": n, "seed_encoder": n, "decoder": n, "query_encoder": n,
+  //  "pose_autoencoder": n, "discriminator": n, "generator_total": n, "memory_floats": n}
+  nlohmann::json parameter_counts() const;
+
+ private:
+  ModelConfig config_;
+  PoseAutoencoder pose_autoencoder_{nullptr};
+  DictionaryNetwork dictionary_{nullptr};
+  PoseGenerator generator_{nullptr};
+  Discriminator discriminator_{nullptr};
+};
+TORCH_MODULE(GestureNetwork);
+
+}  // namespace gesturegen

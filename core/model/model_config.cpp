@@ -1,0 +1,244 @@
+#include "core/model/model_config.h"
+
+#include <set>
+
+#include "core/common/atomic_file.h"
+#include "core/common/input_error.h"
+
+namespace gesturegen {
+
+namespace {
+
+// Reads fields of one JSON object, refusing unknown keys and wrong types with the field path.
+class ObjectReader {
+ public:
+  ObjectReader(const nlohmann::json& object, std::string source, std::string path)
+      : object_(object), source_(std::move(source)), path_(std::move(path)) {
+    if (!object_.is_object()) throw InputError(source_, path_.empty() ? "(document)" : path_, "must be a JSON object");
+  }
+  ~ObjectReader() noexcept(false) {
+    if (std::uncaught_exceptions() > 0) return;
+    for (const auto& [key, value] : object_.items())
+      if (!known_.count(key)) throw InputError(source_, field(key), "is not a known setting");
+  }
+  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& source() const { return source_; }
+
+  template <typename T>
+  void number(const std::string& key, T& target, double minimum, double maximum) {
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    const auto& value = object_.at(key);
+    if (!value.is_number()) throw InputError(source_, field(key), "must be a number");
+    const double v = value.get<double>();
+    if (std::is_integral_v<T> && !value.is_number_integer() && !value.is_number_unsigned())
+      throw InputError(source_, field(key), "must be a whole number");
+    if (!(v >= minimum && v <= maximum))
+      throw InputError(source_, field(key), "must lie in [" + std::to_string(minimum) + ", " +
+                                                std::to_string(maximum) + "], got " + value.dump());
+    target = value.get<T>();
+  }
+  void boolean(const std::string& key, bool& target) {
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    if (!object_.at(key).is_boolean()) throw InputError(source_, field(key), "must be true or false");
+    target = object_.at(key).get<bool>();
+  }
+  void text(const std::string& key, std::string& target) {
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    if (!object_.at(key).is_string()) throw InputError(source_, field(key), "must be a string");
+    target = object_.at(key).get<std::string>();
+  }
+  void channel_list(const std::string& key, std::vector<int64_t>& target) {
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    const auto& value = object_.at(key);
+    if (!value.is_array() || value.empty() || value.size() > 6)
+      throw InputError(source_, field(key), "must be a list of 1 to 6 channel counts");
+    target.clear();
+    for (const auto& c : value) {
+      if (!c.is_number_integer() || c.get<int64_t>() < 1 || c.get<int64_t>() > 4096)
+        throw InputError(source_, field(key), "channel counts must be whole numbers in [1, 4096]");
+      target.push_back(c.get<int64_t>());
+    }
+  }
+  // Calls read(ObjectReader&) on the sub-object when present.
+  template <typename F>
+  void object(const std::string& key, F&& read) {
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    ObjectReader sub(object_.at(key), source_, field(key));
+    read(sub);
+  }
+  template <typename E>
+  void choice(const std::string& key, E& target, const std::vector<std::pair<std::string, E>>& options) {
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    const auto& value = object_.at(key);
+    std::string allowed;
+    for (const auto& [name, e] : options) {
+      if (value.is_string() && value.get<std::string>() == name) { target = e; return; }
+      allowed += (allowed.empty() ? "" : ", ") + name;
+    }
+    throw InputError(source_, field(key), "must be one of " + allowed + ", got " + value.dump());
+  }
+
+ private:
+  const nlohmann::json& object_;
+  std::string source_, path_;
+  std::set<std::string> known_;
+};
+
+const std::vector<std::pair<std::string, AudioBackbone>> kBackbones = {
+    {"unet", AudioBackbone::UNet}, {"ast", AudioBackbone::AST}, {"mixed", AudioBackbone::Mixed}};
+const std::vector<std::pair<std::string, AdversarialLoss>> kAdversarialLosses = {
+    {"log", AdversarialLoss::Log}, {"lsgan", AdversarialLoss::LSGAN}};
+
+void read_unet(ObjectReader& r, UNetConfig& c) {
+  r.number("pre_channels", c.pre_channels, 1, 4096);
+  r.number("pre_layers", c.pre_layers, 1, 8);
+  r.channel_list("channels", c.channels);
+}
+
+void read_transformer(ObjectReader& r, TransformerConfig& c) {
+  r.number("model_dims", c.model_dims, 1, 4096);
+  r.number("layers", c.layers, 1, 48);
+  r.number("heads", c.heads, 1, 64);
+  r.number("feedforward_dims", c.feedforward_dims, 1, 16384);
+  r.number("dropout", c.dropout, 0.0, 0.9);
+  if (c.model_dims % c.heads != 0)
+    throw InputError(r.source(), r.field("heads"), "must divide model_dims (" + std::to_string(c.model_dims) + ")");
+}
+
+nlohmann::json unet_json(const UNetConfig& c) {
+  return {{"pre_channels", c.pre_channels}, {"pre_layers", c.pre_layers}, {"channels", c.channels}};
+}
+nlohmann::json transformer_json(const TransformerConfig& c) {
+  return {{"model_dims", c.model_dims}, {"layers", c.layers}, {"heads", c.heads},
+          {"feedforward_dims", c.feedforward_dims}, {"dropout", c.dropout}};
+}
+
+}  // namespace
+
+std::string to_string(AudioBackbone backbone) {
+  for (const auto& [name, b] : kBackbones)
+    if (b == backbone) return name;
+  return "?";
+}
+
+ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source) {
+  ModelConfig c;
+  ObjectReader r(document, source, "");
+  std::string format = "gesturegen-model-config";
+  r.text("format", format);
+  if (format != "gesturegen-model-config")
+    throw InputError(source, "format", "must be \"gesturegen-model-config\", got \"" + format + "\"");
+  int64_t version = 1;
+  r.number("version", version, 1, 1e9);
+  if (version != 1) throw InputError(source, "version", "is " + std::to_string(version) + "; this build reads version 1");
+  r.text("name", c.name);
+  r.text("description", c.description);
+  r.object("pose_autoencoder", [&](ObjectReader& s) {
+    s.number("latent_dims", c.pose_autoencoder.latent_dims, 1, 1024);
+    s.number("hidden", c.pose_autoencoder.hidden, 1, 8192);
+  });
+  r.object("dictionary", [&](ObjectReader& s) {
+    auto& d = c.dictionary;
+    s.boolean("enabled", d.enabled);
+    s.number("memory_size", d.memory_size, 1, 1e8);
+    s.number("key_dims", d.key_dims, 1, 4096);
+    s.number("top_k", d.top_k, 1, 4096);
+    s.number("delta", d.delta, 0.0, 1e6);
+    s.number("triplet_margin", d.triplet_margin, 0.0, 2.0);
+    s.number("seed", d.seed, 0, 1.8e19);
+    s.number("lookup_chunk", d.lookup_chunk, 1, 1e9);
+    if (d.top_k > d.memory_size)
+      throw InputError(source, s.field("top_k"), "must not exceed memory_size (" + std::to_string(d.memory_size) + ")");
+  });
+  r.object("generator", [&](ObjectReader& s) {
+    auto& g = c.generator;
+    s.choice("backbone", g.backbone, kBackbones);
+    s.number("audio_feature_dims", g.audio_feature_dims, 1, 4096);
+    s.number("seed_frames", g.seed_frames, 1, 16);
+    s.number("seed_feature_dims", g.seed_feature_dims, 1, 4096);
+    s.number("decoder_channels", g.decoder_channels, 1, 4096);
+    s.number("decoder_layers", g.decoder_layers, 1, 16);
+    s.object("unet", [&](ObjectReader& u) { read_unet(u, g.unet); });
+    s.object("ast", [&](ObjectReader& u) { read_transformer(u, g.ast); });
+    s.object("mixed_unet", [&](ObjectReader& u) { read_unet(u, g.mixed_unet); });
+    s.object("mixed_transformer", [&](ObjectReader& u) { read_transformer(u, g.mixed_transformer); });
+  });
+  r.object("discriminator", [&](ObjectReader& s) { s.number("channels", c.discriminator.channels, 1, 4096); });
+  r.object("training", [&](ObjectReader& s) {
+    auto& t = c.training;
+    s.number("batch_size", t.batch_size, 1, 65536);
+    s.number("pose_ae_epochs", t.pose_ae_epochs, 0, 1e6);
+    s.number("gan_epochs", t.gan_epochs, 0, 1e6);
+    s.number("pose_ae_learning_rate", t.pose_ae_learning_rate, 0.0, 1.0);
+    s.number("generator_learning_rate", t.generator_learning_rate, 0.0, 1.0);
+    s.number("discriminator_learning_rate", t.discriminator_learning_rate, 0.0, 1.0);
+    s.number("beta1", t.beta1, 0.0, 0.9999);
+    s.number("beta2", t.beta2, 0.0, 0.99999);
+    s.number("l1_weight", t.l1_weight, 0.0, 1e6);
+    s.number("adversarial_weight", t.adversarial_weight, 0.0, 1e6);
+    s.number("velocity_weight", t.velocity_weight, 0.0, 1e6);
+    s.number("triplet_weight", t.triplet_weight, 0.0, 1e6);
+    s.choice("adversarial_loss", t.adversarial_loss, kAdversarialLosses);
+    s.number("adversarial_start_epoch", t.adversarial_start_epoch, 0, 1e6);
+    s.number("no_seed_probability", t.no_seed_probability, 0.0, 1.0);
+    s.number("seed", t.seed, 0, 1.8e19);
+  });
+  return c;
+}
+
+ModelConfig read_model_config(const std::filesystem::path& path) {
+  const std::string text = read_whole_file(path);
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(path.string(), "", std::string("is not valid JSON: ") + error.what());
+  }
+  return parse_model_config(document, path.string());
+}
+
+nlohmann::json architecture_json(const ModelConfig& c) {
+  const auto& g = c.generator;
+  return {
+      {"pose_autoencoder", {{"latent_dims", c.pose_autoencoder.latent_dims}, {"hidden", c.pose_autoencoder.hidden}}},
+      {"dictionary", {{"enabled", c.dictionary.enabled}, {"memory_size", c.dictionary.memory_size},
+                      {"key_dims", c.dictionary.key_dims}, {"top_k", c.dictionary.top_k},
+                      {"delta", c.dictionary.delta}, {"triplet_margin", c.dictionary.triplet_margin},
+                      {"seed", c.dictionary.seed}, {"lookup_chunk", c.dictionary.lookup_chunk}}},
+      {"generator", {{"backbone", to_string(g.backbone)}, {"audio_feature_dims", g.audio_feature_dims},
+                     {"seed_frames", g.seed_frames}, {"seed_feature_dims", g.seed_feature_dims},
+                     {"decoder_channels", g.decoder_channels}, {"decoder_layers", g.decoder_layers},
+                     {"unet", unet_json(g.unet)}, {"ast", transformer_json(g.ast)},
+                     {"mixed_unet", unet_json(g.mixed_unet)},
+                     {"mixed_transformer", transformer_json(g.mixed_transformer)}}},
+      {"discriminator", {{"channels", c.discriminator.channels}}},
+  };
+}
+
+nlohmann::json model_config_to_json(const ModelConfig& c) {
+  nlohmann::json j = architecture_json(c);
+  j["format"] = "gesturegen-model-config";
+  j["version"] = 1;
+  j["name"] = c.name;
+  if (!c.description.empty()) j["description"] = c.description;
+  const auto& t = c.training;
+  j["training"] = {{"batch_size", t.batch_size}, {"pose_ae_epochs", t.pose_ae_epochs},
+                   {"gan_epochs", t.gan_epochs}, {"pose_ae_learning_rate", t.pose_ae_learning_rate},
+                   {"generator_learning_rate", t.generator_learning_rate},
+                   {"discriminator_learning_rate", t.discriminator_learning_rate},
+                   {"beta1", t.beta1}, {"beta2", t.beta2}, {"l1_weight", t.l1_weight},
+                   {"adversarial_weight", t.adversarial_weight}, {"velocity_weight", t.velocity_weight},
+                   {"triplet_weight", t.triplet_weight},
+                   {"adversarial_loss", t.adversarial_loss == AdversarialLoss::Log ? "log" : "lsgan"},
+                   {"adversarial_start_epoch", t.adversarial_start_epoch},
+                   {"no_seed_probability", t.no_seed_probability}, {"seed", t.seed}};
+  return j;
+}
+
+}  // namespace gesturegen

@@ -1,0 +1,108 @@
+#pragma once
+// Every hyper-parameter of the memory-network generator (DESIGN §5, paper §3–4.3) in one JSON
+// document. The schema is assets_schema/model_config.schema.json; presets live in
+// assets/configs/ (the paper's six: {unet,ast,mixed} × {dynamic δ=0.8, static δ=0}, plus
+// "tiny" for tests and the demo). A config with "dictionary.enabled": false is the
+// Speech2Gesture ablation: the same generator whose decoder sees no dictionary output.
+// Times are in frames at 15 fps; the pose layout is ted10 dir-vecs (27 floats per frame).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace gesturegen {
+
+enum class AudioBackbone { UNet, AST, Mixed };
+enum class AdversarialLoss { Log, LSGAN };
+
+struct DictionaryConfig {
+  bool enabled = true;           // false: the Speech2Gesture ablation (no memory at all)
+  int64_t memory_size = 8192;    // m slots
+  int64_t key_dims = 128;        // d: keys and queries live on S^{d-1}
+  int64_t top_k = 16;            // k nearest neighbours (cosine)
+  double delta = 0.8;            // KL threshold δ_n: 0.8 dynamic, 0 static
+  double triplet_margin = 0.3;   // α
+  uint64_t seed = 1;             // RNG for the random-oldest-slot choice and initial memory
+  int64_t lookup_chunk = 65536;  // slots scored per matmul block (bounds memory at 1 M slots)
+};
+
+struct PoseAutoencoderConfig {
+  int64_t latent_dims = 32;      // the dictionary's value space and FGD's space
+  int64_t hidden = 256;          // FC width between conv features and the latent
+};
+
+struct UNetConfig {
+  int64_t pre_channels = 256;            // FC pre-extractor (ConvNorm stack over the 128 mels)
+  int64_t pre_layers = 2;
+  std::vector<int64_t> channels = {128, 256, 512};  // contracting path, last = bottleneck
+};
+
+struct TransformerConfig {
+  int64_t model_dims = 384;
+  int64_t layers = 3;
+  int64_t heads = 6;
+  int64_t feedforward_dims = 1536;
+  double dropout = 0.1;
+};
+
+struct GeneratorConfig {
+  AudioBackbone backbone = AudioBackbone::UNet;
+  int64_t audio_feature_dims = 128;      // U: per pose frame
+  int64_t seed_frames = 4;               // l_seed
+  int64_t seed_feature_dims = 64;        // P
+  int64_t decoder_channels = 256;
+  int64_t decoder_layers = 3;
+  UNetConfig unet;
+  TransformerConfig ast;                 // the AST backbone
+  UNetConfig mixed_unet{256, 1, {128, 256}};  // the "further simplified" UNet of Mixed
+  TransformerConfig mixed_transformer{512, 4, 8, 1536, 0.1};  // AST at its bottleneck
+};
+
+struct DiscriminatorConfig {
+  int64_t channels = 128;
+};
+
+struct TrainingConfig {
+  int64_t batch_size = 64;
+  int64_t pose_ae_epochs = 20;
+  int64_t gan_epochs = 30;
+  double pose_ae_learning_rate = 1e-3;
+  double generator_learning_rate = 5e-4;
+  double discriminator_learning_rate = 5e-4;
+  double beta1 = 0.5, beta2 = 0.999;     // Adam
+  double l1_weight = 100.0;              // γ_L1
+  double adversarial_weight = 10.0;      // γ_adv
+  double velocity_weight = 1.0;          // pose AE: L1 + this × velocity L1
+  double triplet_weight = 1.0;
+  AdversarialLoss adversarial_loss = AdversarialLoss::Log;
+  int64_t adversarial_start_epoch = 0;   // GAN epochs before this train on L1 (+ triplet) only
+  double no_seed_probability = 0.1;      // share of training samples shown without a seed
+                                         // (mask 0), so generation's first unit is in-distribution
+  uint64_t seed = 7;
+};
+
+struct ModelConfig {
+  std::string name = "unet-dynamic";
+  std::string description;  // free text for people
+  PoseAutoencoderConfig pose_autoencoder;
+  DictionaryConfig dictionary;
+  GeneratorConfig generator;
+  DiscriminatorConfig discriminator;
+  TrainingConfig training;
+};
+
+// Parses and validates (every field optional, defaults above; unknown fields are refused so a
+// typo never silently falls back to a default). `source` names the document in errors.
+ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source);
+ModelConfig read_model_config(const std::filesystem::path& path);
+nlohmann::json model_config_to_json(const ModelConfig& config);
+
+std::string to_string(AudioBackbone backbone);
+
+// The part of the config that fixes tensor shapes (everything but training): two configs with
+// equal architecture_json load each other's weights.
+nlohmann::json architecture_json(const ModelConfig& config);
+
+}  // namespace gesturegen

@@ -8,4 +8,5 @@ PYBIND11_MODULE(gesturegen, m) {
   py::register_exception<gesturegen::InputError>(m, "InputError", PyExc_ValueError);
   bind_clip(m);
   bind_metrics(m);
+  bind_text(m);
 }

@@ -1,0 +1,113 @@
+// gesturegen.read_transcript / write_transcript / words_per_frame / text_feature: the text
+// front end (core/text) for Python. Transcripts cross as lists of {"word", "start", "end"}
+// dicts, times in seconds (None for the untimed words of a plain-text transcript).
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "blender_addon/module/bindings.h"
+#include "core/common/input_error.h"
+#include "core/text/frame_alignment.h"
+#include "core/text/text_featuriser.h"
+#include "core/text/transcript_io.h"
+
+namespace gesturegen::python {
+
+namespace {
+
+py::list transcript_to_python(const TranscriptFile& file) {
+  py::list words;
+  for (const TimedWord& w : file.words) {
+    py::dict word;
+    word["word"] = w.word;
+    word["start"] = file.has_times() ? py::object(py::float_(w.start_s)) : py::none();
+    word["end"] = file.has_times() ? py::object(py::float_(w.end_s)) : py::none();
+    words.append(word);
+  }
+  return words;
+}
+
+double time_from_python(const py::dict& entry, const char* key, const std::string& field) {
+  if (!entry.contains(key)) throw InputError("transcript", field + "." + key, "is missing");
+  const py::handle value = entry[key];
+  if (value.is_none())
+    throw InputError("transcript", field + "." + key,
+                     "is None: the words have no times (a plain-text transcript; time it with the voice first)");
+  if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
+    throw InputError("transcript", field + "." + key, "must be a number of seconds");
+  return value.cast<double>();
+}
+
+Transcript transcript_from_python(const py::handle& transcript) {
+  if (py::isinstance<py::str>(transcript) || !py::isinstance<py::sequence>(transcript))
+    throw InputError("transcript", "", "must be a list of {\"word\", \"start\", \"end\"} dicts");
+  Transcript words;
+  const auto sequence = py::reinterpret_borrow<py::sequence>(transcript);
+  for (size_t i = 0; i < sequence.size(); ++i) {
+    const std::string field = "[" + std::to_string(i) + "]";
+    const py::handle item = sequence[i];
+    if (!py::isinstance<py::dict>(item))
+      throw InputError("transcript", field, "must be a dict {\"word\", \"start\", \"end\"}");
+    const auto entry = py::reinterpret_borrow<py::dict>(item);
+    if (!entry.contains("word") || !py::isinstance<py::str>(entry["word"]))
+      throw InputError("transcript", field + ".word", "must be a string");
+    words.push_back({entry["word"].cast<std::string>(), time_from_python(entry, "start", field),
+                     time_from_python(entry, "end", field)});
+  }
+  return words;
+}
+
+std::vector<std::string> frame_words_from_python(const py::handle& words) {
+  if (py::isinstance<py::str>(words) || !py::isinstance<py::sequence>(words))
+    throw InputError("words", "", "must be a list of words, one per frame ('' or None for silence)");
+  std::vector<std::string> frames;
+  const auto sequence = py::reinterpret_borrow<py::sequence>(words);
+  for (size_t i = 0; i < sequence.size(); ++i) {
+    const py::handle item = sequence[i];
+    if (item.is_none()) {
+      frames.push_back(kPadToken);
+    } else if (py::isinstance<py::str>(item)) {
+      frames.push_back(item.cast<std::string>());
+    } else {
+      throw InputError("words", "[" + std::to_string(i) + "]", "must be a string or None");
+    }
+  }
+  return frames;
+}
+
+}  // namespace
+
+void bind_text(py::module_& m) {
+  m.def(
+      "read_transcript", [](const std::filesystem::path& path) { return transcript_to_python(read_transcript(path)); },
+      py::arg("path"),
+      "Reads a transcript: JSON [{'word','start','end'}] or {'words': [...]}, a Praat TextGrid (long or short "
+      "text form, UTF-8 or UTF-16; the 'words' tier, else the first interval tier; silence dropped) or plain "
+      "text, recognised by content, not extension. Returns a list of {'word', 'start', 'end'} dicts, times in "
+      "seconds; for plain text start and end are None. Raises gesturegen.InputError naming the file.");
+  m.def(
+      "write_transcript",
+      [](const std::filesystem::path& path, const py::object& transcript) {
+        write_transcript_json(path, transcript_from_python(transcript));
+      },
+      py::arg("path"), py::arg("transcript"),
+      "Writes a transcript (list of {'word', 'start', 'end'} dicts, seconds) as JSON, atomically.");
+  m.def(
+      "words_per_frame",
+      [](const py::object& transcript, int frame_count, double fps) {
+        return words_per_frame(transcript_from_python(transcript), frame_count, fps);
+      },
+      py::arg("transcript"), py::arg("frame_count"), py::arg("fps") = 15.0,
+      "One word per frame: frame f (time f/fps s) takes the word whose [start, end) covers it, else '' "
+      "(silence). Returns a list of frame_count strings.");
+  m.def(
+      "text_feature",
+      [](const py::object& words) {
+        const TextFeature feature = HashedTextFeaturiser().featurise(frame_words_from_python(words));
+        return to_numpy(std::vector<float>(feature.begin(), feature.end()));
+      },
+      py::arg("words"),
+      "The default hashed text feature of a segment: words one per frame ('' or None for silence) → float32 "
+      "(384,), unit length (all zeros when every frame is silent). Deterministic across machines.");
+}
+
+}  // namespace gesturegen::python

@@ -200,8 +200,10 @@ TEST(DictionaryNetwork, StaticMemoryStoresEverySample) {
   std::vector<torch::Tensor> queries, targets;
   for (int64_t i = 0; i < slots; ++i) {
     auto lookup = d->lookup(text_for({float(i), 1.0f, float(i % 3), 0.5f}));
-    // A target equal to V_{n1} up to a tiny shift still has KL > 0 = δ: stored.
-    auto target = d->values()[lookup.neighbours[0][0].item<int64_t>()].unsqueeze(0) + 1e-3 * (i + 1);
+    // A target close to V_{n1} still has KL > 0 = δ: stored. (A constant shift would not do:
+    // softmax ignores it, KL would be 0 and the sample would merge.)
+    auto target = d->values()[lookup.neighbours[0][0].item<int64_t>()].unsqueeze(0) +
+                  torch::tensor({{0.05f * (i + 1), -0.05f, 0.0f}});
     auto updates = d->update(lookup.query, target);
     EXPECT_FALSE(updates[0].positive);
     queries.push_back(lookup.query[0].detach());

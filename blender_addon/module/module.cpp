@@ -9,4 +9,5 @@ PYBIND11_MODULE(gesturegen, m) {
   bind_clip(m);
   bind_metrics(m);
   bind_text(m);
+  bind_audio(m);
 }

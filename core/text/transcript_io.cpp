@@ -18,12 +18,13 @@ bool starts_with(std::string_view text, std::string_view prefix) {
   return text.substr(0, prefix.size()) == prefix;
 }
 
-// `File type = "ooTextFile"` with any spacing around the `=`.
-bool is_praat_text_header(std::string_view text) {
-  if (!starts_with(text, "File type")) return false;
-  const size_t line_end = text.find('\n');
-  const std::string_view first_line = text.substr(0, line_end);
-  return first_line.find("\"ooTextFile") != std::string_view::npos;
+// Every Praat text file starts `File type = "…"`; parse_textgrid refuses the types that are
+// not "ooTextFile" by name rather than letting them pass as plain text.
+bool is_praat_header(std::string_view text) { return starts_with(text, "File type"); }
+
+// Praat's "chronological" TextGrid form, which gesturegen does not read.
+bool is_chronological_textgrid(std::string_view text) {
+  return starts_with(text, "\"Praat chronological TextGrid");
 }
 
 }  // namespace
@@ -38,7 +39,11 @@ TranscriptFile read_transcript(const std::filesystem::path& path) {
   if (content.empty()) throw InputError(source, "", "is empty (no words)");
 
   TranscriptFile file;
-  if (is_praat_text_header(content)) {
+  if (is_chronological_textgrid(content))
+    throw InputError(source, "line 1",
+                     "is a chronological TextGrid, which gesturegen does not read: save it from Praat "
+                     "as a text file (Save as text file...)");
+  if (is_praat_header(content)) {
     file.form = TranscriptForm::TextGrid;
     TextGridWords grid = parse_textgrid(text, source);
     file.words = std::move(grid.words);

@@ -12,8 +12,9 @@
 // byte-order mark, as Praat writes files with non-ASCII text (text_file_encoding.h).
 //
 // The form is recognised by content, never by the extension: after the byte-order mark and
-// leading whitespace, text starting `File type = "ooTextFile` is a TextGrid, text starting
-// with [ or { is JSON, and any other UTF-8 text is plain text.
+// leading whitespace, text starting `File type = "ooTextFile"` is a TextGrid (any other
+// `File type` is refused, as are binary and "chronological" Praat files), text starting with
+// [ or { is JSON, and any other UTF-8 text is plain text.
 #include <filesystem>
 #include <string>
 

@@ -182,13 +182,19 @@ TEST(TextGridReader, RefusesXmaxBeforeXminNegativeAndUndefinedTimes) {
   EXPECT_NE(expect_refused(dir / "undefined.TextGrid").find("finite"), std::string::npos);
 }
 
-TEST(TextGridReader, RefusesAnUnclosedStringAndABinaryPraatFile) {
+TEST(TextGridReader, RefusesAnUnclosedStringAndBinaryChronologicalOrNonTextGridPraatFiles) {
   const auto dir = test::scratch_dir("text-textgrid-broken");
   std::string text = test::short_textgrid({{"words", {{0, 1.0, "one"}}}}, 2.0);
   test::write_bytes(dir / "unclosed.TextGrid", text.substr(0, text.size() - 2));  // drops `"\n`
   EXPECT_NE(expect_refused(dir / "unclosed.TextGrid").find("never closed"), std::string::npos);
   test::write_bytes(dir / "binary.TextGrid", std::string("ooBinaryFile\x08TextGrid\0\0\0", 24));
   EXPECT_NE(expect_refused(dir / "binary.TextGrid").find("binary Praat file"), std::string::npos);
+  test::write_bytes(dir / "chrono.TextGrid", "\"Praat chronological TextGrid text file\"\n0 1   ! Time domain.\n");
+  EXPECT_NE(expect_refused(dir / "chrono.TextGrid").find("chronological"), std::string::npos);
+  test::write_bytes(dir / "pitch.TextGrid", "File type = \"ooTextFile\"\nObject class = \"Pitch 1\"\n\n0\n1\n");
+  EXPECT_NE(expect_refused(dir / "pitch.TextGrid").find("is a Praat Pitch 1, not a TextGrid"), std::string::npos);
+  test::write_bytes(dir / "other.TextGrid", "File type = \"ooSomethingElse\"\n");
+  EXPECT_NE(expect_refused(dir / "other.TextGrid").find("type \"ooSomethingElse\""), std::string::npos);
 }
 
 TEST(TextGridReader, ARealBeatTextGridParses) {

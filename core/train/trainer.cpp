@@ -1,0 +1,375 @@
+#include "core/train/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include "core/common/atomic_file.h"
+#include "core/common/input_error.h"
+#include "core/skeleton/normalisation.h"
+#include "core/text/text_featuriser.h"
+#include "core/train/checkpoint.h"
+
+namespace gesturegen {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+const char* stage_name(TrainingStage s) { return s == TrainingStage::PoseAutoencoder ? "pose-ae" : "gan"; }
+
+// ---- optimiser and RNG state as tensors (resume) -------------------------------------------
+
+void put_adam(std::map<std::string, torch::Tensor>& out, torch::optim::Adam& adam, const std::string& prefix) {
+  const auto& params = adam.param_groups().at(0).params();
+  for (size_t i = 0; i < params.size(); ++i) {
+    auto it = adam.state().find(c10::guts::to_string(params[i].unsafeGetTensorImpl()));
+    if (it == adam.state().end()) continue;
+    auto& state = static_cast<torch::optim::AdamParamState&>(*it->second);
+    const std::string name = prefix + std::to_string(i);
+    out[name + ".exp_avg"] = state.exp_avg();
+    out[name + ".exp_avg_sq"] = state.exp_avg_sq();
+    out[name + ".step"] = torch::tensor({state.step()}, torch::kInt64);
+  }
+}
+
+void take_adam(const std::map<std::string, torch::Tensor>& in, torch::optim::Adam& adam, const std::string& prefix) {
+  const auto& params = adam.param_groups().at(0).params();
+  for (size_t i = 0; i < params.size(); ++i) {
+    const std::string name = prefix + std::to_string(i);
+    auto avg = in.find(name + ".exp_avg");
+    if (avg == in.end()) continue;
+    auto state = std::make_unique<torch::optim::AdamParamState>();
+    state->step(in.at(name + ".step").item<int64_t>());
+    state->exp_avg(avg->second.clone().to(params[i].device()));
+    state->exp_avg_sq(in.at(name + ".exp_avg_sq").clone().to(params[i].device()));
+    adam.state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(state);
+  }
+}
+
+torch::Tensor torch_rng_state() {
+  at::Generator generator = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(generator.mutex());
+  return generator.get_state();
+}
+void set_torch_rng_state(const torch::Tensor& state) {
+  at::Generator generator = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(generator.mutex());
+  generator.set_state(state);
+}
+
+std::vector<int64_t> epoch_order(int64_t size, uint64_t seed, TrainingStage stage, int64_t epoch) {
+  std::vector<int64_t> order(size);
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed * 1000003ull + uint64_t(stage) * 7919ull + uint64_t(epoch));
+  std::shuffle(order.begin(), order.end(), rng);
+  return order;
+}
+
+torch::Tensor adversarial_target_loss(const torch::Tensor& logits, bool real, AdversarialLoss kind) {
+  if (kind == AdversarialLoss::LSGAN) return (torch::sigmoid(logits) - (real ? 1.0 : 0.0)).pow(2).mean();
+  // The paper's log loss: −log D(y) / −log(1 − D(ŷ)) for D; −log D(ŷ) (non-saturating) for G.
+  return torch::binary_cross_entropy_with_logits(logits, real ? torch::ones_like(logits) : torch::zeros_like(logits));
+}
+
+void check_finite(double value, const char* what, const std::string& where) {
+  if (!std::isfinite(value))
+    throw std::runtime_error(std::string("training stopped: ") + what + " became " + std::to_string(value) + " at " +
+                             where + "; the last good checkpoint was kept. Lower the learning rate or check the data.");
+}
+
+std::string format_duration(double seconds) {
+  const int64_t s = int64_t(std::max(0.0, seconds));
+  char text[32];
+  std::snprintf(text, sizeof text, "%02lld:%02lld:%02lld", (long long)(s / 3600), (long long)(s / 60 % 60), (long long)(s % 60));
+  return text;
+}
+
+double mean_pose_l1_on(const Dataset& data, Split split) {
+  // The mean-pose baseline answers zeros in the model's mean-subtracted space.
+  double sum = 0;
+  int64_t count = 0;
+  for (int64_t i = 0; i < data.size(split); ++i) {
+    PoseSequence poses = Eigen::Map<const PoseSequence>(data.segment(split, i).poses, kSegmentFrames, ted10::kPoseDims);
+    sum += subtract_mean_pose(poses).cwiseAbs().sum();
+    count += poses.size();
+  }
+  return count ? sum / double(count) : 0.0;
+}
+
+double pose_ae_validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
+  torch::NoGradGuard no_grad;
+  network->eval();
+  double sum = 0;
+  int64_t count = 0;
+  for (int64_t start = 0; start < data.size(split); start += batch_size) {
+    std::vector<int64_t> idx;
+    for (int64_t i = start; i < std::min(data.size(split), start + batch_size); ++i) idx.push_back(i);
+    auto batch = make_segment_batch(data, split, idx);
+    auto rec = network->pose_autoencoder()->forward(batch.poses);
+    sum += (rec - batch.poses).abs().sum().item<double>();
+    count += batch.poses.numel();
+  }
+  return count ? sum / double(count) : -1;
+}
+
+struct Position {
+  TrainingStage stage = TrainingStage::PoseAutoencoder;
+  int64_t epoch = 0, batch = 0, step = 0;
+  bool pose_ae_done = false;
+};
+
+}  // namespace
+
+SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices) {
+  const int64_t b = int64_t(indices.size());
+  SegmentBatch batch;
+  batch.poses = torch::empty({b, kSegmentFrames, ted10::kPoseDims});
+  batch.log_mel = torch::empty({b, kMels, kSegmentMelFrames});
+  batch.text_feature = torch::empty({b, kTextFeatureDims});
+  for (int64_t i = 0; i < b; ++i) {
+    const SegmentView view = data.segment(split, indices[i]);
+    const PoseSequence poses = subtract_mean_pose(
+        Eigen::Map<const PoseSequence>(view.poses, kSegmentFrames, ted10::kPoseDims));
+    std::memcpy(batch.poses[i].data_ptr<float>(), poses.data(), sizeof(float) * poses.size());
+    std::memcpy(batch.log_mel[i].data_ptr<float>(), view.log_mel, sizeof(float) * kMels * kSegmentMelFrames);
+    std::memcpy(batch.text_feature[i].data_ptr<float>(), view.text_feature, sizeof(float) * kTextFeatureDims);
+  }
+  return batch;
+}
+
+double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
+  torch::NoGradGuard no_grad;
+  network->eval();
+  const int64_t seed_frames = network->config().generator.seed_frames;
+  double sum = 0;
+  int64_t count = 0;
+  for (int64_t start = 0; start < data.size(split); start += batch_size) {
+    std::vector<int64_t> idx;
+    for (int64_t i = start; i < std::min(data.size(split), start + batch_size); ++i) idx.push_back(i);
+    auto batch = make_segment_batch(data, split, idx);
+    auto out = network->generate(batch.log_mel, batch.text_feature, batch.poses.narrow(1, 0, seed_frames),
+                                 torch::ones({int64_t(idx.size())}));
+    sum += (out.poses - batch.poses).abs().sum().item<double>();
+    count += batch.poses.numel();
+  }
+  return count ? sum / double(count) : -1;
+}
+
+TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options) {
+  const auto& t = config.training;
+  const int64_t train_size = data.size(Split::Train);
+  if (train_size == 0) throw InputError("dataset", "train split", "has no segments to train on");
+  std::filesystem::create_directories(options.run_dir);
+  const auto checkpoint_path = options.run_dir / "checkpoint.safetensors";
+  const auto model_path = options.run_dir / "model.safetensors";
+  const auto log_path = options.run_dir / "log.jsonl";
+
+  GestureNetwork network(config);
+  auto& dictionary = network->dictionary();
+  std::vector<torch::Tensor> generator_params = network->generator()->parameters();
+  if (dictionary)
+    for (auto& p : dictionary->query_encoder()->parameters()) generator_params.push_back(p);
+  const auto betas = std::make_tuple(t.beta1, t.beta2);
+  torch::optim::Adam ae_opt(network->pose_autoencoder()->parameters(),
+                            torch::optim::AdamOptions(t.pose_ae_learning_rate).betas(betas));
+  torch::optim::Adam g_opt(generator_params, torch::optim::AdamOptions(t.generator_learning_rate).betas(betas));
+  torch::optim::Adam d_opt(network->discriminator()->parameters(),
+                           torch::optim::AdamOptions(t.discriminator_learning_rate).betas(betas));
+
+  Position pos;
+  torch::manual_seed(t.seed);
+  if (options.resume || options.stage == TrainingStage::Gan) {
+    if (!std::filesystem::exists(checkpoint_path))
+      throw InputError(checkpoint_path.string(), "", options.resume ? "does not exist: nothing to resume"
+                                                                    : "does not exist: --stage gan needs a run whose pose-ae stage is done");
+    CheckpointExtras extras = load_checkpoint_into(checkpoint_path, network);
+    const auto& s = extras.training_state;
+    pos.pose_ae_done = s.value("pose_ae_done", false);
+    if (options.resume) {
+      pos.stage = s.value("stage", std::string("pose-ae")) == "gan" ? TrainingStage::Gan : TrainingStage::PoseAutoencoder;
+      pos.epoch = s.value("epoch", int64_t(0));
+      pos.batch = s.value("batch", int64_t(0));
+      pos.step = s.value("step", int64_t(0));
+      take_adam(extras.training_tensors, ae_opt, "training.adam.pose_ae.");
+      take_adam(extras.training_tensors, g_opt, "training.adam.generator.");
+      take_adam(extras.training_tensors, d_opt, "training.adam.discriminator.");
+      if (extras.training_tensors.count("training.torch_rng")) set_torch_rng_state(extras.training_tensors.at("training.torch_rng"));
+    } else {
+      if (!pos.pose_ae_done)
+        throw InputError(checkpoint_path.string(), "__metadata__.training_state.pose_ae_done",
+                         "is false: run --stage pose-ae first");
+      pos.stage = TrainingStage::Gan;
+    }
+  }
+  if (options.stage == TrainingStage::Gan && pos.stage == TrainingStage::PoseAutoencoder) pos.stage = TrainingStage::Gan;
+  write_text_atomically(options.run_dir / "config.json", model_config_to_json(config).dump(2) + "\n");
+  std::ofstream log(log_path, std::ios::app);
+  auto log_line = [&](const nlohmann::json& j) { log << j.dump() << "\n"; log.flush(); };
+  log_line({{"event", options.resume ? "resume" : "start"}, {"stage", stage_name(pos.stage)}, {"epoch", pos.epoch},
+            {"batch", pos.batch}, {"parameters", network->parameter_counts()}});
+
+  TrainResult result;
+  result.checkpoint = checkpoint_path;
+  result.mean_pose_l1 = mean_pose_l1_on(data, data.size(Split::Val) > 0 ? Split::Val : Split::Train);
+  const Split val_split = data.size(Split::Val) > 0 ? Split::Val : Split::Train;
+
+  auto save = [&](const std::filesystem::path& path, bool with_training_state) {
+    CheckpointExtras extras;
+    extras.provenance = options.provenance;
+    extras.training_state = {{"stage", stage_name(pos.stage)}, {"epoch", pos.epoch}, {"batch", pos.batch},
+                             {"step", pos.step}, {"pose_ae_done", pos.pose_ae_done}};
+    if (with_training_state) {
+      put_adam(extras.training_tensors, ae_opt, "training.adam.pose_ae.");
+      put_adam(extras.training_tensors, g_opt, "training.adam.generator.");
+      put_adam(extras.training_tensors, d_opt, "training.adam.discriminator.");
+      extras.training_tensors["training.torch_rng"] = torch_rng_state();
+    }
+    save_checkpoint(path, network, extras);
+  };
+
+  const int64_t batch_size = std::min(t.batch_size, train_size);
+  const int64_t batches_per_epoch = train_size / batch_size;  // drops the ragged tail
+  const int64_t seed_frames = config.generator.seed_frames;
+  const auto start_time = Clock::now();
+  int64_t batches_done_here = 0;
+
+  auto run_stage = [&](TrainingStage stage, int64_t epochs) -> bool {  // false: stopped
+    for (; pos.epoch < epochs; ++pos.epoch, pos.batch = 0) {
+      const auto order = epoch_order(train_size, t.seed, stage, pos.epoch);
+      for (; pos.batch < batches_per_epoch; ++pos.batch, ++pos.step) {
+        std::vector<int64_t> idx(order.begin() + pos.batch * batch_size, order.begin() + (pos.batch + 1) * batch_size);
+        auto batch = make_segment_batch(data, Split::Train, idx);
+        const std::string where = std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch) + " batch " +
+                                  std::to_string(pos.batch);
+        nlohmann::json line = {{"stage", stage_name(stage)}, {"epoch", pos.epoch}, {"batch", pos.batch}, {"step", pos.step}};
+        if (stage == TrainingStage::PoseAutoencoder) {
+          network->pose_autoencoder()->train();
+          auto rec = network->pose_autoencoder()->forward(batch.poses);
+          auto loss = PoseAutoencoderImpl::reconstruction_loss(rec, batch.poses, t.velocity_weight);
+          check_finite(loss.item<double>(), "the pose autoencoder loss", where);
+          ae_opt.zero_grad();
+          loss.backward();
+          ae_opt.step();
+          line["loss_pose_ae"] = loss.item<double>();
+        } else {
+          network->train();
+          network->pose_autoencoder()->eval();
+          torch::Tensor target_value;
+          {
+            torch::NoGradGuard no_grad;
+            target_value = network->pose_autoencoder()->encode(batch.poses);
+          }
+          auto seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
+          auto out = network->generate(batch.log_mel, batch.text_feature, batch.poses.narrow(1, 0, seed_frames), seed_mask);
+          const bool adversarial = pos.epoch >= t.adversarial_start_epoch && t.adversarial_weight > 0;
+          if (adversarial) {
+            auto loss_d = adversarial_target_loss(network->discriminator()->forward(batch.poses), true, t.adversarial_loss) +
+                          adversarial_target_loss(network->discriminator()->forward(out.poses.detach()), false, t.adversarial_loss);
+            check_finite(loss_d.item<double>(), "the discriminator loss", where);
+            d_opt.zero_grad();
+            loss_d.backward();
+            d_opt.step();
+            line["loss_d"] = loss_d.item<double>();
+          }
+          auto l1 = torch::l1_loss(out.poses, batch.poses);
+          auto loss_g = t.l1_weight * l1;
+          if (adversarial) {
+            auto adv = adversarial_target_loss(network->discriminator()->forward(out.poses), true, t.adversarial_loss);
+            loss_g = loss_g + t.adversarial_weight * adv;
+            line["adv_g"] = adv.item<double>();
+          }
+          if (out.lookup) {
+            auto triplet = dictionary->triplet_loss(*out.lookup, target_value);
+            loss_g = loss_g + t.triplet_weight * triplet;
+            line["triplet"] = triplet.item<double>();
+          }
+          check_finite(loss_g.item<double>(), "the generator loss", where);
+          g_opt.zero_grad();
+          loss_g.backward();
+          g_opt.step();
+          // The memory changes only now, after the generator read it for this step.
+          if (out.lookup) {
+            auto updates = dictionary->update(out.lookup->query, target_value);
+            int64_t positives = 0;
+            for (const auto& u : updates) positives += u.positive;
+            line["dictionary_positive"] = positives;
+          }
+          line["l1"] = l1.item<double>();
+          line["loss_g"] = loss_g.item<double>();
+        }
+        log_line(line);
+        result.segments_trained += batch_size;
+        ++batches_done_here;
+        if (options.progress && (pos.batch % 10 == 0 || pos.batch + 1 == batches_per_epoch)) {
+          const double elapsed = std::chrono::duration<double>(Clock::now() - start_time).count();
+          const int64_t total = (stage == TrainingStage::PoseAutoencoder ? t.pose_ae_epochs : t.gan_epochs) * batches_per_epoch;
+          const int64_t done = pos.epoch * batches_per_epoch + pos.batch + 1;
+          const double rate = elapsed > 0 ? batches_done_here / elapsed : 0;
+          *options.progress << stage_name(stage) << " epoch " << pos.epoch + 1 << "/" << epochs << " batch " << pos.batch + 1
+                            << "/" << batches_per_epoch << "  loss " << (line.contains("l1") ? line["l1"] : line["loss_pose_ae"])
+                            << "  " << int(rate * batch_size) << " seg/s  ETA "
+                            << format_duration(rate > 0 ? (total - done) / rate : 0) << "\n" << std::flush;
+        }
+        if (options.should_stop && options.should_stop()) {
+          ++pos.batch, ++pos.step;
+          if (pos.batch == batches_per_epoch) ++pos.epoch, pos.batch = 0;
+          save(checkpoint_path, true);
+          log_line({{"event", "stopped"}, {"stage", stage_name(stage)}, {"epoch", pos.epoch}, {"batch", pos.batch}});
+          return false;
+        }
+      }
+      // End of epoch: validate, then save.
+      nlohmann::json val = {{"event", "validation"}, {"stage", stage_name(stage)}, {"epoch", pos.epoch},
+                            {"mean_pose_l1", result.mean_pose_l1}};
+      if (stage == TrainingStage::PoseAutoencoder) {
+        result.validation_l1 = pose_ae_validation_l1(network, data, val_split, t.batch_size);
+        val["pose_ae_l1"] = result.validation_l1;
+      } else {
+        result.validation_l1 = validation_l1(network, data, val_split, t.batch_size);
+        val["l1"] = result.validation_l1;
+      }
+      check_finite(result.validation_l1, "the validation L1", std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch));
+      log_line(val);
+      if (options.progress)
+        *options.progress << stage_name(stage) << " epoch " << pos.epoch + 1 << " validation L1 " << result.validation_l1
+                          << " (mean pose " << result.mean_pose_l1 << ")\n" << std::flush;
+      const int64_t finished_epoch = pos.epoch;
+      pos.epoch += 1, pos.batch = 0;
+      if (stage == TrainingStage::PoseAutoencoder && pos.epoch == epochs) pos.pose_ae_done = true;
+      save(checkpoint_path, true);
+      if (stage == TrainingStage::Gan) {
+        save(model_path, false);
+        result.model = model_path;
+      }
+      pos.epoch = finished_epoch;  // the for-loop's ++ moves on
+    }
+    return true;
+  };
+
+  bool completed = true;
+  if (pos.stage == TrainingStage::PoseAutoencoder && options.stage != TrainingStage::Gan) {
+    completed = run_stage(TrainingStage::PoseAutoencoder, t.pose_ae_epochs);
+    if (completed) {
+      pos.pose_ae_done = true;
+      if (options.stage == TrainingStage::All) {
+        pos.stage = TrainingStage::Gan, pos.epoch = 0, pos.batch = 0;
+        save(checkpoint_path, true);
+      }
+    }
+  }
+  if (completed && pos.stage == TrainingStage::Gan && options.stage != TrainingStage::PoseAutoencoder) {
+    completed = run_stage(TrainingStage::Gan, t.gan_epochs);
+    if (completed) save(model_path, false), result.model = model_path;
+  }
+  result.stopped_early = !completed;
+  result.seconds = std::chrono::duration<double>(Clock::now() - start_time).count();
+  log_line({{"event", completed ? "finished" : "stopped"}, {"segments", result.segments_trained}, {"seconds", result.seconds}});
+  return result;
+}
+
+}  // namespace gesturegen

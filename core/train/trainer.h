@@ -1,0 +1,69 @@
+#pragma once
+// Training (DESIGN §5, paper §3.4/§4.3), in two stages over a Dataset's train split:
+//   pose-ae  the pose autoencoder alone: L1 + velocity L1 (unsupervised), Adam.
+//   gan      the pose autoencoder frozen; per batch, in this order:
+//              1. Y = pose encoder(y), the dictionary is READ (q, k-NN, V_{n1}),
+//              2. ŷ = G(mel, seed = first 4 ground-truth frames, V_{n1}),
+//              3. discriminator step on y vs ŷ (log loss or LSGAN),
+//              4. generator step on 100·L1 + 10·L_adv + triplet (query encoder only),
+//              5. the dictionary is UPDATED with (q, Y) — after the generator read it.
+//            Adam β = (0.5, 0.999) for G and D. Adversarial terms start at
+//            training.adversarial_start_epoch.
+// Run folder: config.json, log.jsonl (one JSON object per batch and per validation),
+// checkpoint.safetensors (everything, for --resume; rewritten atomically after every epoch and
+// on a stop request), model.safetensors (the inference model, no training state).
+// Resuming from checkpoint.safetensors continues at the exact batch: shuffles derive from
+// (seed, stage, epoch), optimiser moments and both RNG states are restored, so the same seed
+// gives the same weights as an uninterrupted run.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "core/data/dataset.h"
+#include "core/model/gesture_network.h"
+#include "core/model/model_config.h"
+
+namespace gesturegen {
+
+enum class TrainingStage { PoseAutoencoder, Gan, All };
+
+struct TrainOptions {
+  std::filesystem::path run_dir;
+  bool resume = false;
+  TrainingStage stage = TrainingStage::All;
+  std::ostream* progress = nullptr;            // human-readable progress lines (nullptr: quiet)
+  std::function<bool()> should_stop;           // polled after every batch (Ctrl-C, tests)
+  nlohmann::json provenance = nlohmann::json::object();  // recorded in checkpoints
+};
+
+struct TrainResult {
+  bool stopped_early = false;         // should_stop() said so; checkpoint.safetensors saved
+  int64_t segments_trained = 0;       // in this call
+  double seconds = 0;                 // wall time of this call's training batches
+  double validation_l1 = -1;          // last validation L1 of the generator (or the pose AE)
+  double mean_pose_l1 = -1;           // L1 of always answering the mean pose, same split
+  std::filesystem::path checkpoint;   // checkpoint.safetensors
+  std::filesystem::path model;        // model.safetensors (after a completed GAN epoch)
+};
+
+// Throws InputError for a dataset with an empty train split, a --resume without a checkpoint,
+// or a checkpoint of another config; std::runtime_error when a loss becomes NaN/Inf (the last
+// good checkpoint is kept).
+TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options);
+
+// Tensors of segments [first, first + count) of a split, in the order given by indices.
+struct SegmentBatch {
+  torch::Tensor poses;         // B × 34 × 27, mean-subtracted dir-vecs, dataset frame
+  torch::Tensor log_mel;       // B × 128 × 70, dB
+  torch::Tensor text_feature;  // B × 384
+};
+SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices);
+
+// Mean L1 of the generator on a split (eval mode, seed = ground truth, memory read only).
+double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size);
+
+}  // namespace gesturegen

@@ -1,0 +1,96 @@
+// Training: the tiny model learns a handful of segments far better than the mean pose; a
+// stopped-and-resumed run ends with the same weights as an uninterrupted one; the log and the
+// checkpoint files are there.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/common/input_error.h"
+#include "core/train/checkpoint.h"
+#include "core/train/trainer.h"
+#include "test_support/test_paths.h"
+#include "unit/train/in_memory_dataset.h"
+
+using namespace gesturegen;
+
+namespace {
+ModelConfig tiny(int ae_epochs, int gan_epochs) {
+  ModelConfig c = read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json");
+  c.training.pose_ae_epochs = ae_epochs;
+  c.training.gan_epochs = gan_epochs;
+  c.training.batch_size = 4;
+  c.training.adversarial_start_epoch = 2;
+  return c;
+}
+}  // namespace
+
+TEST(Trainer, TinyModelOverfitsAHandfulOfSegments) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  ModelConfig c = tiny(40, 60);
+  TrainOptions options;
+  options.run_dir = test::scratch_dir("trainer_overfit");
+  const TrainResult result = train_model(c, data, options);
+  ASSERT_FALSE(result.stopped_early);
+  // Validation here is the val split: same generator, unseen segments; training L1 on the
+  // train split itself must be far lower still.
+  LoadedCheckpoint loaded = load_checkpoint(result.model);
+  const double train_l1 = validation_l1(loaded.network, data, Split::Train, 8);
+  std::cout << "train L1 " << train_l1 << ", val L1 " << result.validation_l1 << ", mean-pose L1 "
+            << result.mean_pose_l1 << ", " << result.segments_trained / result.seconds << " segments/s\n";
+  EXPECT_LT(train_l1, 0.35 * result.mean_pose_l1);
+  EXPECT_LT(result.validation_l1, result.mean_pose_l1);
+  // Every batch wrote a log line with its losses.
+  std::ifstream log(options.run_dir / "log.jsonl");
+  int lines = 0, gan_lines = 0;
+  for (std::string line; std::getline(log, line); ++lines) {
+    auto j = nlohmann::json::parse(line);
+    if (j.value("stage", "") == "gan" && j.contains("l1")) {
+      ++gan_lines;
+      EXPECT_TRUE(j.contains("triplet"));
+    }
+  }
+  EXPECT_EQ(gan_lines, 60 * 2);
+  EXPECT_TRUE(std::filesystem::exists(options.run_dir / "checkpoint.safetensors"));
+}
+
+TEST(Trainer, ResumeContinuesExactlyLikeAnUninterruptedRun) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  ModelConfig c = tiny(3, 4);
+  TrainOptions straight;
+  straight.run_dir = test::scratch_dir("trainer_straight");
+  train_model(c, data, straight);
+
+  TrainOptions stopped;
+  stopped.run_dir = test::scratch_dir("trainer_stopped");
+  int batches = 0;
+  stopped.should_stop = [&] { return ++batches == 9; };  // mid GAN epoch 2 (3 AE epochs × 2 batches, then 3)
+  ASSERT_TRUE(train_model(c, data, stopped).stopped_early);
+  TrainOptions resumed = stopped;
+  resumed.should_stop = nullptr;
+  resumed.resume = true;
+  ASSERT_FALSE(train_model(c, data, resumed).stopped_early);
+
+  auto a = load_checkpoint(straight.run_dir / "model.safetensors").network;
+  auto b = load_checkpoint(stopped.run_dir / "model.safetensors").network;
+  auto pb = b->named_parameters();
+  for (const auto& item : a->named_parameters())
+    EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  auto bb = b->named_buffers();
+  for (const auto& item : a->named_buffers())
+    EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
+}
+
+TEST(Trainer, ResumeWithoutACheckpointIsRefused) {
+  test::InMemoryDataset data(4);
+  TrainOptions options;
+  options.run_dir = test::scratch_dir("trainer_no_checkpoint");
+  options.resume = true;
+  try {
+    train_model(tiny(1, 1), data, options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("checkpoint.safetensors"), std::string::npos);
+  }
+}

@@ -15,6 +15,7 @@ namespace py = pybind11;
 void bind_clip(py::module_& m);
 void bind_metrics(py::module_& m);
 void bind_text(py::module_& m);
+void bind_retarget(py::module_& m);
 void bind_audio(py::module_& m);
 
 // (frames, 9, 3) float32 array that owns `poses` (moved in; no copy).

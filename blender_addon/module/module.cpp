@@ -9,5 +9,6 @@ PYBIND11_MODULE(gesturegen, m) {
   bind_clip(m);
   bind_metrics(m);
   bind_text(m);
+  bind_retarget(m);
   bind_audio(m);
 }

@@ -1,0 +1,47 @@
+"""Writes retargeted rotations as an Action: one quaternion F-curve per channel (w, x, y, z =
+rotation_quaternion[0..3]) on each mapped pose bone, LINEAR keys at consecutive scene frames,
+filled with keyframe_points.foreach_set (no per-key Python loop)."""
+import numpy as np
+
+ACTION_TAG = "gesturegen"          # custom property marking actions this add-on made
+_LINEAR = 1                        # KeyframePoint.interpolation enum value of 'LINEAR'
+
+
+def replace_action(armature_object, name):
+    """A fresh, empty Action assigned to the armature. A previous gesturegen action it had is
+    unlinked (and removed when nothing else uses it); anything else is left alone."""
+    animation = armature_object.animation_data or armature_object.animation_data_create()
+    import bpy
+
+    old = animation.action
+    action = bpy.data.actions.new(name)
+    action[ACTION_TAG] = True
+    animation.action = action
+    if old is not None and old.get(ACTION_TAG) and old.users == 0:
+        bpy.data.actions.remove(old)
+    return action
+
+
+def write_rotations(action, armature_object, rotations, start_frame, progress=None):
+    """rotations: {bone name: (frames, 4) w-first quaternions}. Returns the keyframe count per
+    curve. `progress(i)` is called after each bone."""
+    frames = None
+    for i, (bone_name, quaternions) in enumerate(rotations.items()):
+        pose_bone = armature_object.pose.bones[bone_name]
+        pose_bone.rotation_mode = "QUATERNION"
+        quaternions = np.asarray(quaternions, dtype=np.float32)
+        frames = quaternions.shape[0]
+        times = start_frame + np.arange(frames, dtype=np.float32)
+        data_path = pose_bone.path_from_id("rotation_quaternion")
+        for channel in range(4):
+            curve = action.fcurves.new(data_path, index=channel, action_group=bone_name)
+            curve.keyframe_points.add(frames)
+            co = np.empty(2 * frames, dtype=np.float32)
+            co[0::2] = times
+            co[1::2] = quaternions[:, channel]
+            curve.keyframe_points.foreach_set("co", co)
+            curve.keyframe_points.foreach_set("interpolation", np.full(frames, _LINEAR, dtype=np.int32))
+            curve.update()
+        if progress:
+            progress(i + 1)
+    return frames or 0

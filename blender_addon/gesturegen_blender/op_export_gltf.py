@@ -1,0 +1,85 @@
+"""bpy.ops.gesturegen.export_gltf: the active armature's gesture Action as a glTF clip, written by
+gesturegen's own exporter (retarget/gltf_export.h) rather than Blender's: Blender exports the
+armature and its skinned meshes once, unanimated (glTF frame: +Y up), and gesturegen retargets the
+clip kept on the Action onto that skin and appends it as a LINEAR rotation animation, keyframes at
+the scene's fps (k / fps seconds)."""
+import json
+import os
+import tempfile
+
+import bpy
+
+from . import native, stored_clip
+
+
+class GESTUREGEN_OT_export_gltf(bpy.types.Operator):
+    """Export the active armature with its gesture animation as glTF (.glb or .gltf)"""
+
+    bl_idname = "gesturegen.export_gltf"
+    bl_label = "Export Gesture glTF"
+    bl_options = {"REGISTER"}
+
+    filepath: bpy.props.StringProperty(name="File", subtype="FILE_PATH")
+    filter_glob: bpy.props.StringProperty(default="*.glb;*.gltf", options={"HIDDEN"})
+
+    def invoke(self, context, _event):
+        if not self.filepath:
+            self.filepath = bpy.path.ensure_ext(bpy.path.abspath("//gesture"), ".glb")
+        context.window_manager.fileselect_add(self)
+        return {"RUNNING_MODAL"}
+
+    def execute(self, context):
+        try:
+            return self._run(context)
+        except native.input_error_types() as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+
+    def _run(self, context):
+        armature = context.active_object
+        if armature is None or armature.type != "ARMATURE":
+            raise ValueError("the active object must be an armature with a gesture action")
+        out = bpy.path.abspath(self.filepath)
+        if not out.lower().endswith((".glb", ".gltf")):
+            raise ValueError(f"'{self.filepath}' must end in .glb or .gltf")
+        stored = stored_clip.load(armature.animation_data.action if armature.animation_data else None)
+        if stored is None:
+            raise ValueError(f"'{armature.name}' has no gesture action: run Generate first")
+        clip, bonemap, _start = stored
+        gesturegen = native.module()
+        scene = context.scene
+        fps = scene.render.fps / scene.render.fps_base
+        with tempfile.TemporaryDirectory(prefix="gesturegen-export-") as folder:
+            clip_path = os.path.join(folder, "gesture.clip.json")
+            rig_path = os.path.join(folder, "rig.glb")
+            map_path = os.path.join(folder, "bonemap.json")
+            gesturegen.write_clip(clip_path, clip["dir_vecs"], fps=clip["fps"], frame=clip["frame"])
+            with open(map_path, "w", encoding="utf-8") as file:
+                json.dump({"format": "gesturegen-bonemap", "version": 1,
+                           "joints": {k: v for k, v in bonemap.items() if v is not None}}, file)
+            self._export_rig(context, armature, rig_path)
+            name = armature.animation_data.action.name
+            summary = gesturegen.export_gltf(clip_path, rig_path, out, bonemap=map_path, fps=fps, name=name)
+        self.report({"INFO"}, f"wrote {out}: animation '{summary['animation']}', "
+                              f"{summary['animated_joints']} joints × {summary['keyframes']} keyframes")
+        return {"FINISHED"}
+
+    @staticmethod
+    def _export_rig(context, armature, path):
+        """The armature and the meshes it deforms, in their rest pose, without animation."""
+        selection = [armature] + [obj for obj in context.view_layer.objects
+                                  if obj.type == "MESH" and any(m.type == "ARMATURE" and m.object == armature
+                                                                for m in obj.modifiers)]
+        previous = (list(context.selected_objects), context.view_layer.objects.active)
+        for obj in context.view_layer.objects:
+            obj.select_set(obj in selection)
+        try:
+            result = bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", use_selection=True,
+                                               export_animations=False, export_skins=True,
+                                               export_reset_pose_bones=True)
+        finally:
+            for obj in context.view_layer.objects:
+                obj.select_set(obj in previous[0])
+            context.view_layer.objects.active = previous[1]
+        if "FINISHED" not in result:
+            raise RuntimeError("Blender's glTF exporter failed on the armature")

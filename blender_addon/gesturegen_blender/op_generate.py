@@ -1,0 +1,151 @@
+"""bpy.ops.gesturegen.generate: speech (or an existing .clip.json) → a keyframed Action on the
+active armature, the speech as a sound strip, the frame range set to the speech.
+
+Time: the clip's frame k is at k / clip_fps seconds; it is resampled (slerp, in C++) to the
+scene's rate fps = render.fps / render.fps_base, so scene frame start + i is at i / fps seconds.
+The scene's fps is never changed."""
+import json
+import os
+import time
+
+import bpy
+
+from . import action_writer, assets, native, preferences, rig_description, speech_strip, stored_clip
+
+
+def _file(path, what):
+    """Absolute path of a user-given file (Blender's // relative paths allowed), or raises."""
+    absolute = bpy.path.abspath(path)
+    if not os.path.isfile(absolute):
+        raise ValueError(f"{what} '{path}' does not exist or is not a file")
+    return absolute
+
+
+def _model_path(context, given):
+    if given:
+        return bpy.path.abspath(given)
+    prefs = preferences.get(context)
+    if prefs and prefs.default_model_path:
+        return bpy.path.abspath(prefs.default_model_path)
+    return assets.demo_model()
+
+
+def _clip_from_inputs(gesturegen, context, op):
+    """(clip dict, audio path or None) from the operator's inputs."""
+    if op.clip_path:
+        path = _file(op.clip_path, "Clip")
+        clip = gesturegen.read_clip(path)
+        audio = None
+        if clip.get("audio"):  # relative to the clip file
+            audio = os.path.join(os.path.dirname(path), clip["audio"])
+            if not os.path.isfile(audio):
+                audio = None
+        return clip, audio
+    if not (op.audio_path or op.transcript_path or op.text):
+        raise ValueError("nothing to generate from: give an audio file, a transcript, typed text or a clip")
+    if not hasattr(gesturegen, "load_model"):
+        raise ValueError("this gesturegen build has no generator (built without libtorch); "
+                         "apply an existing clip with clip_path instead")
+    model_path = _model_path(context, op.model_path)
+    if not model_path:
+        raise ValueError("no model: set the Model field or the add-on preference (no demo model is bundled)")
+    if not os.path.exists(model_path):
+        raise ValueError(f"Model '{model_path}' does not exist")
+    audio = _file(op.audio_path, "Audio") if op.audio_path else None
+    transcript = _file(op.transcript_path, "Transcript") if op.transcript_path else None
+    model = gesturegen.load_model(model_path)
+    clip = model.generate(audio=audio, transcript=transcript, text=op.text or None)
+    return clip, audio or clip.get("audio")
+
+
+def _bonemap_argument(op):
+    choice = op.bonemap or "AUTO"
+    if choice == "AUTO":
+        return "auto"
+    if choice.lower().endswith(".json"):
+        return _file(choice, "Bone-map file")
+    return choice
+
+
+def _used_bonemap(gesturegen, rig, bonemap):
+    """The {joint: bone name} map retarget() used, kept on the Action for export."""
+    if bonemap == "auto":
+        return gesturegen.detect_bonemap(rig["names"], rig["name"])
+    presets = gesturegen.default_bonemap_presets()
+    if bonemap in presets:
+        return presets[bonemap]
+    with open(bonemap, encoding="utf-8") as file:
+        return json.load(file)["joints"]
+
+
+class GESTUREGEN_OT_generate(bpy.types.Operator):
+    """Generate gestures for the speech and key them on the active armature"""
+
+    bl_idname = "gesturegen.generate"
+    bl_label = "Generate Gestures"
+    bl_options = {"REGISTER", "UNDO"}
+
+    audio_path: bpy.props.StringProperty(name="Audio", subtype="FILE_PATH")
+    transcript_path: bpy.props.StringProperty(name="Transcript", subtype="FILE_PATH")
+    text: bpy.props.StringProperty(name="Text")
+    model_path: bpy.props.StringProperty(name="Model", subtype="FILE_PATH")
+    bonemap: bpy.props.StringProperty(name="Bone map", default="AUTO",
+                                      description="AUTO, a preset name, or a bone-map .json path")
+    clip_path: bpy.props.StringProperty(name="Clip", subtype="FILE_PATH",
+                                        description="Apply this .clip.json instead of generating")
+
+    @classmethod
+    def poll(cls, context):
+        return context.scene is not None
+
+    def execute(self, context):
+        wm = context.window_manager
+        wm.progress_begin(0, 100)
+        try:
+            return self._run(context, wm)
+        except native.input_error_types() as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        finally:
+            wm.progress_end()
+
+    def _run(self, context, wm):
+        began = time.perf_counter()
+        armature = context.active_object
+        if armature is None or armature.type != "ARMATURE":
+            raise ValueError("the active object must be an armature (select the character's rig)")
+        gesturegen = native.module()
+        scene = context.scene
+        fps = scene.render.fps / scene.render.fps_base
+
+        clip, audio = _clip_from_inputs(gesturegen, context, self)
+        if self.audio_path:
+            audio = _file(self.audio_path, "Audio")
+        wm.progress_update(20)
+
+        rig = rig_description.describe(armature)
+        bonemap = _bonemap_argument(self)
+        rotations = gesturegen.retarget(clip, rig, bonemap, fps=fps)
+        used_map = _used_bonemap(gesturegen, rig, bonemap)
+        wm.progress_update(40)
+
+        start = scene.frame_start
+        action = action_writer.replace_action(armature, f"{armature.name} gesture")
+        count = len(rotations)
+        frames = action_writer.write_rotations(
+            action, armature, rotations, start,
+            progress=lambda i: wm.progress_update(40 + int(50 * i / max(count, 1))))
+        stored_clip.store(action, clip, used_map, start)
+
+        end = start + max(frames, 1) - 1
+        if audio:
+            strip = speech_strip.place(scene, audio, start, fps, clip.get("audio_offset_s") or 0.0)
+            end = max(end, strip.frame_final_end - 1)
+        scene.frame_end = end
+        scene.frame_set(start)
+        wm.progress_update(100)
+        seconds = time.perf_counter() - began
+        self.report({"INFO"}, f"gesturegen: keyed {count} bones × {frames} frames at {fps:g} fps "
+                              f"(frames {start}–{end}){' with the speech' if audio else ''} "
+                              f"in {seconds:.2f} s")
+        return {"FINISHED"}

@@ -1,0 +1,30 @@
+"""What the panel edits, per scene: the inputs of one Generate."""
+import bpy
+
+from . import native
+
+
+def bonemap_items(_self, _context):
+    items = [("AUTO", "Auto-detect", "Find the joints by bone names (Mixamo, Rigify DEF-, Unreal, ...)")]
+    try:
+        for name in native.module().default_bonemap_presets():
+            items.append((name, name, f"The built-in '{name}' bone map"))
+    except RuntimeError:
+        pass
+    items.append(("FILE", "Bone-map file", "A gesturegen-bonemap JSON file"))
+    return items
+
+
+class GestureGenSceneSettings(bpy.types.PropertyGroup):
+    audio_path: bpy.props.StringProperty(name="Audio", subtype="FILE_PATH",
+                                         description="Speech WAV (any rate; resampled to 16 kHz)")
+    transcript_path: bpy.props.StringProperty(name="Transcript", subtype="FILE_PATH",
+                                              description="Word timings: JSON, Praat TextGrid or plain text")
+    text: bpy.props.StringProperty(name="Text", description="Typed text; spoken by the built-in voice "
+                                   "when no audio is given")
+    model_path: bpy.props.StringProperty(name="Model", subtype="FILE_PATH",
+                                         description="Empty: the add-on preference, else the bundled demo model")
+    clip_path: bpy.props.StringProperty(name="Clip", subtype="FILE_PATH",
+                                        description="Apply an existing .clip.json instead of generating")
+    bonemap: bpy.props.EnumProperty(name="Bone map", items=bonemap_items)
+    bonemap_path: bpy.props.StringProperty(name="Bone-map file", subtype="FILE_PATH")

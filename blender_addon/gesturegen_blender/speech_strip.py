@@ -1,0 +1,21 @@
+"""The speech as a sound strip in the scene's sequencer, placed so the audio time `offset_s`
+plays at `start_frame` (a clip's frame 0 is at that audio time). One strip per scene: a previous
+gesturegen strip is replaced."""
+import os
+
+STRIP_NAME = "gesturegen speech"
+
+
+def place(scene, audio_path, start_frame, fps, offset_s=0.0):
+    editor = scene.sequence_editor or scene.sequence_editor_create()
+    for strip in list(editor.sequences):
+        if strip.get("gesturegen"):
+            editor.sequences.remove(strip)
+    channel = 1
+    used = {s.channel for s in editor.sequences}
+    while channel in used:
+        channel += 1
+    strip = editor.sequences.new_sound(STRIP_NAME, os.path.abspath(audio_path), channel,
+                                       int(round(start_frame - offset_s * fps)))
+    strip["gesturegen"] = True
+    return strip

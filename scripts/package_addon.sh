@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Packages the Blender add-on as an installable zip (Preferences > Add-ons > Install...):
+#   gesturegen_blender/            the add-on (blender_addon/gesturegen_blender)
+#   gesturegen_blender/gesturegen*.so          the compiled module from BUILD_DIR/python
+#   gesturegen_blender/assets/rigs/default.glb the default character, when it has been made
+#   gesturegen_blender/assets/models/...       the demo model, when it exists
+# usage: scripts/package_addon.sh [BUILD_DIR (default build)] [OUT_ZIP (default dist/gesturegen_blender.zip)]
+# The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and links the
+# system's shared libraries (libsndfile, libsamplerate, libespeak-ng, libtorch when built with the
+# generator): the zip installs on machines with those packages (scripts/setup.sh).
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$repo/build}"
+out="$(realpath -m "${2:-$repo/dist/gesturegen_blender.zip}")"
+
+shopt -s nullglob
+modules=("$build"/python/gesturegen*.so)
+shopt -u nullglob
+if [ "${#modules[@]}" -ne 1 ]; then
+  echo "package_addon: expected one compiled module $build/python/gesturegen*.so, found ${#modules[@]}" >&2
+  echo "  build it: cmake --build $build --target gesturegen_python" >&2
+  exit 2
+fi
+
+staging="$(mktemp -d)"
+trap 'rm -rf "$staging"' EXIT
+addon="$staging/gesturegen_blender"
+mkdir -p "$addon"
+cp "$repo"/blender_addon/gesturegen_blender/*.py "$addon/"
+cp "${modules[0]}" "$addon/"
+if [ -f "$repo/assets/rigs/default.glb" ]; then
+  mkdir -p "$addon/assets/rigs"
+  cp "$repo/assets/rigs/default.glb" "$addon/assets/rigs/"
+else
+  echo "package_addon: no assets/rigs/default.glb (gesturegen rig make-default); packaging without the default character" >&2
+fi
+if [ -d "$repo/assets/models" ]; then
+  mkdir -p "$addon/assets"
+  cp -r "$repo/assets/models" "$addon/assets/"
+else
+  echo "package_addon: no assets/models (demo model); packaging without it" >&2
+fi
+
+mkdir -p "$(dirname "$out")"
+tmp="$out.tmp.$$"
+(cd "$staging" && /usr/bin/python3 -m zipfile -c "$tmp" gesturegen_blender)
+mv -f "$tmp" "$out"   # atomic: a reader never sees half a zip
+echo "package_addon: wrote $out ($(du -h "$out" | cut -f1))"

@@ -1,0 +1,216 @@
+"""Installs dist-style gesturegen_blender.zip into headless Blender the way a user does, then
+applies clips with bpy.ops.gesturegen.generate(clip_path=...) to a Mixamo-named and a
+Rigify-like armature built here (bone map auto-detected) and to the default character when it
+has been made, and checks what Blender's own FK makes of the keys against the clip
+(conversion of frames: see test_addon_support's docstring)."""
+import json
+import os
+import pathlib
+import struct
+import sys
+import tempfile
+import time
+import unittest
+
+import bpy
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import test_addon_support as support  # noqa: E402
+
+TOLERANCE_DEG = 1.5
+WORK = tempfile.TemporaryDirectory(prefix="gesturegen-addon-test-")
+INSTALLED = support.install_addon(WORK.name)
+from gesturegen_blender import native  # noqa: E402
+
+gesturegen = native.module()
+
+
+def reset_scene(fps):
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    for action in list(bpy.data.actions):
+        bpy.data.actions.remove(action)
+    scene = bpy.context.scene
+    if scene.sequence_editor:
+        for strip in list(scene.sequence_editor.sequences):
+            scene.sequence_editor.sequences.remove(strip)
+    scene.render.fps, scene.render.fps_base = fps, 1.0
+    scene.frame_start = 1
+
+
+def write_clip(name, frames, seed=0, audio=None):
+    path = pathlib.Path(WORK.name) / f"{name}.clip.json"
+    vecs = support.make_clip(frames, seed)
+    gesturegen.write_clip(str(path), vecs, fps=15.0, frame="dataset", audio=audio)
+    return path, gesturegen.read_clip(str(path))["dir_vecs"]
+
+
+def quaternion_curves(action):
+    return [c for c in action.fcurves if c.data_path.endswith("rotation_quaternion")]
+
+
+class InstalledAddon(unittest.TestCase):
+    def test_uses_the_module_packaged_in_the_zip(self):
+        self.assertEqual(pathlib.Path(gesturegen.__file__).resolve().parent, INSTALLED)
+        self.assertTrue(hasattr(bpy.ops.gesturegen, "generate"))
+        self.assertIn("GESTUREGEN_PT_gesture", dir(bpy.types))
+
+    def test_retarget_returns_w_first_views(self):
+        arm = support.build_armature("views", support.mixamo_bones())
+        from gesturegen_blender import rig_description
+        rig = rig_description.describe(arm)
+        # foreach_get's column-major matrices were transposed to mathutils' row order.
+        np.testing.assert_allclose(rig["matrices"][3], np.array(arm.data.bones[3].matrix_local), atol=1e-6)
+        clip = {"dir_vecs": support.make_clip(4), "fps": 15.0, "frame": "dataset"}
+        rotations = gesturegen.retarget(clip, rig, "auto")
+        arrays = list(rotations.values())
+        self.assertTrue(all(a.shape == (4, 4) and a.dtype == np.float32 for a in arrays))
+        self.assertIs(arrays[0].base, arrays[1].base)  # views of one buffer, no copies
+        np.testing.assert_allclose(np.linalg.norm(arrays[0], axis=1), 1.0, atol=1e-5)
+        # Bones the retargeting does not move are not returned (legs stay as they are).
+        self.assertNotIn("mixamorig:LeftUpLeg", rotations)
+
+
+class ApplyClip(unittest.TestCase):
+    def check_directions(self, arm, dir_vecs, scene_fps, start, step_clip, step_scene):
+        bonemap = gesturegen.detect_bonemap([b.name for b in arm.data.bones])
+        expected = support.expected_vectors(dir_vecs, arm, bonemap)
+        rest = support.posed_vectors(arm, bonemap, start - 1)  # before the keys: still the first key
+        worst, moved = 0.0, 0.0
+        for k in range(0, len(dir_vecs), step_clip):
+            posed = support.posed_vectors(arm, bonemap, start + (k // step_clip) * step_scene)
+            for b, v in posed.items():
+                worst = max(worst, support.angle_deg(v, expected[k, b]))
+                moved = max(moved, support.angle_deg(v, rest[b]))
+        self.assertLess(worst, TOLERANCE_DEG, f"{arm.name} at {scene_fps} fps")
+        self.assertGreater(moved, 10.0, "the clip should visibly move the arms")  # not a still pose
+        return worst
+
+    def apply(self, arm, clip_path, **kwargs):
+        bpy.context.view_layer.objects.active = arm
+        result = bpy.ops.gesturegen.generate(clip_path=str(clip_path), **kwargs)
+        self.assertEqual(result, {"FINISHED"})
+        return arm.animation_data.action
+
+    def test_mixamo_at_30_fps_keys_cover_the_clip_and_follow_it(self):
+        reset_scene(30)
+        arm = support.build_armature("mixamo", support.mixamo_bones())
+        clip_path, dir_vecs = write_clip("mixamo", 46, seed=1)
+        action = self.apply(arm, clip_path)
+        curves = quaternion_curves(action)
+        # spine, the head carrier, two clavicles, two upper arms, two forearms (retarget_solver.h)
+        moved = {c.data_path.split('"')[1] for c in curves}
+        self.assertEqual(len(curves), 4 * len(moved))
+        for bone in ("Spine", "LeftShoulder", "LeftArm", "LeftForeArm", "RightShoulder", "RightArm",
+                     "RightForeArm"):
+            self.assertIn("mixamorig:" + bone, moved)
+        self.assertIn(moved & {"mixamorig:Neck", "mixamorig:Head"}, ({"mixamorig:Neck"}, {"mixamorig:Head"}))
+        frames = 1 + (46 - 1) * 2  # 45 clip intervals of 1/15 s at 30 fps
+        for curve in curves:
+            self.assertEqual(len(curve.keyframe_points), frames)
+            self.assertEqual(curve.keyframe_points[0].co.x, 1)
+            self.assertEqual(curve.keyframe_points[-1].co.x, frames)
+            self.assertTrue(all(k.interpolation == "LINEAR" for k in curve.keyframe_points))
+        self.assertEqual((bpy.context.scene.frame_start, bpy.context.scene.frame_end), (1, frames))
+        self.assertEqual(bpy.context.scene.render.fps, 30)  # the scene's rate is kept
+        worst = self.check_directions(arm, dir_vecs, 30, 1, 1, 2)
+        print(f"mixamo 30 fps: worst exact-bone error {worst:.3f} deg")
+
+    def test_rigify_like_at_24_fps_with_twist_bones(self):
+        reset_scene(24)
+        arm = support.build_armature("rigify", support.rigify_bones())
+        clip_path, dir_vecs = write_clip("rigify", 61, seed=2)
+        self.apply(arm, clip_path)
+        # 24 and 15 fps meet every 1/3 s: scene frame 1 + 8m is clip frame 5m.
+        worst = self.check_directions(arm, dir_vecs, 24, 1, 5, 8)
+        print(f"rigify-like 24 fps: worst exact-bone error {worst:.3f} deg")
+        self.assertNotIn('pose.bones["DEF-upper_arm.L.001"].rotation_quaternion',
+                         {c.data_path for c in arm.animation_data.action.fcurves})
+
+    def test_moved_armature_object_and_later_start_frame(self):
+        reset_scene(15)
+        bpy.context.scene.frame_start = 101
+        arm = support.build_armature("moved", support.mixamo_bones(prefix=""), location=(3, -2, 0.5))
+        arm.rotation_euler = (0, 0, 1.2)  # the object's transform does not change pose-bone space
+        clip_path, dir_vecs = write_clip("moved", 20, seed=3)
+        self.apply(arm, clip_path)
+        self.check_directions(arm, dir_vecs, 15, 101, 1, 1)
+
+    def test_sound_strip_at_the_start_and_range_to_the_speech(self):
+        reset_scene(25)
+        arm = support.build_armature("speech", support.mixamo_bones())
+        wav = pathlib.Path(WORK.name) / "speech.wav"
+        support.write_wav(wav, 3.0)
+        clip_path, _ = write_clip("speech", 45, seed=4, audio="speech.wav")  # relative to the clip
+        self.apply(arm, clip_path)
+        strips = [s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"]
+        self.assertEqual(len(strips), 1)
+        self.assertEqual(strips[0].frame_start, 1)
+        self.assertEqual(pathlib.Path(bpy.path.abspath(strips[0].sound.filepath)).resolve(), wav.resolve())
+        self.assertEqual(bpy.context.scene.frame_end, 75)  # 3 s of speech at 25 fps
+        # Applying again replaces the strip and the action instead of piling them up.
+        first = arm.animation_data.action.name
+        self.apply(arm, clip_path, audio_path=str(wav))
+        self.assertEqual(len([s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"]), 1)
+        self.assertNotIn(first, [a.name for a in bpy.data.actions if a.users and a.name != arm.animation_data.action.name])
+
+    def test_export_gltf_through_gesturegen(self):
+        reset_scene(30)
+        arm = support.build_armature("export", support.mixamo_bones())
+        support.skin_mesh(arm)
+        clip_path, _ = write_clip("export", 31, seed=5)
+        self.apply(arm, clip_path)
+        bpy.context.view_layer.objects.active = arm
+        out = pathlib.Path(WORK.name) / "export.glb"
+        self.assertEqual(bpy.ops.gesturegen.export_gltf(filepath=str(out)), {"FINISHED"})
+        data = out.read_bytes()
+        magic, _version, _length = struct.unpack_from("<4sII", data, 0)
+        self.assertEqual(magic, b"glTF")
+        chunk_length, _ = struct.unpack_from("<II", data, 12)
+        document = json.loads(data[20:20 + chunk_length])
+        animation = document["animations"][-1]
+        self.assertEqual(animation["name"], arm.animation_data.action.name)
+        rotated = {document["nodes"][c["target"]["node"]]["name"] for c in animation["channels"]}
+        self.assertIn("mixamorig:LeftForeArm", rotated)
+        keys = document["accessors"][animation["samplers"][0]["input"]]
+        self.assertEqual(keys["count"], 61)  # 30 s⁻¹ over the clip's 2 s
+        self.assertAlmostEqual(keys["max"][0], 2.0, places=4)
+
+
+class Timing(unittest.TestCase):
+    def test_sixty_second_clip(self):
+        reset_scene(30)
+        arm = support.build_armature("timing", support.mixamo_bones())
+        clip_path, _ = write_clip("sixty", 900, seed=6)
+        bpy.context.view_layer.objects.active = arm
+        began = time.perf_counter()
+        self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(clip_path)), {"FINISHED"})
+        seconds = time.perf_counter() - began
+        keys = sum(len(c.keyframe_points) for c in arm.animation_data.action.fcurves)
+        frames = len(arm.animation_data.action.fcurves[0].keyframe_points)
+        self.assertEqual(frames, 1 + 899 * 2)
+        print(f"TIMING apply 60 s clip (900 clip frames → {frames} scene frames at 30 fps, {keys} keys, "
+              f"{len(arm.animation_data.action.fcurves)} curves): {seconds:.3f} s")
+
+
+@unittest.skipUnless((support.SOURCE_DIR / "assets" / "rigs" / "default.glb").is_file(),
+                     "assets/rigs/default.glb not made yet (gesturegen rig make-default)")
+class DefaultCharacter(unittest.TestCase):
+    def test_add_and_animate_the_default_character(self):
+        reset_scene(30)
+        self.assertEqual(bpy.ops.gesturegen.add_default_character(), {"FINISHED"})
+        arm = bpy.context.view_layer.objects.active
+        self.assertEqual(arm.type, "ARMATURE")
+        self.assertTrue(any(o.type == "MESH" for o in bpy.data.objects))
+        clip_path, dir_vecs = write_clip("default", 31, seed=7)
+        self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(clip_path), bonemap="default"), {"FINISHED"})
+        bonemap = gesturegen.default_bonemap_presets()["default"]
+        expected = support.expected_vectors(dir_vecs, arm, bonemap)
+        for k in range(0, 31, 3):
+            for b, v in support.posed_vectors(arm, bonemap, 1 + 2 * k).items():
+                self.assertLess(support.angle_deg(v, expected[k, b]), TOLERANCE_DEG)
+
+
+if __name__ == "__main__":
+    support.run(InstalledAddon, ApplyClip, Timing, DefaultCharacter)

@@ -67,6 +67,17 @@ def _bonemap_argument(op):
     return choice
 
 
+def _warn_about_inheritance(op, armature, rotations):
+    """The keys assume each bone inherits its parent's rotation (Blender's default, and what the
+    retargeting's FK does); say so when a moved bone's chain does not."""
+    bones = armature.data.bones
+    odd = sorted({b.name for name in rotations for b in [bones[name]] + list(bones[name].parent_recursive)
+                  if not b.use_inherit_rotation})
+    if odd:
+        op.report({"WARNING"}, "these bones do not inherit rotation, so the pose will differ from the "
+                               "clip: " + ", ".join(odd))
+
+
 def _used_bonemap(gesturegen, rig, bonemap):
     """The {joint: bone name} map retarget() used, kept on the Action for export."""
     if bonemap == "auto":
@@ -127,6 +138,7 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
         bonemap = _bonemap_argument(self)
         rotations = gesturegen.retarget(clip, rig, bonemap, fps=fps)
         used_map = _used_bonemap(gesturegen, rig, bonemap)
+        _warn_about_inheritance(self, armature, rotations)
         wm.progress_update(40)
 
         start = scene.frame_start

@@ -72,6 +72,49 @@ class InstalledAddon(unittest.TestCase):
         self.assertNotIn("mixamorig:LeftUpLeg", rotations)
 
 
+class _Layout:
+    """Stands in for a UILayout (headless Blender draws no UI): records the labels drawn."""
+
+    def __init__(self, labels):
+        self.labels = labels
+
+    def label(self, text="", **_kwargs):
+        self.labels.append(text)
+
+    def operator(self, *_args, **_kwargs):
+        return type("Properties", (), {})()
+
+    def prop(self, data, name, **_kwargs):
+        assert hasattr(data, name), name  # the panel only shows properties that exist
+
+    def __getattr__(self, _name):  # column(), row(), box(), grid_flow(): nested layouts
+        return lambda *args, **kwargs: _Layout(self.labels)
+
+
+class Panel(unittest.TestCase):
+    def test_shows_the_joints_auto_detect_matched(self):
+        from gesturegen_blender import panel
+        arm = support.build_armature("panel_mixamo", support.mixamo_bones())
+        labels = []
+        drawer = type("Drawer", (), {"layout": _Layout(labels)})()
+        bpy.context.scene.gesturegen.bonemap = "AUTO"
+        panel.GESTUREGEN_PT_gesture.draw(drawer, bpy.context)
+        self.assertIn("Target: panel_mixamo", labels)
+        self.assertIn("mixamorig:LeftForeArm", labels)
+        self.assertEqual(labels[labels.index("l_elbow") + 1], "mixamorig:LeftForeArm")
+
+    def test_says_why_a_preset_does_not_fit(self):
+        from gesturegen_blender import panel
+        arm = support.build_armature("panel_rigify", support.rigify_bones())
+        mapping, problem = panel.matched_joints(arm, "mixamo", "")
+        self.assertIsNone(mapping)
+        self.assertIn("mixamorig:Spine", problem)
+        mapping, problem = panel.matched_joints(arm, "AUTO", "")
+        self.assertIsNone(problem)
+        self.assertEqual(mapping["spine"], "DEF-spine.001")
+        self.assertEqual(mapping["l_shoulder"], "DEF-upper_arm.L")
+
+
 class ApplyClip(unittest.TestCase):
     def check_directions(self, arm, dir_vecs, scene_fps, start, step_clip, step_scene):
         bonemap = gesturegen.detect_bonemap([b.name for b in arm.data.bones])
@@ -213,4 +256,4 @@ class DefaultCharacter(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    support.run(InstalledAddon, ApplyClip, Timing, DefaultCharacter)
+    support.run(InstalledAddon, Panel, ApplyClip, Timing, DefaultCharacter)

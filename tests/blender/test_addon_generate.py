@@ -1,0 +1,67 @@
+"""Generate from speech inside Blender (the optional tier: needs a module built with the
+generator, `gesturegen.load_model`, and a model — GESTUREGEN_MODEL, else the bundled demo model).
+Checks the keys cover the speech, the sound strip is the speech, and Blender's FK of the keys
+follows the clip the add-on generated and kept on the Action (frames: test_addon_support)."""
+import os
+import pathlib
+import sys
+import tempfile
+import unittest
+import wave
+
+import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import test_addon_support as support  # noqa: E402
+
+WORK = tempfile.TemporaryDirectory(prefix="gesturegen-addon-generate-")
+support.install_addon(WORK.name)
+from gesturegen_blender import assets, native, stored_clip  # noqa: E402
+
+gesturegen = native.module()
+MODEL = os.environ.get("GESTUREGEN_MODEL") or assets.demo_model()
+SHARED = pathlib.Path(os.environ.get("GESTUREGEN_SHARED_DATA", support.SOURCE_DIR.parent / "shared" / "data"))
+
+
+@unittest.skipUnless(hasattr(gesturegen, "load_model") and MODEL,
+                     "no generator in this build or no model (set GESTUREGEN_MODEL)")
+class GenerateFromSpeech(unittest.TestCase):
+    def generate(self, **inputs):
+        for obj in list(bpy.data.objects):
+            bpy.data.objects.remove(obj)
+        bpy.context.scene.render.fps = 30
+        arm = support.build_armature("speaker", support.mixamo_bones())
+        self.assertEqual(bpy.ops.gesturegen.generate(model_path=MODEL, **inputs), {"FINISHED"})
+        return arm
+
+    def check(self, arm, speech_seconds):
+        scene = bpy.context.scene
+        strips = [s for s in scene.sequence_editor.sequences if s.type == "SOUND"]
+        self.assertEqual(len(strips), 1)
+        keys = len(arm.animation_data.action.fcurves[0].keyframe_points)
+        # The clip covers the speech to within one 15 fps frame.
+        self.assertGreaterEqual(keys, int((speech_seconds - 1 / 15) * 30))
+        clip, bonemap, start = stored_clip.load(arm.animation_data.action)
+        expected = support.expected_vectors(clip["dir_vecs"], arm, bonemap)
+        for k in range(0, len(clip["dir_vecs"]), 7):
+            for b, v in support.posed_vectors(arm, bonemap, start + 2 * k).items():
+                self.assertLess(support.angle_deg(v, expected[k, b]), 1.5)
+
+    def test_typed_text_spoken_by_the_voice(self):
+        arm = self.generate(text="Hello, this is a short test of the gesture generator.")
+        strip = [s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"][0]
+        with wave.open(bpy.path.abspath(strip.sound.filepath)) as speech:
+            seconds = speech.getnframes() / speech.getframerate()
+        self.check(arm, seconds)
+
+    @unittest.skipUnless((SHARED / "speech").is_dir(), "no shared speech samples")
+    def test_real_speech_with_textgrid(self):
+        wav = next((SHARED / "speech").glob("*.wav"))
+        with wave.open(str(wav)) as speech:
+            seconds = speech.getnframes() / speech.getframerate()
+        arm = self.generate(audio_path=str(wav), transcript_path=str(wav.with_suffix(".TextGrid")))
+        self.check(arm, seconds)
+
+
+if __name__ == "__main__":
+    support.run(GenerateFromSpeech)

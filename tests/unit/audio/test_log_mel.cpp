@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/audio/log_mel.h"
+#include "core/audio/mel_filterbank.h"
 #include "core/audio/real_fft.h"
 #include "core/common/input_error.h"
 
@@ -251,6 +252,32 @@ TEST(LogMelSegments, BadArgumentsAreInputErrors) {
   EXPECT_THROW(log_mel_frames_for_segment(clip, 0, 0), InputError);
   EXPECT_THROW(log_mel_frames_for_segment(LogMelSpectrogram{}, 0, 5), InputError);
   EXPECT_THROW(log_mel_frames_for_segment(clip, 0, 5, 0), InputError);
+}
+
+// --- The filterbank's own properties -----------------------------------------------------
+
+TEST(SlaneyMelFilterbank, EveryFilterHasUnitAreaInHertz) {
+  // Slaney normalisation scales each triangle of base (f_{m+2} − f_m) to height 2/(f_{m+2} − f_m),
+  // so its area in Hz is 1; sampled at 15.625 Hz bins, the sum of weights × bin width is ≈ 1
+  // once a triangle spans enough bins to be sampled well.
+  const MelFilterbank bank = slaney_mel_filterbank(kRate, kFft, kMels, 0.0, 8000.0);
+  ASSERT_EQ(bank.mels, kMels);
+  ASSERT_EQ(bank.bins, kFft / 2 + 1);
+  const double bin_hz = double(kRate) / kFft;
+  for (int m = 0; m < kMels; ++m) {
+    double area = 0;
+    for (int k = 0; k < bank.bins; ++k) area += bank.weights[size_t(m) * bank.bins + k] * bin_hz;
+    const int span = bank.last_bin[m] - bank.first_bin[m];
+    if (span >= 8) EXPECT_NEAR(area, 1.0, 0.02) << "mel " << m;
+    EXPECT_GT(span, 0) << "mel " << m << " has no bins";
+  }
+}
+
+TEST(SlaneyMelFilterbank, ScaleIsLinearBelow1kHzAndLogarithmicAbove) {
+  EXPECT_NEAR(hz_to_mel_slaney(1000.0), 15.0, 1e-12);
+  EXPECT_NEAR(hz_to_mel_slaney(500.0), 7.5, 1e-12);
+  EXPECT_NEAR(hz_to_mel_slaney(6400.0), 15.0 + 27.0, 1e-9);  // 27 mels per factor 6.4
+  for (double hz : {0.0, 123.0, 999.0, 1000.0, 2500.0, 8000.0}) EXPECT_NEAR(mel_to_hz_slaney(hz_to_mel_slaney(hz)), hz, 1e-9);
 }
 
 // --- The FFT on its own ----------------------------------------------------------------------

@@ -17,7 +17,6 @@ struct Pending {
 void add_pending_commands(CLI::App& app) {
   // Remove a line here when its subcommand lands in its own cmd_*.cpp.
   static const std::vector<Pending> pending = {
-      {"dataset", "Build and inspect training datasets", "the data issue"},
       {"train", "Train the memory-network generator or a baseline", "the generator issue"},
       {"generate", "Generate a gesture clip from speech", "the generator issue"},
       {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},

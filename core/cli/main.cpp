@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::add_metrics_command(app);
   cli::add_import_bvh_command(app);
   cli::add_corpus_command(app);
+  cli::add_dataset_command(app);
   cli::add_pending_commands(app);
 
   try {

@@ -1,0 +1,175 @@
+// Dataset::open: the manifest is parsed once; every array is memory-mapped read-only and
+// segments are views into the mappings (dataset.h, dataset_build.h for the layout).
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <map>
+
+#include "core/common/atomic_file.h"
+#include "core/common/input_error.h"
+#include "core/data/dataset.h"
+#include "core/data/dataset_build.h"
+#include "core/text/text_featuriser.h"
+
+namespace gesturegen {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class MappedFile {
+ public:
+  MappedFile(const fs::path& path, size_t expected_bytes, const std::string& folder, const std::string& name) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(folder, name, "array file " + path.filename().string() + " is missing");
+    struct stat info {};
+    if (::fstat(fd, &info) != 0 || static_cast<size_t>(info.st_size) != expected_bytes) {
+      ::close(fd);
+      throw InputError(folder, name,
+                       path.filename().string() + " has " + std::to_string(info.st_size) +
+                           " bytes; the manifest's shape needs " + std::to_string(expected_bytes) + " (truncated or from another build?)");
+    }
+    size_ = expected_bytes;
+    if (size_ > 0) {
+      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_SHARED, fd, 0);
+      if (data_ == MAP_FAILED) {
+        ::close(fd);
+        throw std::runtime_error("mmap of " + path.string() + " failed: " + std::strerror(errno));
+      }
+    }
+    ::close(fd);  // the mapping stays valid
+  }
+  ~MappedFile() {
+    if (data_ && data_ != MAP_FAILED) ::munmap(data_, size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  template <typename T>
+  const T* as() const { return static_cast<const T*>(data_); }
+
+ private:
+  void* data_ = nullptr;
+  size_t size_ = 0;
+};
+
+size_t dtype_size(const std::string& dtype) {
+  if (dtype == "float32" || dtype == "int32") return 4;
+  if (dtype == "int64") return 8;
+  return 0;
+}
+
+class MappedDataset : public Dataset {
+ public:
+  explicit MappedDataset(const fs::path& folder) {
+    const std::string where = folder.string();
+    const fs::path manifest_path = folder / "manifest.json";
+    if (!fs::exists(manifest_path)) throw InputError(where, "manifest.json", "is missing: not a gesturegen dataset");
+    try {
+      manifest_ = nlohmann::json::parse(read_whole_file(manifest_path));
+    } catch (const nlohmann::json::parse_error& error) {
+      throw InputError(manifest_path.string(), "", std::string("is not valid JSON (") + error.what() + ")");
+    }
+    const std::string source = manifest_path.string();
+    if (manifest_.value("format", std::string()) != kDatasetFormat)
+      throw InputError(source, "format", std::string("must be \"") + kDatasetFormat + "\"");
+    if (manifest_.value("version", -1) != kDatasetFormatVersion)
+      throw InputError(source, "version", "is not " + std::to_string(kDatasetFormatVersion) + ", the version this gesturegen reads");
+    auto expect_int = [&](const char* key, int64_t value) {
+      if (!manifest_.contains(key) || !manifest_[key].is_number_integer() || manifest_[key].get<int64_t>() != value)
+        throw InputError(source, key, "must be " + std::to_string(value));
+    };
+    expect_int("segment_frames", kSegmentFrames);
+    expect_int("mels", kMels);
+    expect_int("mel_frames", kSegmentMelFrames);
+    expect_int("text_dims", kTextFeatureDims);
+    try {
+      segments_ = manifest_.at("segments").get<int64_t>();
+      audio_samples_ = manifest_.at("audio_samples").get<int>();
+      for (const char* split : {"train", "val", "test"}) {
+        const auto& entry = manifest_.at("splits").at(split);
+        split_first_.push_back(entry.at("first").get<int64_t>());
+        split_size_.push_back(entry.at("segments").get<int64_t>());
+      }
+      vocabulary_ = manifest_.at("vocabulary").get<std::vector<std::string>>();
+      speaker_count_ = static_cast<int>(manifest_.at("speakers").size());
+      for (const auto& clip : manifest_.at("clips")) clip_names_.push_back(clip.at("name").get<std::string>());
+    } catch (const nlohmann::json::exception& error) {
+      throw InputError(source, "", std::string("is missing a field or has one of the wrong type (") + error.what() + ")");
+    }
+    for (size_t s = 0; s < 3; ++s)
+      if (split_first_[s] < 0 || split_size_[s] < 0 || split_first_[s] + split_size_[s] > segments_)
+        throw InputError(source, "splits", "ranges run outside the segments");
+
+    const std::map<std::string, std::pair<std::string, int64_t>> expected = {
+        {"poses", {"float32", int64_t(kSegmentFrames) * 27}}, {"log_mel", {"float32", int64_t(kMels) * kSegmentMelFrames}},
+        {"text_feature", {"float32", kTextFeatureDims}},      {"word_ids", {"int32", kSegmentFrames}},
+        {"speaker", {"int32", 1}},                            {"clip", {"int32", 1}},
+        {"first_frame", {"int32", 1}},                        {"audio_offset", {"int64", 1}}};
+    const auto& arrays = manifest_.value("arrays", nlohmann::json::object());
+    for (const auto& [name, spec] : expected) {
+      if (!arrays.contains(name)) throw InputError(source, "arrays." + name, "is missing");
+      const auto& array = arrays[name];
+      if (array.value("dtype", std::string()) != spec.first)
+        throw InputError(source, "arrays." + name + ".dtype", "must be " + spec.first);
+      maps_[name] = std::make_unique<MappedFile>(folder / array.value("file", std::string()),
+                                                 static_cast<size_t>(segments_ * spec.second) * dtype_size(spec.first), where,
+                                                 "arrays." + name);
+    }
+    if (!arrays.contains("audio")) throw InputError(source, "arrays.audio", "is missing");
+    const int64_t audio_total = arrays["audio"].at("shape").at(0).get<int64_t>();
+    maps_["audio"] = std::make_unique<MappedFile>(folder / arrays["audio"].value("file", std::string()),
+                                                  static_cast<size_t>(audio_total) * 4, where, "arrays.audio");
+    // Each segment's audio window must lie inside the audio array (checked once, not per batch).
+    const int64_t* offsets = maps_["audio_offset"]->as<int64_t>();
+    for (int64_t i = 0; i < segments_; ++i)
+      if (offsets[i] < 0 || offsets[i] + audio_samples_ > audio_total)
+        throw InputError(where, "audio_offset.i64", "segment " + std::to_string(i) + "'s audio runs outside audio.f32");
+    poses_ = maps_["poses"]->as<float>();
+    mel_ = maps_["log_mel"]->as<float>();
+    text_ = maps_["text_feature"]->as<float>();
+    words_ = maps_["word_ids"]->as<int32_t>();
+    speaker_ = maps_["speaker"]->as<int32_t>();
+    clip_ = maps_["clip"]->as<int32_t>();
+    first_frame_ = maps_["first_frame"]->as<int32_t>();
+    offsets_ = offsets;
+    audio_ = maps_["audio"]->as<float>();
+  }
+
+  int64_t size(Split split) const override { return split_size_[static_cast<int>(split)]; }
+
+  SegmentView segment(Split split, int64_t index) const override {
+    const int s = static_cast<int>(split);
+    if (index < 0 || index >= split_size_[s])
+      throw std::out_of_range("segment " + std::to_string(index) + " of a split of " + std::to_string(split_size_[s]));
+    const int64_t i = split_first_[s] + index;
+    return {poses_ + i * kSegmentFrames * 27, mel_ + i * kMels * kSegmentMelFrames, text_ + i * kTextFeatureDims,
+            words_ + i * kSegmentFrames,     audio_ + offsets_[i],                 speaker_[i],
+            clip_[i],                        first_frame_[i]};
+  }
+  int audio_samples() const override { return audio_samples_; }
+  const std::vector<std::string>& vocabulary() const override { return vocabulary_; }
+  const std::vector<std::string>& clip_names() const override { return clip_names_; }
+  int speaker_count() const override { return speaker_count_; }
+  const nlohmann::json& manifest() const override { return manifest_; }
+
+ private:
+  nlohmann::json manifest_;
+  int64_t segments_ = 0;
+  int audio_samples_ = 0;
+  std::vector<int64_t> split_first_, split_size_;
+  std::vector<std::string> vocabulary_, clip_names_;
+  int speaker_count_ = 0;
+  std::map<std::string, std::unique_ptr<MappedFile>> maps_;
+  const float *poses_ = nullptr, *mel_ = nullptr, *text_ = nullptr, *audio_ = nullptr;
+  const int32_t *words_ = nullptr, *speaker_ = nullptr, *clip_ = nullptr, *first_frame_ = nullptr;
+  const int64_t* offsets_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Dataset> Dataset::open(const fs::path& folder) { return std::make_unique<MappedDataset>(folder); }
+
+}  // namespace gesturegen

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numeric>
 
 #include "core/common/input_error.h"
 #include "core/train/checkpoint.h"
@@ -27,7 +28,11 @@ ModelConfig tiny(int ae_epochs, int gan_epochs) {
 TEST(Trainer, TinyModelOverfitsAHandfulOfSegments) {
   torch::set_num_threads(1);
   test::InMemoryDataset data(8);
-  ModelConfig c = tiny(40, 60);
+  ModelConfig c = tiny(60, 200);
+  // One batch = the whole set, so BatchNorm's running statistics (used in eval) are the
+  // statistics the model trained with.
+  c.training.batch_size = 8;
+  c.training.adversarial_start_epoch = 150;
   TrainOptions options;
   options.run_dir = test::scratch_dir("trainer_overfit");
   const TrainResult result = train_model(c, data, options);
@@ -36,21 +41,27 @@ TEST(Trainer, TinyModelOverfitsAHandfulOfSegments) {
   // train split itself must be far lower still.
   LoadedCheckpoint loaded = load_checkpoint(result.model);
   const double train_l1 = validation_l1(loaded.network, data, Split::Train, 8);
+  double mean_pose_l1_train = 0;  // the mean pose is zero in the model's mean-subtracted space
+  {
+    std::vector<int64_t> all(8);
+    std::iota(all.begin(), all.end(), 0);
+    mean_pose_l1_train = make_segment_batch(data, Split::Train, all).poses.abs().mean().item<double>();
+  }
   std::cout << "train L1 " << train_l1 << ", val L1 " << result.validation_l1 << ", mean-pose L1 "
-            << result.mean_pose_l1 << ", " << result.segments_trained / result.seconds << " segments/s\n";
-  EXPECT_LT(train_l1, 0.35 * result.mean_pose_l1);
+            << result.mean_pose_l1 << " (train " << mean_pose_l1_train << "), " << result.segments_trained / result.seconds << " segments/s\n";
+  EXPECT_LT(train_l1, mean_pose_l1_train / 4);
   EXPECT_LT(result.validation_l1, result.mean_pose_l1);
   // Every batch wrote a log line with its losses.
   std::ifstream log(options.run_dir / "log.jsonl");
   int lines = 0, gan_lines = 0;
   for (std::string line; std::getline(log, line); ++lines) {
     auto j = nlohmann::json::parse(line);
-    if (j.value("stage", "") == "gan" && j.contains("l1")) {
+    if (j.value("stage", "") == "gan" && !j.contains("event")) {
       ++gan_lines;
       EXPECT_TRUE(j.contains("triplet"));
     }
   }
-  EXPECT_EQ(gan_lines, 60 * 2);
+  EXPECT_EQ(gan_lines, 200);
   EXPECT_TRUE(std::filesystem::exists(options.run_dir / "checkpoint.safetensors"));
 }
 

@@ -8,17 +8,22 @@ _LINEAR = 1                        # KeyframePoint.interpolation enum value of '
 
 
 def replace_action(armature_object, name):
-    """A fresh, empty Action assigned to the armature. A previous gesturegen action it had is
-    unlinked (and removed when nothing else uses it); anything else is left alone."""
-    animation = armature_object.animation_data or armature_object.animation_data_create()
+    """A fresh, empty Action assigned to the armature. A previous gesturegen action only this
+    armature used is removed first (so the new one keeps the plain name); any other action is
+    only unassigned, never deleted, and gets a fake user so saving the file keeps it."""
     import bpy
 
+    animation = armature_object.animation_data or armature_object.animation_data_create()
     old = animation.action
+    if old is not None:
+        animation.action = None
+        if old.get(ACTION_TAG) and old.users == 0:
+            bpy.data.actions.remove(old)
+        elif not old.get(ACTION_TAG) and old.users == 0:
+            old.use_fake_user = True  # the user's own action: keep it through save and reload
     action = bpy.data.actions.new(name)
     action[ACTION_TAG] = True
     animation.action = action
-    if old is not None and old.get(ACTION_TAG) and old.users == 0:
-        bpy.data.actions.remove(old)
     return action
 
 

@@ -62,6 +62,8 @@ def _bonemap_argument(op):
     choice = op.bonemap or "AUTO"
     if choice == "AUTO":
         return "auto"
+    if choice == "FILE":
+        raise ValueError("Bone map is set to a file, but no bone-map file was chosen")
     if choice.lower().endswith(".json"):
         return _file(choice, "Bone-map file")
     return choice

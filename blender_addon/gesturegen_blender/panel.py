@@ -75,7 +75,7 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
                 grid.label(text=joint)
                 grid.label(text=mapping.get(joint) or "—")
 
-        bonemap = settings.bonemap_path if settings.bonemap == "FILE" else settings.bonemap
+        bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
         op = layout.operator("gesturegen.generate", icon="PLAY_SOUND")
         op.audio_path = settings.audio_path
         op.transcript_path = settings.transcript_path

@@ -196,13 +196,14 @@ class ApplyClip(unittest.TestCase):
         first = arm.animation_data.action.name
         self.apply(arm, clip_path, audio_path=str(wav))
         self.assertEqual(len([s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"]), 1)
-        self.assertNotIn(first, [a.name for a in bpy.data.actions if a.users and a.name != arm.animation_data.action.name])
+        self.assertEqual(arm.animation_data.action.name, first)  # the old one was removed, the name kept
+        self.assertEqual([a.name for a in bpy.data.actions], [first])
 
     def test_export_gltf_through_gesturegen(self):
         reset_scene(30)
         arm = support.build_armature("export", support.mixamo_bones())
         support.skin_mesh(arm)
-        clip_path, _ = write_clip("export", 31, seed=5)
+        clip_path, dir_vecs = write_clip("export", 31, seed=5)
         self.apply(arm, clip_path)
         bpy.context.view_layer.objects.active = arm
         out = pathlib.Path(WORK.name) / "export.glb"
@@ -219,6 +220,16 @@ class ApplyClip(unittest.TestCase):
         keys = document["accessors"][animation["samplers"][0]["input"]]
         self.assertEqual(keys["count"], 61)  # 30 s⁻¹ over the clip's 2 s
         self.assertAlmostEqual(keys["max"][0], 2.0, places=4)
+
+        # Round trip: Blender's glTF importer reads the file back (glTF +Y up → Blender +Z up),
+        # and its FK of the imported animation follows the clip like the original keys did.
+        before = set(bpy.data.objects)
+        self.assertEqual(bpy.ops.import_scene.gltf(filepath=str(out), import_shading="SMOOTH"), {"FINISHED"})
+        imported = [o for o in bpy.data.objects if o not in before and o.type == "ARMATURE"][0]
+        action = imported.animation_data.action
+        first = min(c.keyframe_points[0].co.x for c in action.fcurves)
+        self.assertEqual(len(action.fcurves[0].keyframe_points), 61)
+        self.check_directions(imported, dir_vecs, 30, int(round(first)), 1, 2)
 
 
 class Timing(unittest.TestCase):

@@ -78,6 +78,18 @@ class BadInput(unittest.TestCase):
         self.assert_cancelled(bpy.ops.gesturegen.generate, "DEF-", "not a joint",
                               clip_path=str(GOOD_CLIP), bonemap="rigify")
 
+    def test_file_bonemap_without_a_file(self):
+        self.assert_cancelled(bpy.ops.gesturegen.generate, "no bone-map file", clip_path=str(GOOD_CLIP),
+                              bonemap="FILE")
+
+    def test_users_own_action_is_kept_when_replaced(self):
+        own = bpy.data.actions.new("hand made")
+        self.arm.animation_data.action = own
+        self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(GOOD_CLIP)), {"FINISHED"})
+        self.assertIn("hand made", bpy.data.actions)
+        self.assertTrue(own.use_fake_user)  # survives saving the .blend
+        self.action = self.arm.animation_data.action
+
     def test_missing_bonemap_file(self):
         self.assert_cancelled(bpy.ops.gesturegen.generate, "/tmp/none.bonemap.json",
                               clip_path=str(GOOD_CLIP), bonemap="/tmp/none.bonemap.json")

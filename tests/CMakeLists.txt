@@ -37,8 +37,12 @@ foreach(area IN LISTS UNIT_AREAS)
   if(needs_torch)
     target_link_libraries(unit_${area} PRIVATE gesture_model ${TORCH_LIBRARIES})
   endif()
-  gtest_discover_tests(unit_${area} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}")
+  # The unit tests find their folders through compile definitions (the environment, when set,
+  # overrides them): gtest_discover_tests cannot pass a list of environment variables.
+  target_compile_definitions(unit_${area} PRIVATE
+    GESTUREGEN_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    GESTUREGEN_TEST_SHARED_DATA="${GESTUREGEN_SHARED_DATA}")
+  gtest_discover_tests(unit_${area} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # Integration tests drive the CLI and the Python module as a user would, with /usr/bin/python3

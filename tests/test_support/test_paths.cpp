@@ -13,7 +13,7 @@ static fs::path from_env(const char* name, const fs::path& fallback) {
 }
 
 fs::path source_dir() { return from_env("GESTUREGEN_SOURCE_DIR", GESTUREGEN_SOURCE_DIR); }
-fs::path build_dir() { return from_env("GESTUREGEN_BUILD_DIR", source_dir() / "build"); }
+fs::path build_dir() { return from_env("GESTUREGEN_BUILD_DIR", GESTUREGEN_TEST_BUILD_DIR); }
 
 fs::path scratch_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("gesturegen-test-" + name);
@@ -23,7 +23,7 @@ fs::path scratch_dir(const std::string& name) {
 }
 
 std::optional<fs::path> shared_data_dir() {
-  const fs::path dir = from_env("GESTUREGEN_SHARED_DATA", source_dir() / ".." / "shared" / "data");
+  const fs::path dir = from_env("GESTUREGEN_SHARED_DATA", GESTUREGEN_TEST_SHARED_DATA);
   if (fs::is_directory(dir)) return dir;
   return std::nullopt;
 }

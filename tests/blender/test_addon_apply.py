@@ -56,6 +56,15 @@ class InstalledAddon(unittest.TestCase):
         self.assertTrue(hasattr(bpy.ops.gesturegen, "generate"))
         self.assertIn("GESTUREGEN_PT_gesture", dir(bpy.types))
 
+    def test_disable_and_enable_again(self):
+        self.assertEqual(bpy.ops.preferences.addon_disable(module="gesturegen_blender"), {"FINISHED"})
+        self.assertFalse(hasattr(bpy.types.Scene, "gesturegen"))
+        self.assertNotIn("GESTUREGEN_PT_gesture", dir(bpy.types))
+        self.assertEqual(bpy.ops.preferences.addon_enable(module="gesturegen_blender"), {"FINISHED"})
+        self.assertTrue(hasattr(bpy.context.scene, "gesturegen"))
+        prefs = bpy.context.preferences.addons["gesturegen_blender"].preferences
+        self.assertEqual(prefs.default_model_path, "")
+
     def test_retarget_returns_w_first_views(self):
         arm = support.build_armature("views", support.mixamo_bones())
         from gesturegen_blender import rig_description

@@ -4,15 +4,20 @@ import bpy
 from . import native
 
 
+_BONEMAP_ITEMS = []  # Blender keeps only pointers to dynamic enum strings: hold them here
+
+
 def bonemap_items(_self, _context):
-    items = [("AUTO", "Auto-detect", "Find the joints by bone names (Mixamo, Rigify DEF-, Unreal, ...)")]
-    try:
-        for name in native.module().default_bonemap_presets():
-            items.append((name, name, f"The built-in '{name}' bone map"))
-    except RuntimeError:
-        pass
-    items.append(("FILE", "Bone-map file", "A gesturegen-bonemap JSON file"))
-    return items
+    if not _BONEMAP_ITEMS:
+        items = [("AUTO", "Auto-detect", "Find the joints by bone names (Mixamo, Rigify DEF-, Unreal, ...)")]
+        try:
+            for name in native.module().default_bonemap_presets():
+                items.append((name, name, f"The built-in '{name}' bone map"))
+        except RuntimeError:
+            pass
+        items.append(("FILE", "Bone-map file", "A gesturegen-bonemap JSON file"))
+        _BONEMAP_ITEMS.extend(items)
+    return _BONEMAP_ITEMS
 
 
 class GestureGenSceneSettings(bpy.types.PropertyGroup):

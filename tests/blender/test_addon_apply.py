@@ -115,9 +115,14 @@ class Panel(unittest.TestCase):
     def test_says_why_a_preset_does_not_fit(self):
         from gesturegen_blender import panel
         arm = support.build_armature("panel_rigify", support.rigify_bones())
+        bpy.context.scene.gesturegen.bonemap = "mixamo"  # every preset is a choice in the panel
+        labels = []
+        panel.GESTUREGEN_PT_gesture.draw(type("Drawer", (), {"layout": _Layout(labels)})(), bpy.context)
+        self.assertTrue(any("mixamorig:Spine" in label for label in labels), labels)
         mapping, problem = panel.matched_joints(arm, "mixamo", "")
         self.assertIsNone(mapping)
         self.assertIn("mixamorig:Spine", problem)
+        bpy.context.scene.gesturegen.bonemap = "AUTO"
         mapping, problem = panel.matched_joints(arm, "AUTO", "")
         self.assertIsNone(problem)
         self.assertEqual(mapping["spine"], "DEF-spine.001")

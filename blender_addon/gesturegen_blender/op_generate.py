@@ -6,6 +6,7 @@ scene's rate fps = render.fps / render.fps_base, so scene frame start + i is at 
 The scene's fps is never changed."""
 import json
 import os
+import tempfile
 import time
 
 import bpy
@@ -47,15 +48,26 @@ def _clip_from_inputs(gesturegen, context, op):
         raise ValueError("this gesturegen build has no generator (built without libtorch); "
                          "apply an existing clip with clip_path instead")
     model_path = _model_path(context, op.model_path)
-    if not model_path:
-        raise ValueError("no model: set the Model field or the add-on preference (no demo model is bundled)")
-    if not os.path.exists(model_path):
+    if model_path and not os.path.exists(model_path):
         raise ValueError(f"Model '{model_path}' does not exist")
     audio = _file(op.audio_path, "Audio") if op.audio_path else None
     transcript = _file(op.transcript_path, "Transcript") if op.transcript_path else None
+    if transcript and not audio:
+        raise ValueError("a transcript needs its audio file (or type the text to have it spoken)")
+    if audio and op.text:
+        op.report({"WARNING"}, "audio given: the typed text is not used (give a transcript for word timings)")
+    # None: the module's default ($GESTUREGEN_MODEL, else the source tree's demo model).
     model = gesturegen.load_model(model_path)
-    clip = model.generate(audio=audio, transcript=transcript, text=op.text or None)
+    if audio:
+        clip = model.generate(audio=audio, transcript=transcript)
+    else:  # the voice speaks the text; its WAV goes beside the .blend (or to the temp folder)
+        clip = model.generate(text=op.text, wav_path=_speech_wav_path())
     return clip, audio or clip.get("audio")
+
+
+def _speech_wav_path():
+    folder = bpy.path.abspath("//") if bpy.data.filepath else tempfile.gettempdir()
+    return os.path.join(folder, f"gesturegen_speech_{int(time.time() * 1000)}.wav")
 
 
 def _bonemap_argument(op):

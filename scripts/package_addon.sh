@@ -3,7 +3,7 @@
 #   gesturegen_blender/            the add-on (blender_addon/gesturegen_blender)
 #   gesturegen_blender/gesturegen*.so          the compiled module from BUILD_DIR/python
 #   gesturegen_blender/assets/rigs/default.glb the default character, when it has been made
-#   gesturegen_blender/assets/models/...       the demo model, when it exists
+#   gesturegen_blender/assets/models/demo*     the demo model, when it exists
 # usage: scripts/package_addon.sh [BUILD_DIR (default build)] [OUT_ZIP (default dist/gesturegen_blender.zip)]
 # The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and links the
 # system's shared libraries (libsndfile, libsamplerate, libespeak-ng, libtorch when built with the
@@ -35,11 +35,14 @@ if [ -f "$repo/assets/rigs/default.glb" ]; then
 else
   echo "package_addon: no assets/rigs/default.glb (gesturegen rig make-default); packaging without the default character" >&2
 fi
-if [ -d "$repo/assets/models" ]; then
-  mkdir -p "$addon/assets"
-  cp -r "$repo/assets/models" "$addon/assets/"
+shopt -s nullglob
+demo=("$repo"/assets/models/demo*)   # only the demo model: other checkpoints can be large
+shopt -u nullglob
+if [ "${#demo[@]}" -gt 0 ]; then
+  mkdir -p "$addon/assets/models"
+  cp -r "${demo[@]}" "$addon/assets/models/"
 else
-  echo "package_addon: no assets/models (demo model); packaging without it" >&2
+  echo "package_addon: no assets/models/demo* (demo model); packaging without it" >&2
 fi
 
 mkdir -p "$(dirname "$out")"

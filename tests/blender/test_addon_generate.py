@@ -4,12 +4,15 @@ Checks the keys cover the speech, the sound strip is the speech, and Blender's F
 follows the clip the add-on generated and kept on the Action (frames: test_addon_support)."""
 import os
 import pathlib
+import subprocess
 import sys
 import tempfile
+import time
 import unittest
 import wave
 
 import bpy
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import test_addon_support as support  # noqa: E402
@@ -55,12 +58,22 @@ class GenerateFromSpeech(unittest.TestCase):
         self.check(arm, seconds)
 
     @unittest.skipUnless((SHARED / "speech").is_dir(), "no shared speech samples")
-    def test_real_speech_with_textgrid(self):
+    def test_real_speech_with_textgrid_matches_the_cli(self):
         wav = next((SHARED / "speech").glob("*.wav"))
+        textgrid = wav.with_suffix(".TextGrid")
         with wave.open(str(wav)) as speech:
             seconds = speech.getnframes() / speech.getframerate()
-        arm = self.generate(audio_path=str(wav), transcript_path=str(wav.with_suffix(".TextGrid")))
+        began = time.perf_counter()
+        arm = self.generate(audio_path=str(wav), transcript_path=str(textgrid))
+        print(f"TIMING generate + apply {seconds:.1f} s of speech in Blender: {time.perf_counter() - began:.2f} s")
         self.check(arm, seconds)
+        cli = os.environ.get("GESTUREGEN_CLI")
+        if cli and os.path.exists(cli):  # the same inputs through `gesturegen generate` give the same clip
+            out = pathlib.Path(WORK.name) / "cli.clip.json"
+            subprocess.run([cli, "generate", "--model", MODEL, "--audio", str(wav), "--transcript", str(textgrid),
+                            "--out", str(out)], check=True)
+            clip, _, _ = stored_clip.load(arm.animation_data.action)
+            np.testing.assert_allclose(clip["dir_vecs"], gesturegen.read_clip(str(out))["dir_vecs"], atol=1e-5)
 
 
 if __name__ == "__main__":

@@ -70,14 +70,17 @@ class GESTUREGEN_OT_export_gltf(bpy.types.Operator):
         selection = [armature] + [obj for obj in context.view_layer.objects
                                   if obj.type == "MESH" and any(m.type == "ARMATURE" and m.object == armature
                                                                 for m in obj.modifiers)]
-        previous = (list(context.selected_objects), context.view_layer.objects.active)
+        previous = (list(context.selected_objects), context.view_layer.objects.active,
+                    armature.data.pose_position)
         for obj in context.view_layer.objects:
             obj.select_set(obj in selection)
+        armature.data.pose_position = "REST"  # the nodes must carry the rest pose, not frame N's
         try:
             result = bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", use_selection=True,
                                                export_animations=False, export_skins=True,
                                                export_reset_pose_bones=True)
         finally:
+            armature.data.pose_position = previous[2]
             for obj in context.view_layer.objects:
                 obj.select_set(obj in previous[0])
             context.view_layer.objects.active = previous[1]

@@ -220,6 +220,7 @@ class ApplyClip(unittest.TestCase):
         clip_path, dir_vecs = write_clip("export", 31, seed=5)
         self.apply(arm, clip_path)
         bpy.context.view_layer.objects.active = arm
+        bpy.context.scene.frame_set(30)  # posed: the export must still carry the rest pose as nodes
         out = pathlib.Path(WORK.name) / "export.glb"
         self.assertEqual(bpy.ops.gesturegen.export_gltf(filepath=str(out)), {"FINISHED"})
         data = out.read_bytes()

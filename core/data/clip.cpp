@@ -4,6 +4,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/text/transcript_json.h"
 
 namespace gesturegen {
 
@@ -30,28 +31,6 @@ double finite_number(const json& value, const std::string& source, const std::st
   const double number = value.get<double>();
   if (!std::isfinite(number)) throw InputError(source, field, "must be a finite number");
   return number;
-}
-
-Transcript parse_transcript_field(const json& words, const std::string& source) {
-  if (!words.is_array()) throw InputError(source, "transcript", "must be a list of words");
-  Transcript transcript;
-  double previous_start = -INFINITY;
-  for (size_t i = 0; i < words.size(); ++i) {
-    const std::string field = "transcript[" + std::to_string(i) + "]";
-    const json& entry = words[i];
-    if (!entry.is_object() || !entry.contains("word") || !entry["word"].is_string())
-      throw InputError(source, field, "must be an object with a \"word\" string");
-    TimedWord word{entry["word"].get<std::string>(),
-                   finite_number(require(entry, "start", source + " " + field), source, field + ".start"),
-                   finite_number(require(entry, "end", source + " " + field), source, field + ".end")};
-    if (word.start_s < 0) throw InputError(source, field + ".start", "is negative");
-    if (word.end_s < word.start_s) throw InputError(source, field + ".end", "is before its start");
-    if (word.start_s < previous_start)
-      throw InputError(source, field + ".start", "runs backwards (earlier than the word before)");
-    previous_start = word.start_s;
-    transcript.push_back(std::move(word));
-  }
-  return transcript;
 }
 
 }  // namespace
@@ -124,7 +103,8 @@ Clip parse_clip(const json& document, const std::string& source) {
     clip.audio = audio;
   }
   if (auto it = document.find("transcript"); it != document.end() && !it->is_null())
-    clip.transcript = parse_transcript_field(*it, source);
+    // One transcript reader for every file that holds one: the text front end's JSON form.
+    clip.transcript = parse_transcript_json(it->dump(), source + " transcript");
   if (auto it = document.find("provenance"); it != document.end() && !it->is_null()) {
     if (!it->is_object()) throw InputError(source, "provenance", "must be an object");
     clip.provenance = *it;
@@ -164,10 +144,7 @@ json clip_to_json(const Clip& clip) {
                    {"frame", std::string(frame_name(clip.frame))}, {"dir_vecs", std::move(frames)}};
   if (clip.audio) document["audio"] = {{"path", clip.audio->path}, {"offset_s", clip.audio->offset_s}};
   if (clip.transcript) {
-    json words = json::array();
-    for (const TimedWord& w : *clip.transcript)
-      words.push_back({{"word", w.word}, {"start", w.start_s}, {"end", w.end_s}});
-    document["transcript"] = std::move(words);
+    document["transcript"] = json::parse(transcript_to_json_text(*clip.transcript, "transcript"));
   }
   if (!clip.provenance.empty()) document["provenance"] = clip.provenance;
   return document;

@@ -110,7 +110,8 @@ TEST(Clip, BadDocumentsAreRefusedNamingTheField) {
 
   doc = minimal_clip(2);
   doc["transcript"] = {{{"word", "b"}, {"start", 1.0}, {"end", 1.2}}, {{"word", "a"}, {"start", 0.5}, {"end", 0.7}}};
-  EXPECT_NE(error_of(doc).find("runs backwards"), std::string::npos);
+  EXPECT_NE(error_of(doc).find("times run backwards"), std::string::npos);
+  EXPECT_NE(error_of(doc).find("bad.clip.json transcript: [1].start"), std::string::npos) << error_of(doc);
 }
 
 TEST(Clip, NaNInTheFileIsRefused) {

@@ -17,6 +17,7 @@
 #include "core/text/text_featuriser.h"
 #include "core/text/transcript_io.h"
 #include "test_support/test_paths.h"
+#include "tests/unit/data/bvh_fixture.h"
 
 namespace gesturegen {
 namespace {
@@ -283,6 +284,50 @@ TEST(DatasetReader, TruncatedArrayOrMissingManifestIsAnInputError) {
     EXPECT_NE(std::string(error.what()).find("poses.f32"), std::string::npos) << error.what();
   }
   EXPECT_THROW(Dataset::open(root), InputError);
+}
+
+}  // namespace
+}  // namespace gesturegen
+
+namespace gesturegen {
+namespace {
+
+// The BEAT/GENEA form: STEM.bvh + STEM.wav + STEM.json, a bone map beside them.
+TEST(DatasetBuild, BvhWavFolderIsImportedResampledAndSegmented) {
+  const fs::path src = test::scratch_dir("dataset-bvh-src");
+  const std::vector<test::FixtureJoint> joints = test::upper_body();
+  std::vector<std::vector<double>> frames;
+  const int source_frames = 30 * 6 + 1;  // 6 s at 30 fps → 91 frames at 15 fps → 6 segments
+  for (int i = 0; i < source_frames; ++i) {
+    std::vector<double> f(6 + 27, 0.0);
+    f[1] = 100;
+    f[6 + 3 * 3] = -70 + 40 * std::sin(i * 0.2);   // left arm swinging (LeftArm Z)
+    f[6 + 3 * 6] = 70 + 30 * std::sin(i * 0.17);   // right arm (RightArm Z)
+    f[6 + 3 * 7 + 2] = 20 + 30 * std::sin(i * 0.3);  // right elbow (RightForeArm Y)
+    frames.push_back(f);
+  }
+  std::ofstream(src / "7_speaker_take1.bvh") << test::bvh_text(joints, frames, 1.0 / 30);
+  write_wav(src / "7_speaker_take1.wav", tone(6 * 16000, 220));
+  write_transcript_json(src / "7_speaker_take1.json", words_every(0.3, 6));
+  std::ofstream(src / "bonemap.json") << R"({"format": "gesturegen-bonemap", "version": 1, "joints": {
+      "spine": "Spine", "neck": "Neck", "nose": null, "head": "Head", "l_shoulder": "LeftArm",
+      "l_elbow": "LeftForeArm", "l_wrist": "LeftHand", "r_shoulder": "RightArm",
+      "r_elbow": "RightForeArm", "r_wrist": "RightHand"}})";
+  DatasetBuildOptions options;
+  options.source = src;
+  options.out = test::scratch_dir("dataset-bvh") / "ds";
+  options.val_fraction = 0;
+  options.test_fraction = 0;
+  const nlohmann::json manifest = build_dataset(options);
+  EXPECT_EQ(manifest["source"]["format"], "bvh-wav");
+  EXPECT_EQ(manifest["clips"][0]["frames"], 91);
+  EXPECT_EQ(manifest["filters"]["segments"], segment_count(91));
+  EXPECT_EQ(manifest["speakers"][0], "7");
+  const auto dataset = Dataset::open(options.out);
+  ASSERT_GT(dataset->size(Split::Train), 0);
+  // Dataset frame: the spine points up (−y) in every stored pose.
+  for (int64_t i = 0; i < dataset->size(Split::Train); ++i)
+    for (int f = 0; f < 34; ++f) ASSERT_LT(dataset->segment(Split::Train, i).poses[27 * f + 1], -0.99f);
 }
 
 }  // namespace

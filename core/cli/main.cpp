@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   cli::add_import_bvh_command(app);
   cli::add_corpus_command(app);
   cli::add_dataset_command(app);
+  cli::add_retarget_command(app);
+  cli::add_rig_command(app);
   cli::add_pending_commands(app);
 
   try {

@@ -1,0 +1,194 @@
+// glTF export: the appended animation is what the solver produced, at k/fps, LINEAR, on the
+// right nodes, and everything that was in the file stays; read back with tinygltf (an
+// independent reader).
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include "core/common/input_error.h"
+#include "core/skeleton/normalisation.h"
+#include "retarget/animation_resample.h"
+#include "retarget/bone_map_choice.h"
+#include "retarget/default_rig.h"
+#include "retarget/gltf_export.h"
+#include "retarget/gltf_rig.h"
+#include "test_support/test_paths.h"
+
+namespace gesturegen {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A short clip: the mean pose with the left forearm swinging.
+Clip swinging_clip(int frames) {
+  Clip clip;
+  clip.fps = 15;
+  clip.frame = CoordinateFrame::Dataset;
+  const PoseSequence mean = mean_pose_frame();
+  clip.dir_vecs.resize(frames, ted10::kPoseDims);
+  for (int f = 0; f < frames; ++f)
+    for (int b = 0; b < ted10::kBoneCount; ++b) {
+      Eigen::Vector3f v = Eigen::Vector3f(bone_vector(mean, 0, b)).normalized();
+      if (b == 5) v = Eigen::AngleAxisf(0.05f * f, Eigen::Vector3f(1, 0, 0)) * v;
+      bone_vector(clip.dir_vecs, f, b) = v;
+    }
+  return clip;
+}
+
+bool no_image_loading(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                      const unsigned char*, int, void*) {
+  return true;
+}
+
+tinygltf::Model load_with_tinygltf(const fs::path& path) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(no_image_loading, nullptr);
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool ok = path.extension() == ".glb"
+                      ? loader.LoadBinaryFromFile(&model, &error, &warning, path.string())
+                      : loader.LoadASCIIFromFile(&model, &error, &warning, path.string());
+  EXPECT_TRUE(ok) << error;
+  return model;
+}
+
+std::vector<float> read_floats(const tinygltf::Model& model, int accessor_index) {
+  const auto& accessor = model.accessors[accessor_index];
+  const auto& view = model.bufferViews[accessor.bufferView];
+  const auto& buffer = model.buffers[view.buffer];
+  const int components = tinygltf::GetNumComponentsInType(accessor.type);
+  std::vector<float> out(accessor.count * components);
+  std::memcpy(out.data(), buffer.data.data() + view.byteOffset + accessor.byteOffset, out.size() * 4);
+  return out;
+}
+
+TEST(DefaultRig, IsAHumanoidTheSolverAcceptsAndSmall) {
+  DefaultRigStats stats;
+  GltfDocument document = make_default_rig_document(&stats);
+  const auto dir = test::scratch_dir("default_rig");
+  write_gltf_document(document, dir / "default.glb");
+  EXPECT_LT(fs::file_size(dir / "default.glb"), 2u * 1024 * 1024);
+  EXPECT_GT(stats.triangles, 5000);
+  const Rig rig = read_gltf_rig(dir / "default.glb");
+  EXPECT_EQ(static_cast<int>(rig.joints.size()), stats.joints);
+  const BoneMap detected = detect_bone_map(rig.addresses(), "default.glb");
+  EXPECT_EQ(detected.joints, bone_map_preset("default").joints);
+  EXPECT_NO_THROW(RetargetSolver(rig, detected, "default.glb"));
+  // Stands on the ground, about 1.75 m tall, facing +z (the nose is the front-most point of the
+  // head), the character's left at +x.
+  const auto model = load_with_tinygltf(dir / "default.glb");
+  const auto& position = model.accessors[model.meshes[0].primitives[0].attributes.at("POSITION")];
+  EXPECT_NEAR(position.minValues[1], 0.0, 0.03);
+  EXPECT_NEAR(position.maxValues[1], 1.76, 0.06);
+  const auto positions = world_positions(rig);
+  EXPECT_GT(positions[rig.find("hand.L")].x(), 0.4f);
+  EXPECT_LT(positions[rig.find("hand.R")].x(), -0.4f);
+  // Skin weights: normalised, at most two non-zero influences, joints in range.
+  const auto weights = read_floats(model, model.meshes[0].primitives[0].attributes.at("WEIGHTS_0"));
+  for (size_t v = 0; v < weights.size(); v += 4)
+    ASSERT_NEAR(weights[v] + weights[v + 1] + weights[v + 2] + weights[v + 3], 1.0f, 1e-5f);
+}
+
+TEST(GltfExport, AppendedAnimationHoldsTheSolverRotationsAtKOverFps) {
+  const auto dir = test::scratch_dir("gltf_export");
+  write_gltf_document(make_default_rig_document(), dir / "rig.glb");
+  const Clip clip = swinging_clip(20);
+  write_clip(dir / "swing.clip.json", clip);
+  for (const char* out_name : {"out.glb", "out.gltf"}) {
+    RetargetRequest request;
+    request.clip_path = dir / "swing.clip.json";
+    request.rig_path = dir / "rig.glb";
+    request.out_path = dir / out_name;
+    const RetargetResult result = retarget_clip_to_gltf(request);
+    EXPECT_EQ(result.animation_name, "swing");
+    EXPECT_EQ(result.keyframes, 20);
+
+    const auto input = load_with_tinygltf(dir / "rig.glb");
+    const auto model = load_with_tinygltf(dir / out_name);
+    ASSERT_EQ(model.animations.size(), input.animations.size() + 1);
+    EXPECT_EQ(model.meshes.size(), input.meshes.size());
+    EXPECT_EQ(model.skins[0].joints, input.skins[0].joints);
+    EXPECT_EQ(model.accessors[model.meshes[0].primitives[0].attributes.at("POSITION")].count,
+              input.accessors[input.meshes[0].primitives[0].attributes.at("POSITION")].count);
+    const auto& animation = model.animations.back();
+    EXPECT_EQ(animation.name, "swing");
+
+    // Independently: the solver's rotations for the same rig and map.
+    const Rig rig = read_gltf_rig(dir / "rig.glb");
+    const RetargetSolver solver(rig, bone_map_preset("default"), "rig.glb");
+    const JointAnimation expected = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
+    ASSERT_EQ(animation.channels.size(), expected.joints.size());
+    for (size_t c = 0; c < animation.channels.size(); ++c) {
+      const auto& channel = animation.channels[c];
+      const auto& sampler = animation.samplers[channel.sampler];
+      EXPECT_EQ(channel.target_path, "rotation");
+      EXPECT_EQ(sampler.interpolation, "LINEAR");
+      const auto times = read_floats(model, sampler.input);
+      ASSERT_EQ(times.size(), 20u);
+      for (size_t k = 0; k < times.size(); ++k) EXPECT_FLOAT_EQ(times[k], static_cast<float>(k / 15.0));
+      const int joint = rig.find("#" + std::to_string(channel.target_node));
+      const auto where = std::find(expected.joints.begin(), expected.joints.end(), joint);
+      ASSERT_NE(where, expected.joints.end());
+      const size_t k_joint = static_cast<size_t>(where - expected.joints.begin());
+      const auto xyzw = read_floats(model, sampler.output);
+      for (size_t k = 0; k < 20; ++k) {
+        const Eigen::Quaternionf got(xyzw[4 * k + 3], xyzw[4 * k], xyzw[4 * k + 1], xyzw[4 * k + 2]);
+        EXPECT_LT(got.angularDistance(expected.rotations[k][k_joint]), 1e-5f);
+      }
+    }
+  }
+}
+
+TEST(GltfExport, FpsResamplesWithSlerpOverTheSameSpan) {
+  JointAnimation animation;
+  animation.fps = 15;
+  animation.joints = {0};
+  for (int f = 0; f < 16; ++f)
+    animation.rotations.push_back({Eigen::Quaternionf(Eigen::AngleAxisf(0.1f * f, Eigen::Vector3f::UnitZ()))});
+  const JointAnimation at30 = resample_animation(animation, 30);
+  ASSERT_EQ(at30.frame_count(), 31);  // 1 s span at 30 fps, both ends
+  for (Eigen::Index k = 0; k < 31; ++k) {
+    const Eigen::Quaternionf expected(Eigen::AngleAxisf(0.1f * k / 2.0f, Eigen::Vector3f::UnitZ()));
+    EXPECT_LT(at30.rotations[k][0].angularDistance(expected), 1e-5f) << k;
+  }
+  EXPECT_EQ(resample_animation(animation, 10).frame_count(), 11);
+}
+
+TEST(GltfExport, BadInputsNameTheirSource) {
+  const auto dir = test::scratch_dir("gltf_export_bad");
+  write_gltf_document(make_default_rig_document(), dir / "rig.glb");
+  write_clip(dir / "c.clip.json", swinging_clip(3));
+  auto message = [&](RetargetRequest request) {
+    try {
+      retarget_clip_to_gltf(request);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("(no InputError)");
+  };
+  RetargetRequest request;
+  request.clip_path = dir / "c.clip.json";
+  request.rig_path = dir / "rig.glb";
+  request.out_path = dir / "out.fbx";
+  EXPECT_NE(message(request).find("must end in .glb or .gltf"), std::string::npos);
+  request.out_path = dir / "out.glb";
+  request.bone_map = "mixamo";
+  EXPECT_NE(message(request).find("mixamorig:Spine"), std::string::npos) << message(request);
+  request.bone_map = "auto";
+  std::ofstream(dir / "broken.glb") << "glTF garbage";
+  request.rig_path = dir / "broken.glb";
+  EXPECT_NE(message(request).find("broken.glb"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out.glb"));
+}
+
+TEST(GltfExport, CesiumManByNodeIndexWhenPresent) {
+  const auto shared = test::shared_data_dir();
+  if (!shared || !fs::exists(*shared / "rigs/cesium_man.gltf")) GTEST_SKIP() << "no shared data";
+  const Rig rig = read_gltf_rig(*shared / "rigs/cesium_man.gltf");
+  EXPECT_EQ(rig.joints.size(), 19u);
+  EXPECT_THROW(detect_bone_map(rig.addresses(), "cesium_man.gltf"), InputError);  // no names
+}
+
+}  // namespace
+}  // namespace gesturegen

@@ -1,12 +1,12 @@
 # libgesture_core: everything that needs no libtorch (skeleton, audio, text, data, metrics).
 # Sources are picked up per concern folder, so adding a file needs no edit here.
 file(GLOB GESTURE_CORE_SOURCES CONFIGURE_DEPENDS
-  common/*.cpp skeleton/*.cpp audio/*.cpp text/*.cpp data/*.cpp metrics/*.cpp)
+  common/*.cpp skeleton/*.cpp audio/*.cpp text/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
 add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES})
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG Threads::Threads)
+  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR)
 target_compile_definitions(gesture_core PUBLIC
   GESTUREGEN_VERSION="${PROJECT_VERSION}"
   GESTUREGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

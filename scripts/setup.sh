@@ -13,7 +13,7 @@ packages=(
   libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-jsonschema
   libgtest-dev googletest
-  blender ffmpeg sox
+  blender ffmpeg sox zlib1g-dev chromium   # chromium: headless questionnaire test
   nodejs npm
 )
 

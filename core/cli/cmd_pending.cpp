@@ -22,8 +22,6 @@ void add_pending_commands(CLI::App& app) {
       {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},
       {"export-bvh", "Export a clip as BVH", "the retargeting issue"},
       {"export-texture", "Bake a clip into an OpenEXR animation texture", "the retargeting issue"},
-      {"figure", "Stick-figure strips of clips (PNG/EXR)", "the user-study issue"},
-      {"study", "Plan, render and analyse a user study", "the user-study issue"},
       {"bench", "Benchmarks of the generator and the dictionary", "the generator issue"},
       {"demo", "Speech to gestures to a rigged character, on the bundled defaults", "the retargeting issue"},
   };

@@ -11,6 +11,8 @@ void add_corpus_command(CLI::App& app);
 void add_dataset_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);
 void add_rig_command(CLI::App& app);
+void add_figure_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 
 // Subcommands that later work fills in: they exist so that `--help` lists the whole tool, and
 // say plainly that they are not built yet (exit 3) instead of producing anything.

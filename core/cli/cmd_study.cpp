@@ -1,0 +1,156 @@
+// gesturegen study: prepare, render and analyse a pairwise user study (docs/user_study.md).
+// The CLI parses and reports; the work is in core/study (spec, key, questionnaire, analysis,
+// chart) and scripts/render_study.py (Blender, ffmpeg).
+#include <cstdlib>
+#include <filesystem>
+
+#include <fmt/core.h>
+
+#include "core/cli/commands.h"
+#include "core/cli/exit_codes.h"
+#include "core/common/atomic_file.h"
+#include "core/common/input_error.h"
+#include "core/data/clip.h"
+#include "core/image/png_writer.h"
+#include "core/study/preference_analysis.h"
+#include "core/study/preference_chart.h"
+#include "core/study/questionnaire_page.h"
+#include "core/study/study_key.h"
+#include "core/study/study_spec.h"
+
+namespace gesturegen::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes DIR/study.json, DIR/key.json and DIR/questionnaire/index.html. A key already in the
+// folder is kept when it is for the same conditions and seed, so a re-run never re-shuffles the
+// pairs of videos already rendered; a different one is an error rather than overwritten.
+void prepare_study(const fs::path& spec_path, const fs::path& out_dir) {
+  const study::StudySpec spec = study::read_study_spec(spec_path);
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    const Clip clip = read_clip(spec.conditions[i].clip);  // InputError names the clip file
+    (void)clip;
+  }
+  if (!fs::is_regular_file(spec.audio))
+    throw InputError(spec_path.string(), "audio", "'" + spec.audio.string() + "' does not exist");
+  fs::create_directories(out_dir);
+  const study::StudyKey key = study::make_study_key(spec);
+  const fs::path key_path = out_dir / "key.json";
+  if (fs::exists(key_path)) {
+    const study::StudyKey existing = study::read_study_key(key_path);
+    if (study::study_key_to_json(existing) != study::study_key_to_json(key))
+      throw InputError(key_path.string(), "",
+                       "belongs to another study (other conditions or seed); use a fresh output folder");
+  } else {
+    write_text_atomically(key_path, study::study_key_to_json(key).dump(2) + "\n");
+  }
+  write_text_atomically(out_dir / "study.json", study::study_spec_to_json(spec).dump(2) + "\n");
+  study::write_questionnaire(out_dir, key);
+  fmt::print("study: {} conditions, {} pairs → {}\n", spec.conditions.size(), key.pairs.size(), out_dir.string());
+}
+
+void add_prepare(CLI::App& study_app) {
+  struct Options { std::string spec, out; };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = study_app.add_subcommand(
+      "prepare", "Check a study spec and write the study folder's study.json (paths absolute), key.json "
+                 "(pairs, left/right from the seed) and questionnaire/index.html; no rendering");
+  sub->add_option("--study", options->spec, "Study spec (.study.json)")->required();
+  sub->add_option("--out", options->out, "Study folder")->required();
+  sub->callback([options] { prepare_study(options->spec, options->out); });
+}
+
+void add_questionnaire(CLI::App& study_app) {
+  struct Options { std::string dir, title = "Gesture study"; };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = study_app.add_subcommand(
+      "questionnaire", "(Re)write DIR/questionnaire/index.html from DIR/key.json: a static page that plays "
+                       "the pair videos in a random order per rater and exports the answers as JSON");
+  sub->add_option("--study", options->dir, "Study folder (with key.json)")->required();
+  sub->add_option("--title", options->title, "Page title");
+  sub->callback([options] {
+    const study::StudyKey key = study::read_study_key(fs::path(options->dir) / "key.json");
+    study::write_questionnaire(options->dir, key, options->title);
+    fmt::print("wrote {} ({} pairs)\n", (fs::path(options->dir) / "questionnaire" / "index.html").string(),
+               key.pairs.size());
+  });
+}
+
+void add_analyze(CLI::App& study_app) {
+  struct Options { std::string dir, answers, out; };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = study_app.add_subcommand(
+      "analyze", "Pairwise preference table (JSON + Markdown), the Fig. 8 chart (SVG + PNG) and agreement "
+                 "with the e_div ordering from the raters' answer files");
+  sub->alias("analyse");
+  sub->add_option("--study", options->dir, "Study folder (key.json; study.json for labels and e_div)")->required();
+  sub->add_option("--answers", options->answers, "Folder of answer files (*.json) exported by the questionnaire")
+      ->required();
+  sub->add_option("--out", options->out, "Report folder")->required();
+  sub->callback([options] {
+    const fs::path dir = options->dir;
+    const study::StudyKey key = study::read_study_key(dir / "key.json");
+    std::optional<study::StudySpec> spec;
+    if (fs::exists(dir / "study.json")) spec = study::read_study_spec(dir / "study.json");
+    const auto answers = study::read_rater_answers(options->answers, key);
+    const study::PreferenceReport report = study::analyse_preferences(key, answers, spec ? &*spec : nullptr);
+    const fs::path out = options->out;
+    fs::create_directories(out);
+    write_text_atomically(out / "preferences.json", study::preference_report_to_json(report).dump(2) + "\n");
+    write_text_atomically(out / "preferences.md", study::preference_report_markdown(report));
+    for (const auto& [question, tallies] : report.tallies) {
+      const std::string stem = question == "diversity" ? "preference_chart" : "preference_chart_" + question;
+      write_text_atomically(out / (stem + ".svg"), study::preference_chart_svg(report, question));
+      image::write_png(out / (stem + ".png"), study::preference_chart_image(report, question));
+    }
+    fmt::print("{} raters, {} pairs → {}\n", report.raters, key.pairs.size(), out.string());
+    if (report.e_div_agreement)
+      fmt::print("agreement with the e_div ordering: {:.1f} % ({} of {})\n", report.e_div_agreement->percent(),
+                 report.e_div_agreement->agree, report.e_div_agreement->total);
+  });
+}
+
+// The Blender script: beside the source tree, or where GESTUREGEN_RENDER_SCRIPT says.
+fs::path render_script() {
+  if (const char* env = std::getenv("GESTUREGEN_RENDER_SCRIPT"); env && *env) return env;
+  return fs::path(GESTUREGEN_SOURCE_DIR) / "scripts" / "render_study.py";
+}
+
+void add_render(CLI::App& study_app) {
+  struct Options { std::string spec, out, blender = "blender"; bool stickman_figure = false; };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = study_app.add_subcommand(
+      "render", "Render the study headlessly with Blender (scripts/render_study.py): one video per condition, "
+                "one side-by-side video per pair, key.json and the questionnaire; re-runs skip finished videos");
+  sub->add_option("--study", options->spec, "Study spec (.study.json)")->required();
+  sub->add_option("--out", options->out, "Study folder")->required();
+  sub->add_option("--blender", options->blender, "Blender executable");
+  sub->callback([options] {
+    const fs::path script = render_script();
+    if (!fs::exists(script)) throw InputError(script.string(), "", "the render script is missing");
+    study::read_study_spec(options->spec);  // fail here, with the spec's own message, before Blender starts
+    // The script finds this executable through GESTUREGEN_CLI.
+    const fs::path self = fs::canonical("/proc/self/exe");
+    const std::string command = fmt::format(
+        "GESTUREGEN_CLI='{}' '{}' -b --factory-startup --python-exit-code 1 --python '{}' -- --study '{}' --out '{}'",
+        self.string(), options->blender, script.string(), fs::absolute(options->spec).string(),
+        fs::absolute(options->out).string());
+    const int status = std::system(command.c_str());
+    if (status != 0) throw std::runtime_error(fmt::format("Blender render failed (status {})", status));
+  });
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("study", "Prepare, render and analyse a pairwise user study (docs/user_study.md)");
+  sub->require_subcommand(1);
+  add_prepare(*sub);
+  add_render(*sub);
+  add_questionnaire(*sub);
+  add_analyze(*sub);
+}
+
+}  // namespace gesturegen::cli

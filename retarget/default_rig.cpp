@@ -64,7 +64,7 @@ Vector3f bone_end(const std::vector<JointSpec>& joints, int j) {
     return joints[j].position;
   };
   const std::string side = name.size() > 2 ? name.substr(name.size() - 2) : "";
-  if (name == "hips") return joints[j].position + Vector3f(0, 0.08f, 0);
+  if (name == "hips") return child("spine_01");
   if (name == "spine_01") return child("spine_02");
   if (name == "spine_02") return child("spine_03");
   if (name == "spine_03") return child("neck");
@@ -245,36 +245,40 @@ Influence skin_vertex(const std::vector<JointSpec>& joints, const std::vector<Ve
       best_t = t;
     }
   }
-  const float length = (ends[best] - joints[best].position).norm();
+  (void)best_t;
   // Blend zone half-width across a joint: about the limb's radius, at most 40 % of the bone.
   auto zone = [&](int j) { return std::min(joints[j].radius * 0.9f, 0.4f * (ends[j] - joints[j].position).norm()); };
+  // Signed distance of p past joint c's head along its bone (negative: on the parent's side).
+  auto past_head = [&](int c) { return (p - joints[c].position).dot((ends[c] - joints[c].position).normalized()); };
+  // The child's weight across joint c depends only on that distance, whichever of the two bones
+  // the vertex is nearest to, so the weights are continuous over the whole surface.
+  auto child_weight = [&](int c, float s) {
+    const float x = smoothstep01(std::abs(s) / zone(c));
+    return 0.5f + 0.5f * (s < 0 ? -x : x);
+  };
   Influence influence;
   influence.joints[0] = best;
   influence.weights[0] = 1;
-  const float along = best_t * length;
-  const int parent = joints[best].parent;
-  // Near the bone's head: share with the parent.
-  if (parent >= 0 && along < zone(best)) {
-    const float w = 0.5f + 0.5f * smoothstep01(along / zone(best));
-    influence.joints[1] = parent;
-    influence.weights = {w, 1 - w, 0, 0};
-    return influence;
+  int pair_child = -1;
+  float pair_s = INFINITY;
+  if (joints[best].parent >= 0) {
+    const float s = past_head(best);
+    if (std::abs(s) < zone(best)) pair_child = best, pair_s = s;
   }
-  // Near the bone's tail: share with the child whose head is nearest.
-  int child = -1;
-  float child_distance = INFINITY;
-  for (size_t j = 0; j < joints.size(); ++j)
-    if (joints[j].parent == best) {
-      const float d = (joints[j].position - p).norm();
-      if (d < child_distance) child_distance = d, child = static_cast<int>(j);
-    }
-  if (child >= 0 && (ends[best] - joints[child].position).norm() < 1e-3f) {
-    const float from_tail = (1 - best_t) * length;
-    if (from_tail < zone(child)) {
-      const float w = 0.5f + 0.5f * smoothstep01(from_tail / zone(child));
-      influence.joints[1] = child;
-      influence.weights = {w, 1 - w, 0, 0};
-    }
+  for (size_t c = 0; c < joints.size(); ++c) {
+    if (joints[c].parent != best) continue;
+    const int child = static_cast<int>(c);
+    const float s = past_head(child);
+    const Vector3f along = (ends[child] - joints[child].position).normalized();
+    const Vector3f off_axis = (p - joints[child].position) - along * s;
+    if (std::abs(s) < zone(child) && std::abs(s) < std::abs(pair_s) && off_axis.norm() < 2.0f * joints[child].radius)
+      pair_child = child, pair_s = s;
+  }
+  if (pair_child >= 0) {
+    const float w = child_weight(pair_child, pair_s);
+    influence.joints = {pair_child, joints[pair_child].parent, 0, 0};
+    influence.weights = {w, 1 - w, 0, 0};
+    if (influence.weights[1] <= 0) influence.joints[1] = 0, influence.weights[1] = 0;
   }
   return influence;
 }

@@ -98,9 +98,12 @@ PreferenceReport analyse_preferences(const StudyKey& key, const std::vector<Rate
   std::vector<const StudyPair*> pairs;
   for (const StudyPair& pair : key.pairs) pairs.push_back(&pair);
   std::sort(pairs.begin(), pairs.end(), [&](const StudyPair* a, const StudyPair* b) {
-    const auto ka = std::minmax(position(a->left), position(a->right));
-    const auto kb = std::minmax(position(b->left), position(b->right));
-    return ka < kb;
+    // By value: std::minmax of temporaries would return dangling references.
+    const auto order = [&](const StudyPair* p) {
+      const long l = static_cast<long>(position(p->left)), r = static_cast<long>(position(p->right));
+      return std::pair<long, long>(std::min(l, r), std::max(l, r));
+    };
+    return order(a) < order(b);
   });
 
   PreferenceReport::Agreement overall;

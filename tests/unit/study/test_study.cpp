@@ -180,6 +180,20 @@ TEST(PreferenceAnalysis, FabricatedAnswersGiveTheKnownPercentages) {
   EXPECT_GT(chart.width, 480);
 }
 
+TEST(PreferenceAnalysis, PairsAreReportedInConditionOrderWhateverTheShuffledIds) {
+  const std::vector<std::string> names = {"c0", "c1", "c2", "c3", "c4", "c5"};
+  const StudyKey key = make_study_key(names, 9);
+  const PreferenceReport report = analyse_preferences(key, {}, nullptr);
+  const auto& tallies = report.tallies.at("diversity");
+  ASSERT_EQ(tallies.size(), 15u);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = i + 1; j < names.size(); ++j, ++n) {
+      EXPECT_EQ(tallies[n].first, names[i]) << n;
+      EXPECT_EQ(tallies[n].second, names[j]) << n;
+    }
+}
+
 TEST(PreferenceAnalysis, RejectsBadAnswerFilesNamingTheField) {
   const Fixture f;
   json document = f.answers({{"pq", "p"}, {"pr", "p"}, {"qr", "q"}});

@@ -17,8 +17,6 @@ struct Pending {
 void add_pending_commands(CLI::App& app) {
   // Remove a line here when its subcommand lands in its own cmd_*.cpp.
   static const std::vector<Pending> pending = {
-      {"train", "Train the memory-network generator or a baseline", "the generator issue"},
-      {"generate", "Generate a gesture clip from speech", "the generator issue"},
       {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},
       {"export-bvh", "Export a clip as BVH", "the retargeting issue"},
       {"export-texture", "Bake a clip into an OpenEXR animation texture", "the retargeting issue"},

@@ -14,6 +14,7 @@
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
+#include "core/train/segment_batch.h"
 
 namespace gesturegen {
 
@@ -169,6 +170,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
   const auto model_path = options.run_dir / "model.safetensors";
   const auto log_path = options.run_dir / "log.jsonl";
 
+  if (options.threads > 0) torch::set_num_threads(options.threads);
   GestureNetwork network(config);
   auto& dictionary = network->dictionary();
   std::vector<torch::Tensor> generator_params = network->generator()->parameters();
@@ -215,6 +217,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
 
   TrainResult result;
   result.checkpoint = checkpoint_path;
+  result.parameter_counts = network->parameter_counts();
   result.mean_pose_l1 = mean_pose_l1_on(data, data.size(Split::Val) > 0 ? Split::Val : Split::Train);
   const Split val_split = data.size(Split::Val) > 0 ? Split::Val : Split::Train;
 

@@ -12,6 +12,7 @@
 // Run folder: config.json, log.jsonl (one JSON object per batch and per validation),
 // checkpoint.safetensors (everything, for --resume; rewritten atomically after every epoch and
 // on a stop request), model.safetensors (the inference model, no training state).
+// This header is torch-free so the CLI can include it; segment_batch.h has the tensor helpers.
 // Resuming from checkpoint.safetensors continues at the exact batch: shuffles derive from
 // (seed, stage, epoch), optimiser moments and both RNG states are restored, so the same seed
 // gives the same weights as an uninterrupted run.
@@ -21,10 +22,8 @@
 #include <ostream>
 
 #include <nlohmann/json.hpp>
-#include <torch/torch.h>
 
 #include "core/data/dataset.h"
-#include "core/model/gesture_network.h"
 #include "core/model/model_config.h"
 
 namespace gesturegen {
@@ -38,6 +37,7 @@ struct TrainOptions {
   std::ostream* progress = nullptr;            // human-readable progress lines (nullptr: quiet)
   std::function<bool()> should_stop;           // polled after every batch (Ctrl-C, tests)
   nlohmann::json provenance = nlohmann::json::object();  // recorded in checkpoints
+  int threads = 0;                             // > 0: torch intra-op threads
 };
 
 struct TrainResult {
@@ -48,22 +48,12 @@ struct TrainResult {
   double mean_pose_l1 = -1;           // L1 of always answering the mean pose, same split
   std::filesystem::path checkpoint;   // checkpoint.safetensors
   std::filesystem::path model;        // model.safetensors (after a completed GAN epoch)
+  nlohmann::json parameter_counts;    // GestureNetworkImpl::parameter_counts()
 };
 
 // Throws InputError for a dataset with an empty train split, a --resume without a checkpoint,
 // or a checkpoint of another config; std::runtime_error when a loss becomes NaN/Inf (the last
 // good checkpoint is kept).
 TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options);
-
-// Tensors of segments [first, first + count) of a split, in the order given by indices.
-struct SegmentBatch {
-  torch::Tensor poses;         // B × 34 × 27, mean-subtracted dir-vecs, dataset frame
-  torch::Tensor log_mel;       // B × 128 × 70, dB
-  torch::Tensor text_feature;  // B × 384
-};
-SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices);
-
-// Mean L1 of the generator on a split (eval mode, seed = ground truth, memory read only).
-double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size);
 
 }  // namespace gesturegen

@@ -1,0 +1,69 @@
+// gesturegen generate: a gesture clip from speech audio (and a transcript) or from text.
+#include <cstring>
+
+#include <fmt/core.h>
+
+#include "core/audio/audio_io.h"
+#include "core/cli/commands.h"
+#include "core/cli/exit_codes.h"
+#include "core/common/input_error.h"
+#include "core/data/clip.h"
+#include "core/generate/clip_generation.h"
+
+namespace gesturegen::cli {
+
+namespace {
+// CLIP.clip.json → CLIP.wav (the voice's audio beside the clip).
+std::filesystem::path wav_beside(const std::filesystem::path& clip_path) {
+  std::string name = clip_path.filename().string();
+  for (const char* suffix : {".clip.json", ".json"})
+    if (name.size() > std::strlen(suffix) && name.compare(name.size() - std::strlen(suffix), std::string::npos, suffix) == 0) {
+      name.resize(name.size() - std::strlen(suffix));
+      break;
+    }
+  return clip_path.parent_path() / (name + ".wav");
+}
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  struct Options {
+    std::string model, audio, transcript, text, out;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "generate",
+      "Generate co-speech gestures (a ted10 clip, dataset frame, 15 fps) for speech of any length.\n"
+      "With --text the built-in voice speaks it and the WAV is written beside the clip (CLIP.wav).");
+  sub->add_option("--model", options->model, "Model file (model.safetensors from gesturegen train; default: the bundled demo model)");
+  auto* audio = sub->add_option("--audio", options->audio, "Speech audio (WAV, FLAC, OGG; any rate, any channels)");
+  sub->add_option("--transcript", options->transcript, "Word-timed transcript (JSON or TextGrid) of --audio")->needs(audio);
+  auto* text = sub->add_option("--text", options->text, "Text to speak with the built-in voice instead of --audio");
+  audio->excludes(text);
+  sub->add_option("--out", options->out, "Clip to write (.clip.json)")->required();
+#if defined(GESTUREGEN_HAVE_MODEL)
+  sub->callback([options] {
+    ClipRequest request;
+    request.model = options->model;
+    if (!options->audio.empty()) request.audio = options->audio;
+    if (!options->transcript.empty()) request.transcript = options->transcript;
+    if (!options->text.empty()) request.text = options->text;
+    if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
+    GeneratedClip generated = generate_clip(request);
+    const std::filesystem::path out = options->out;
+    if (generated.speech) {
+      const auto wav = wav_beside(out);
+      write_wav(wav, *generated.speech);
+      generated.clip.audio = AudioReference{wav.filename().string(), 0.0};
+    } else if (request.audio) {
+      generated.clip.audio = AudioReference{std::filesystem::absolute(*request.audio).string(), 0.0};
+    }
+    write_clip(out, generated.clip);
+    fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),
+               generated.clip.duration_s(), generated.clip.provenance["model"].get<std::string>());
+  });
+#else
+  sub->callback([] { throw PendingCommand("generate", "this gesturegen was built without libtorch; nothing was done"); });
+#endif
+}
+
+}  // namespace gesturegen::cli

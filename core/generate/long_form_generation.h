@@ -1,0 +1,43 @@
+#pragma once
+// Long-form generation (DESIGN §4–5, paper eq. 15): speech of any length → one ted10 pose
+// sequence at 15 fps in the DATASET frame (up −y), unit dir-vecs.
+//   • The clip is cut into 34-frame units starting every 30 frames (unit u covers frames
+//     [30u, 30u + 34)); the last unit may run past the end and is cut.
+//   • Audio: the log-Mel of the whole input (dB relative to its max, as the dataset builder
+//     computes it), each unit's 70 frames sliced with log_mel_frames_for_segment — the same
+//     numbers the model trained on.
+//   • Text: one word per frame from the transcript (pads where silent or with no transcript),
+//     each unit's 34 words → the text featuriser → the dictionary's query.
+//   • Seeds: unit 0 has none (mask 0); unit u > 0 gets the last 4 frames of unit u − 1.
+//   • Joins: the 4 overlapping frames are cross-faded linearly, weight (j + 1) / 5 on the new
+//     unit for overlap frame j = 0..3, so no frame jumps from one unit to the next.
+// Deterministic: the network runs in eval mode without dropout and the memory is only read.
+#include <vector>
+
+#include "core/model/gesture_network.h"
+#include "core/skeleton/pose_sequence.h"
+#include "core/text/text_featuriser.h"
+#include "core/text/timed_word.h"
+
+namespace gesturegen {
+
+constexpr int kGenerationStride = 30;   // frames between unit starts
+constexpr int kCrossFadeFrames = 4;     // = l_seed
+
+struct GenerationInput {
+  std::vector<float> samples;     // 16 kHz mono speech
+  Transcript words;               // may be empty: the text side then sees pads only
+};
+
+// Frames generated for `sample_count` samples at 16 kHz: ceil(duration · 15), at least 1.
+int generated_frame_count(size_t sample_count);
+
+// Throws InputError("audio", …) for empty audio.
+PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input,
+                               const TextFeaturiser& featuriser);
+
+// The join rule on its own, in the model's mean-subtracted space: units (each 34 × 27) placed at
+// stride 30 with the 4-frame linear cross-fade; the result has `frames` rows.
+PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames);
+
+}  // namespace gesturegen

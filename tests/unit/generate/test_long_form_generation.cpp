@@ -1,0 +1,79 @@
+// Long-form generation: the join rule (stride 30, 4-frame linear cross-fade), the frame count,
+// determinism, audio-only input, unit-length output, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/common/input_error.h"
+#include "core/generate/long_form_generation.h"
+#include "test_support/test_paths.h"
+
+using namespace gesturegen;
+
+namespace {
+ModelConfig tiny() { return read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json"); }
+
+std::vector<float> speechlike(double seconds) {
+  std::vector<float> s(size_t(seconds * 16000));
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double t = double(i) / 16000;
+    s[i] = float(0.3 * std::sin(2 * M_PI * 180 * t) * (0.5 + 0.5 * std::sin(2 * M_PI * 2.5 * t)));
+  }
+  return s;
+}
+
+PoseSequence constant_unit(float value) {
+  return PoseSequence::Constant(34, ted10::kPoseDims, value);
+}
+}  // namespace
+
+TEST(LongFormGeneration, JoinsCrossFadeLinearlyOverTheFourSeedFrames) {
+  // Unit 0 holds 0, unit 1 holds 1, unit 2 holds −1: frames 30..33 go 0.2, 0.4, 0.6, 0.8; frames
+  // 60..63 go from 1 towards −1 by the same weights.
+  const PoseSequence out = blend_units({constant_unit(0), constant_unit(1), constant_unit(-1)}, 94);
+  ASSERT_EQ(out.rows(), 94);
+  for (int f = 0; f < 30; ++f) EXPECT_EQ(out(f, 5), 0.f) << f;
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out(30 + j, 5), 0.2f * (j + 1), 1e-6) << j;
+  for (int f = 34; f < 60; ++f) EXPECT_EQ(out(f, 5), 1.f) << f;
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out(60 + j, 5), 1.f - 2.f * 0.2f * (j + 1), 1e-6) << j;
+  EXPECT_EQ(out(93, 5), -1.f);
+  // No frame-to-frame step is larger than a fifth of the jump between the units.
+  for (int f = 1; f < 94; ++f) EXPECT_LE(std::abs(out(f, 5) - out(f - 1, 5)), 0.4f + 1e-6) << f;
+}
+
+TEST(LongFormGeneration, FrameCountFollowsTheAudioLength) {
+  EXPECT_EQ(generated_frame_count(16000), 15);
+  EXPECT_EQ(generated_frame_count(16000 * 7 + 1), 106);
+  EXPECT_EQ(generated_frame_count(1), 1);
+}
+
+TEST(LongFormGeneration, AudioAloneGivesADeterministicValidClipOfTheRightLength) {
+  GestureNetwork net(tiny());
+  const HashedTextFeaturiser featuriser;
+  GenerationInput input;
+  input.samples = speechlike(7.3);   // 110 frames → 4 units
+  const PoseSequence a = generate_gestures(net, input, featuriser);
+  const PoseSequence b = generate_gestures(net, input, featuriser);
+  ASSERT_EQ(a.rows(), 110);
+  EXPECT_TRUE(a.isApprox(b, 0.f)) << "the same input must give the same clip";
+  for (int f = 0; f < a.rows(); ++f)
+    for (int bone = 0; bone < ted10::kBoneCount; ++bone)
+      EXPECT_NEAR(bone_vector(a, f, bone).norm(), 1.f, 1e-5);
+  // A transcript changes what the dictionary is asked, so (with a memory) the clip changes.
+  input.words = {{"hello", 0.2, 0.9}, {"world", 1.0, 1.6}, {"again", 3.1, 3.8}};
+  const PoseSequence c = generate_gestures(net, input, featuriser);
+  EXPECT_EQ(c.rows(), 110);
+  EXPECT_FALSE(a.isApprox(c, 1e-7f));
+}
+
+TEST(LongFormGeneration, ShortAudioGivesOnlyItsFrames) {
+  GestureNetwork net(tiny());
+  GenerationInput input;
+  input.samples = speechlike(0.5);
+  EXPECT_EQ(generate_gestures(net, input, HashedTextFeaturiser{}).rows(), 8);
+}
+
+TEST(LongFormGeneration, EmptyAudioIsRefused) {
+  GestureNetwork net(tiny());
+  EXPECT_THROW(generate_gestures(net, GenerationInput{}, HashedTextFeaturiser{}), InputError);
+}

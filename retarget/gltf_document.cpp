@@ -230,6 +230,48 @@ void write_gltf_document(const GltfDocument& document, const fs::path& path) {
       first["uri"] = "data:application/octet-stream;base64," + base64_encode(document.buffers[0]);
     }
   }
+  if (binary) {
+    // A GLB carries embedded data in its BIN chunk, not in data: URIs (the validator flags
+    // those): move data: buffers and images into buffer 0.
+    auto append = [&](const std::vector<uint8_t>& bytes) {
+      if (!out.contains("buffers") || out["buffers"].empty()) out["buffers"] = json::array({json{{"byteLength", 0}}});
+      while (bin.size() % 4) bin.push_back(0);
+      const size_t offset = bin.size();
+      bin.insert(bin.end(), bytes.begin(), bytes.end());
+      out["buffers"][0]["byteLength"] = bin.size();
+      return offset;
+    };
+    for (size_t i = out.contains("buffers") ? out["buffers"].size() : 0; i-- > 1;) {
+      const json& buffer = out["buffers"][i];
+      if (!buffer.contains("uri") || !is_data_uri(buffer["uri"].get<std::string>())) continue;
+      const size_t offset = append(document.buffers[i]);
+      for (json& view : out["bufferViews"]) {
+        const size_t index = view["buffer"].get<size_t>();
+        if (index == i) {
+          view["buffer"] = 0;
+          view["byteOffset"] = view.value("byteOffset", size_t{0}) + offset;
+        } else if (index > i) {
+          view["buffer"] = index - 1;
+        }
+      }
+      out["buffers"].erase(i);
+    }
+    if (out.contains("images"))
+      for (size_t i = 0; i < out["images"].size(); ++i) {
+        json& image = out["images"][i];
+        if (!image.contains("uri") || !is_data_uri(image["uri"].get<std::string>())) continue;
+        const std::string uri = image["uri"].get<std::string>();
+        const std::vector<uint8_t> bytes = decode_data_uri(uri, document.source, "images[" + std::to_string(i) + "].uri");
+        const size_t offset = append(bytes);
+        if (!out.contains("bufferViews")) out["bufferViews"] = json::array();
+        out["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes.size()}});
+        image["bufferView"] = out["bufferViews"].size() - 1;
+        const size_t colon = uri.find(':'), semicolon = uri.find(';');
+        if (!image.contains("mimeType") && semicolon != std::string::npos)
+          image["mimeType"] = uri.substr(colon + 1, semicolon - colon - 1);
+        image.erase("uri");
+      }
+  }
   write_file_atomically(path, [&](const fs::path& temp) {
     std::ofstream file(temp, std::ios::binary);
     if (!binary) {

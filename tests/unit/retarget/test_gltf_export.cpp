@@ -1,6 +1,8 @@
 // glTF export: the appended animation is what the solver produced, at k/fps, LINEAR, on the
 // right nodes, and everything that was in the file stays; read back with tinygltf (an
 // independent reader).
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 #include "retarget/default_rig.h"
 #include "retarget/gltf_export.h"
 #include "retarget/gltf_rig.h"
+#include "synthetic_rigs.h"
 #include "test_support/test_paths.h"
 
 namespace gesturegen {
@@ -92,7 +95,7 @@ TEST(DefaultRig, IsAHumanoidTheSolverAcceptsAndSmall) {
 
 TEST(GltfExport, AppendedAnimationHoldsTheSolverRotationsAtKOverFps) {
   const auto dir = test::scratch_dir("gltf_export");
-  write_gltf_document(make_default_rig_document(), dir / "rig.glb");
+  fs::copy_file(test::source_dir() / "assets/rigs/default.glb", dir / "rig.glb");
   const Clip clip = swinging_clip(20);
   write_clip(dir / "swing.clip.json", clip);
   for (const char* out_name : {"out.glb", "out.gltf"}) {
@@ -157,7 +160,7 @@ TEST(GltfExport, FpsResamplesWithSlerpOverTheSameSpan) {
 
 TEST(GltfExport, BadInputsNameTheirSource) {
   const auto dir = test::scratch_dir("gltf_export_bad");
-  write_gltf_document(make_default_rig_document(), dir / "rig.glb");
+  fs::copy_file(test::source_dir() / "assets/rigs/default.glb", dir / "rig.glb");
   write_clip(dir / "c.clip.json", swinging_clip(3));
   auto message = [&](RetargetRequest request) {
     try {
@@ -188,6 +191,41 @@ TEST(GltfExport, CesiumManByNodeIndexWhenPresent) {
   const Rig rig = read_gltf_rig(*shared / "rigs/cesium_man.gltf");
   EXPECT_EQ(rig.joints.size(), 19u);
   EXPECT_THROW(detect_bone_map(rig.addresses(), "cesium_man.gltf"), InputError);  // no names
+  // Mapped by node index (the chain read off its hierarchy: #11 spine, #19 neck, #16/#13
+  // shoulders at the character's left (+y here, it faces +x with +z up) and right).
+  BoneMap map;
+  const char* names[] = {"#11", "#19", nullptr, "#20", "#16", "#17", "#18", "#13", "#14", "#15"};
+  for (int j = 0; j < ted10::kJointCount; ++j)
+    if (names[j]) map.joints[j] = names[j];
+  const RetargetSolver solver(rig, map, "cesium_man.gltf");
+  const Clip clip = swinging_clip(60);
+  const JointAnimation animation = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
+  // Body frame from the rest pose, by the test's own FK.
+  std::vector<Eigen::Quaternionf> rest;
+  for (const auto& joint : rig.joints) rest.push_back(joint.rest_rotation);
+  auto at = [&](const std::vector<Eigen::Matrix4f>& world, int ted) -> Eigen::Vector3f {
+    return world[rig.find(*map[ted])].topRightCorner<3, 1>();
+  };
+  const auto rest_world = test::test_fk(rig, rest);
+  const Eigen::Vector3f up = (at(rest_world, 1) - at(rest_world, 0)).normalized();
+  Eigen::Vector3f left = at(rest_world, 4) - at(rest_world, 7);
+  left = (left - up * up.dot(left)).normalized();
+  Eigen::Matrix3f to_rig;
+  to_rig << -left, -up, left.cross(up);
+  EXPECT_GT(left.y(), 0.9f);  // the character's left is +y, as read off the hierarchy
+  std::vector<float> errors;
+  const int from[] = {0, 4, 5, 7, 8}, to[] = {1, 5, 6, 8, 9}, bone[] = {0, 4, 5, 7, 8};
+  for (Eigen::Index f = 0; f < clip.frame_count(); ++f) {
+    const auto world = test::test_fk(rig, animation.full_pose(rig, f));
+    for (int i = 0; i < 5; ++i) {
+      const Eigen::Vector3f got = at(world, to[i]) - at(world, from[i]);
+      const Eigen::Vector3f want = to_rig * Eigen::Vector3f(bone_vector(clip.dir_vecs, f, bone[i]));
+      errors.push_back(std::atan2(got.cross(want).norm(), got.dot(want)) * 57.29578f);
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  std::printf("[ retarget ] CesiumMan: max %.5f deg, median %.5f deg\n", errors.back(), errors[errors.size() / 2]);
+  EXPECT_LT(errors.back(), 1.0f);
 }
 
 }  // namespace

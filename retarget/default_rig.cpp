@@ -396,6 +396,21 @@ GltfDocument make_default_rig_document(DefaultRigStats* stats) {
   return document;
 }
 
+Rig default_rig_skeleton() {
+  const auto joints = skeleton();
+  Rig rig;
+  for (size_t j = 0; j < joints.size(); ++j) {
+    RigJoint joint;
+    joint.name = joints[j].name;
+    joint.parent = joints[j].parent;
+    joint.source_index = static_cast<int>(j);
+    joint.rest_translation = joint.parent < 0 ? joints[j].position
+                                              : Vector3f(joints[j].position - joints[joint.parent].position);
+    rig.joints.push_back(joint);
+  }
+  return rig;
+}
+
 DefaultRigStats write_default_rig(const std::filesystem::path& glb_path,
                                   const std::filesystem::path& bone_map_path) {
   DefaultRigStats stats;

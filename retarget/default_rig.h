@@ -13,6 +13,7 @@
 //   shoulders bend without collapsing.
 #include <filesystem>
 
+#include "core/skeleton/rig.h"
 #include "retarget/gltf_document.h"
 
 namespace gesturegen {
@@ -22,6 +23,10 @@ struct DefaultRigStats {
 };
 
 GltfDocument make_default_rig_document(DefaultRigStats* stats = nullptr);
+
+// The default character's skeleton alone (no mesh): the same joints, names and rest pose as the
+// glTF's skin, node index = joint index.
+Rig default_rig_skeleton();
 
 // Writes the .glb (or .gltf) and, beside it, `<stem>.bonemap.json` (the "default" preset).
 DefaultRigStats write_default_rig(const std::filesystem::path& glb_path,

@@ -13,6 +13,7 @@ void add_corpus_command(CLI::App& app);
 void add_dataset_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);
 void add_rig_command(CLI::App& app);
+void add_export_bvh_command(CLI::App& app);
 void add_figure_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 

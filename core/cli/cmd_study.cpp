@@ -1,6 +1,7 @@
 // gesturegen study: prepare, render and analyse a pairwise user study (docs/user_study.md).
 // The CLI parses and reports; the work is in core/study (spec, key, questionnaire, analysis,
 // chart) and scripts/render_study.py (Blender, ffmpeg).
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 
@@ -17,6 +18,9 @@
 #include "core/study/questionnaire_page.h"
 #include "core/study/study_key.h"
 #include "core/study/study_spec.h"
+#if defined(GESTUREGEN_HAVE_MODEL)
+#include "core/generate/clip_generation.h"
+#endif
 
 namespace gesturegen::cli {
 
@@ -142,11 +146,80 @@ void add_render(CLI::App& study_app) {
   });
 }
 
+
+// A condition's name from its model file: "runs/trimodal/model.safetensors" → "trimodal".
+std::string condition_name(const fs::path& model) {
+  std::string stem = model.stem().string();
+  if ((stem == "model" || stem == "checkpoint") && model.has_parent_path() && !model.parent_path().filename().empty())
+    stem = model.parent_path().filename().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  return stem;
+}
+
+void add_plan(CLI::App& study_app) {
+  struct Options {
+    std::string audio, transcript, out, engine = "BLENDER_WORKBENCH", character = "default";
+    std::vector<std::string> models, names;
+    std::vector<int> resolution = {640, 480};
+    std::uint64_t seed = 0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = study_app.add_subcommand(
+      "plan", "Build a study spec: generate each condition's clip for the speech from the given models "
+              "(clips beside the spec in OUT_STEM.clips/), then write the spec");
+  sub->add_option("--audio", options->audio, "The speech (WAV)")->required();
+  sub->add_option("--transcript", options->transcript, "Its word-timed transcript (JSON or TextGrid)");
+  sub->add_option("--model", options->models, "Model files, one condition each")->required();
+  sub->add_option("--name", options->names, "Condition names, one per --model (default: from the model paths)");
+  sub->add_option("--out", options->out, "Study spec to write (.study.json)")->required();
+  sub->add_option("--seed", options->seed, "Study seed (left/right placement)");
+  sub->add_option("--resolution", options->resolution, "Width and height of a condition video")->expected(2);
+  sub->add_option("--engine", options->engine, "BLENDER_WORKBENCH or BLENDER_EEVEE");
+  sub->add_option("--character", options->character, "\"default\" or a .glb/.gltf path");
+  sub->callback([options] {
+#if defined(GESTUREGEN_HAVE_MODEL)
+    if (!options->names.empty() && options->names.size() != options->models.size())
+      throw InputError("arguments", "--name", "give one --name per --model or none");
+    const fs::path out = fs::absolute(options->out);
+    std::string stem = out.filename().string();
+    if (const auto at = stem.find(".study.json"); at != std::string::npos) stem.resize(at);
+    const fs::path clips = out.parent_path() / (stem + ".clips");
+    fs::create_directories(clips);
+    nlohmann::json spec = {{"format", "gesturegen-study"}, {"version", study::kStudyFormatVersion},
+                           {"audio", fs::absolute(options->audio).string()}, {"conditions", nlohmann::json::array()},
+                           {"character", options->character}, {"stickman", false},
+                           {"resolution", options->resolution}, {"engine", options->engine}, {"seed", options->seed}};
+    if (!options->transcript.empty()) spec["transcript"] = fs::absolute(options->transcript).string();
+    for (std::size_t i = 0; i < options->models.size(); ++i) {
+      const std::string name = options->names.empty() ? condition_name(options->models[i]) : options->names[i];
+      ClipRequest request;
+      request.model = options->models[i];
+      request.audio = fs::path(options->audio);
+      if (!options->transcript.empty()) request.transcript = fs::path(options->transcript);
+      GeneratedClip generated = generate_clip(request);
+      generated.clip.audio = AudioReference{fs::absolute(options->audio).string(), 0.0};
+      const fs::path clip_path = clips / (name + ".clip.json");
+      write_clip(clip_path, generated.clip);
+      spec["conditions"].push_back({{"name", name}, {"clip", fs::relative(clip_path, out.parent_path()).string()}});
+      fmt::print("[{}/{}] {}: {} frames → {}\n", i + 1, options->models.size(), name, generated.clip.frame_count(),
+                 clip_path.string());
+    }
+    study::parse_study_spec(spec, out.string(), out.parent_path());  // the same checks as the reader
+    write_text_atomically(out, spec.dump(2) + "\n");
+    fmt::print("wrote {} ({} conditions)\n", out.string(), options->models.size());
+#else
+    throw PendingCommand("study plan", "this gesturegen was built without the models (GESTUREGEN_WITH_TORCH=OFF)");
+#endif
+  });
+}
+
 }  // namespace
 
 void add_study_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("study", "Prepare, render and analyse a pairwise user study (docs/user_study.md)");
   sub->require_subcommand(1);
+  add_plan(*sub);
   add_prepare(*sub);
   add_render(*sub);
   add_questionnaire(*sub);

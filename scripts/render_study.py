@@ -1,0 +1,313 @@
+"""Headless user-study renderer (docs/user_study.md). Run inside Blender:
+
+    blender -b --factory-startup --python-exit-code 1 --python scripts/render_study.py -- \
+        --study S.study.json --out DIR [--only-conditions]
+
+(`gesturegen study render --study S --out DIR` runs exactly this.) Steps:
+  1. `gesturegen study prepare`: DIR/study.json, DIR/key.json (pairs, left/right from the study
+     seed — decided in C++, core/study/study_key.h, never here) and DIR/questionnaire/index.html.
+  2. Per condition: `gesturegen retarget` puts the clip onto the character (our retargeting, not
+     Blender constraints) → DIR/work/NAME.glb; Blender imports it, a fixed orthographic camera
+     frames the upper body, the speech is the sound strip, and Blender's FFmpeg output writes
+     DIR/conditions/NAME.mp4 (H.264 + AAC) of the speech's length.
+  3. Per pair: ffmpeg puts the key's left and right condition videos side by side (hstack),
+     labelled "A" and "B", with the speech as the one audio track → DIR/pairs/pair_XX.mp4.
+Every video is written to a temporary name and renamed when complete; a re-run skips videos that
+ffprobe finds complete (H.264 video + AAC audio of the speech's length, the right size).
+Progress goes to stdout, one line per video; `TIMING` lines give render seconds per video second.
+The gesturegen CLI is found through $GESTUREGEN_CLI, else build/bin/gesturegen, else PATH.
+"""
+import argparse
+import json
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+import wave
+
+import bpy
+
+SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
+# Shared with the add-on (the speech as a sound strip), not copied.
+sys.path.insert(0, str(SOURCE_DIR / "blender_addon" / "gesturegen_blender"))
+import speech_strip  # noqa: E402
+
+DURATION_TOLERANCE_S = 0.12  # AAC priming/padding plus rounding the speech to whole frames
+
+
+def log(message):
+    print(f"render_study: {message}", flush=True)
+
+
+def gesturegen_cli():
+    candidates = [os.environ.get("GESTUREGEN_CLI"), str(SOURCE_DIR / "build" / "bin" / "gesturegen"),
+                  shutil.which("gesturegen")]
+    for candidate in candidates:
+        if candidate and os.access(candidate, os.X_OK):
+            return candidate
+    raise RuntimeError("gesturegen CLI not found: set GESTUREGEN_CLI or build build/bin/gesturegen")
+
+
+def run(command):
+    result = subprocess.run([str(c) for c in command], capture_output=True, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"{' '.join(map(str, command))} failed ({result.returncode}):\n{result.stdout}{result.stderr}")
+    return result.stdout
+
+
+def speech_seconds(path):
+    try:
+        with wave.open(str(path), "rb") as w:
+            return w.getnframes() / float(w.getframerate())
+    except (wave.Error, EOFError):
+        out = run(["ffprobe", "-v", "error", "-show_entries", "format=duration", "-of", "csv=p=0", path])
+        return float(out.strip())
+
+
+def probe(path):
+    """(width, height, video duration, audio duration, codecs) of a video, or None if unreadable."""
+    result = subprocess.run(["ffprobe", "-v", "error", "-show_entries",
+                             "stream=codec_type,codec_name,width,height,duration", "-of", "json", str(path)],
+                            capture_output=True, text=True)
+    if result.returncode != 0:
+        return None
+    streams = json.loads(result.stdout).get("streams", [])
+    video = [s for s in streams if s.get("codec_type") == "video"]
+    audio = [s for s in streams if s.get("codec_type") == "audio"]
+    if len(video) != 1 or len(audio) != 1:
+        return None
+    return {"width": video[0].get("width"), "height": video[0].get("height"),
+            "video_s": float(video[0].get("duration", "nan")), "audio_s": float(audio[0].get("duration", "nan")),
+            "codecs": (video[0].get("codec_name"), audio[0].get("codec_name"))}
+
+
+def complete(path, width, height, seconds):
+    if not path.exists():
+        return False
+    info = probe(path)
+    return bool(info and info["codecs"] == ("h264", "aac") and info["width"] == width and info["height"] == height
+                and abs(info["video_s"] - seconds) <= DURATION_TOLERANCE_S
+                and abs(info["audio_s"] - seconds) <= DURATION_TOLERANCE_S)
+
+
+def character_path(study):
+    if study.get("character", "default") == "default":
+        return SOURCE_DIR / "assets" / "rigs" / "default.glb"
+    return pathlib.Path(study["character"])
+
+
+# ---------------------------------------------------------------------------------------------
+# Blender scene for one condition
+
+
+def empty_scene():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    return bpy.context.scene
+
+
+def import_character(glb_path, animation_name):
+    before = set(bpy.data.objects)
+    # import_shading='SMOOTH': the default ('NORMALS') path breaks on Debian's numpy.
+    bpy.ops.import_scene.gltf(filepath=str(glb_path), import_shading="SMOOTH")
+    objects = [o for o in bpy.data.objects if o not in before]
+    armatures = [o for o in objects if o.type == "ARMATURE"]
+    if not armatures:
+        raise RuntimeError(f"{glb_path}: no armature")
+    armature = armatures[0]
+    action = bpy.data.actions.get(animation_name)
+    if action is None:  # the importer may suffix names; the retargeted animation is the clip's
+        matching = [a for a in bpy.data.actions if a.name.startswith(animation_name)]
+        if not matching:
+            raise RuntimeError(f"{glb_path}: animation '{animation_name}' not imported")
+        action = matching[0]
+    armature.animation_data_create()
+    armature.animation_data.action = action
+    for track in list(armature.animation_data.nla_tracks):  # only the study's clip plays
+        armature.animation_data.nla_tracks.remove(track)
+    return armature, [o for o in objects if o.type == "MESH"]
+
+
+def world_bounds(meshes):
+    """Bounds of the meshes' undeformed vertices (the rest pose), so the camera is the same for
+    every condition whatever the clip's first pose."""
+    from mathutils import Vector
+    points = [o.matrix_world @ v.co for o in meshes for v in o.data.vertices]
+    lo = Vector((min(p.x for p in points), min(p.y for p in points), min(p.z for p in points)))
+    hi = Vector((max(p.x for p in points), max(p.y for p in points), max(p.z for p in points)))
+    return lo, hi
+
+
+def add_upper_body_camera(scene, meshes, aspect):
+    """A fixed orthographic camera in front of the character (glTF +z forward is Blender −y),
+    framing from a little above the head down to 55 % of the body's height (about the hips)."""
+    lo, hi = world_bounds(meshes)
+    height = hi.z - lo.z
+    top, bottom = hi.z + 0.04 * height, hi.z - 0.55 * height
+    view_h = top - bottom
+    view_w = max(view_h * aspect, 0.9 * height)  # room for arms stretched sideways
+    view_h = view_w / aspect
+    centre_z = top - view_h / 2 if view_h > top - bottom else (top + bottom) / 2
+    camera_data = bpy.data.cameras.new("study camera")
+    camera_data.type = "ORTHO"
+    camera_data.ortho_scale = view_w if aspect >= 1 else view_h
+    camera_data.clip_end = 100.0
+    camera = bpy.data.objects.new("study camera", camera_data)
+    scene.collection.objects.link(camera)
+    camera.location = ((lo.x + hi.x) / 2, lo.y - 3.0 * height, centre_z)
+    camera.rotation_euler = (math.pi / 2, 0.0, 0.0)  # looks along +y, at the character's front
+    scene.camera = camera
+    return camera
+
+
+def add_lighting(scene, engine):
+    world = bpy.data.worlds.new("study world")
+    world.color = (0.55, 0.57, 0.6)  # a neutral grey backdrop (Workbench renders it as the background)
+    scene.world = world
+    if engine == "BLENDER_WORKBENCH":
+        shading = scene.display.shading
+        shading.light = "STUDIO"
+        shading.color_type = "MATERIAL"
+        return
+    sun_data = bpy.data.lights.new("study key light", "SUN")
+    sun_data.energy = 3.0
+    sun = bpy.data.objects.new("study key light", sun_data)
+    sun.rotation_euler = (math.radians(60), 0.0, math.radians(-30))
+    scene.collection.objects.link(sun)
+
+
+def configure_output(scene, study, fps, frames, movie_stem):
+    scene.render.engine = study.get("engine", "BLENDER_WORKBENCH")
+    width, height = study["resolution"]
+    scene.render.resolution_x, scene.render.resolution_y = width, height
+    scene.render.resolution_percentage = 100
+    # Blender wants fps as an integer over a base: 15 → 15/1, 29.97 → 30000/1001 style.
+    scene.render.fps = int(round(fps)) if abs(fps - round(fps)) < 1e-6 else int(round(fps * 1001 / 1000))
+    scene.render.fps_base = 1.0 if abs(fps - round(fps)) < 1e-6 else 1.001
+    scene.frame_start, scene.frame_end = 1, frames
+    settings = scene.render.image_settings
+    settings.file_format = "FFMPEG"
+    scene.render.ffmpeg.format = "MPEG4"
+    scene.render.ffmpeg.codec = "H264"
+    scene.render.ffmpeg.constant_rate_factor = "HIGH"
+    scene.render.ffmpeg.ffmpeg_preset = "GOOD"
+    scene.render.ffmpeg.audio_codec = "AAC"
+    scene.render.ffmpeg.audio_channels = "MONO"
+    scene.render.ffmpeg.audio_mixrate = 48000
+    scene.render.ffmpeg.audio_bitrate = 128
+    scene.render.use_file_extension = True
+    scene.render.filepath = str(movie_stem)
+
+
+def render_condition(study, condition, out_dir, cli, seconds, fps):
+    name = condition["name"]
+    width, height = study["resolution"]
+    target = out_dir / "conditions" / f"{name}.mp4"
+    glb = out_dir / "work" / f"{name}.glb"
+    glb.parent.mkdir(parents=True, exist_ok=True)
+    run([cli, "retarget", "--clip", condition["clip"], "--rig", character_path(study), "--out", glb,
+         "--fps", fps, "--name", name])
+    frames = max(1, int(round(seconds * fps)))
+    scene = empty_scene()
+    armature, meshes = import_character(glb, name)
+    scene = bpy.context.scene
+    add_upper_body_camera(scene, meshes, width / height)
+    add_lighting(scene, study.get("engine", "BLENDER_WORKBENCH"))
+    speech_strip.place(scene, study["audio"], start_frame=1, fps=fps)
+    if study.get("stickman"):
+        log(f"{name}: the stick-figure overlay is not drawn yet (stickman: true is ignored)")
+    staging = out_dir / "work" / f"{name}.render"
+    shutil.rmtree(staging, ignore_errors=True)
+    staging.mkdir(parents=True)
+    configure_output(scene, study, fps, frames, staging / "movie")
+    started = time.time()
+    bpy.ops.render.render(animation=True)
+    elapsed = time.time() - started
+    movies = sorted(staging.glob("movie*.mp4"))
+    if len(movies) != 1:
+        raise RuntimeError(f"{name}: Blender wrote {[m.name for m in movies]} instead of one movie")
+    if not complete(movies[0], width, height, seconds):
+        raise RuntimeError(f"{name}: the rendered movie is incomplete: {probe(movies[0])}")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    os.replace(movies[0], target)
+    shutil.rmtree(staging, ignore_errors=True)
+    log(f"TIMING condition {name}: {elapsed:.2f} s for {seconds:.2f} s of video at {width}x{height} "
+        f"({elapsed / seconds:.2f} s per video second, {study.get('engine')})")
+
+
+# ---------------------------------------------------------------------------------------------
+# Pair videos
+
+
+def label_filter(letter, height):
+    font = pathlib.Path("/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf")
+    if not font.exists():
+        return "null"  # no font: the page shows A/B under the video anyway
+    size = max(10, height // 10)
+    return (f"drawtext=fontfile={font}:text={letter}:fontsize={size}:fontcolor=white:"
+            f"box=1:boxcolor=black@0.5:boxborderw={max(2, size // 5)}:x=(w-text_w)/2:y={max(2, size // 3)}")
+
+
+def render_pair(pair, study, out_dir, seconds):
+    width, height = study["resolution"]
+    target = out_dir / pair["video"]
+    temp = target.with_name(target.stem + ".partial.mp4")
+    left = out_dir / "conditions" / f"{pair['left']}.mp4"
+    right = out_dir / "conditions" / f"{pair['right']}.mp4"
+    graph = (f"[0:v]{label_filter('A', height)}[l];[1:v]{label_filter('B', height)}[r];"
+             f"[l][r]hstack=inputs=2[v]")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    run(["ffmpeg", "-v", "error", "-y", "-i", left, "-i", right, "-i", study["audio"],
+         "-filter_complex", graph, "-map", "[v]", "-map", "2:a:0", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+         "-crf", "20", "-c:a", "aac", "-ac", "1", "-ar", "48000", "-t", f"{seconds:.4f}",
+         "-movflags", "+faststart", temp])
+    if not complete(temp, 2 * width, height, seconds):
+        raise RuntimeError(f"{pair['id']}: the side-by-side video is incomplete: {probe(temp)}")
+    os.replace(temp, target)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="render_study.py")
+    parser.add_argument("--study", required=True, help="study spec (.study.json)")
+    parser.add_argument("--out", required=True, help="study folder")
+    parser.add_argument("--only-conditions", action="store_true", help="render condition videos, no pairs")
+    args = parser.parse_args(argv)
+    out_dir = pathlib.Path(args.out).resolve()
+    cli = gesturegen_cli()
+    log(run([cli, "study", "prepare", "--study", args.study, "--out", out_dir]).strip())
+    study = json.loads((out_dir / "study.json").read_text())
+    key = json.loads((out_dir / "key.json").read_text())
+    width, height = study["resolution"]
+    seconds = speech_seconds(study["audio"])
+    fps = study.get("fps")
+    if fps is None:  # the clips' rate
+        fps = json.loads(pathlib.Path(study["conditions"][0]["clip"]).read_text()).get("fps", 15)
+    total = len(study["conditions"]) + (0 if args.only_conditions else len(key["pairs"]))
+    done = 0
+    for condition in study["conditions"]:
+        done += 1
+        target = out_dir / "conditions" / f"{condition['name']}.mp4"
+        if complete(target, width, height, seconds):
+            log(f"[{done}/{total}] conditions/{target.name}: complete, skipped")
+            continue
+        log(f"[{done}/{total}] conditions/{target.name}: rendering {int(round(seconds * fps))} frames")
+        render_condition(study, condition, out_dir, cli, seconds, fps)
+        log(f"[{done}/{total}] conditions/{target.name}: done")
+    if args.only_conditions:
+        return
+    for pair in key["pairs"]:
+        done += 1
+        target = out_dir / pair["video"]
+        if complete(target, 2 * width, height, seconds):
+            log(f"[{done}/{total}] {pair['video']}: complete, skipped")
+            continue
+        started = time.time()
+        render_pair(pair, study, out_dir, seconds)
+        log(f"[{done}/{total}] {pair['video']}: done ({time.time() - started:.1f} s)")
+    log(f"study ready: {out_dir / 'questionnaire' / 'index.html'}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])

@@ -8,6 +8,7 @@
 
 #include "core/common/input_error.h"
 #include "core/train/checkpoint.h"
+#include "core/train/segment_batch.h"
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"
 #include "unit/train/in_memory_dataset.h"

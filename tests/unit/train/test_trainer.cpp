@@ -106,3 +106,39 @@ TEST(Trainer, ResumeWithoutACheckpointIsRefused) {
     EXPECT_NE(std::string(error.what()).find("checkpoint.safetensors"), std::string::npos);
   }
 }
+
+namespace {
+// The in-memory set with one non-finite pose value in every train segment.
+class PoisonedDataset : public test::InMemoryDataset {
+ public:
+  PoisonedDataset() : InMemoryDataset(4) {
+    for (int64_t i = 0; i < size(Split::Train); ++i) {
+      const SegmentView view = InMemoryDataset::segment(Split::Train, i);
+      poisoned_.emplace_back(view.poses, view.poses + kSegmentFrames * ted10::kPoseDims);
+      poisoned_.back()[5] = std::numeric_limits<float>::quiet_NaN();
+    }
+  }
+  SegmentView segment(Split split, int64_t index) const override {
+    SegmentView view = InMemoryDataset::segment(split, index);
+    if (split == Split::Train) view.poses = poisoned_.at(index).data();
+    return view;
+  }
+ private:
+  std::vector<std::vector<float>> poisoned_;
+};
+}  // namespace
+
+TEST(Trainer, NonFiniteLossStopsWithAMessageNamingWhere) {
+  PoisonedDataset data;
+  TrainOptions options;
+  options.run_dir = test::scratch_dir("trainer_nan");
+  try {
+    train_model(tiny(1, 1), data, options);
+    FAIL() << "expected the NaN to stop training";
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("training stopped: the pose autoencoder loss became nan at pose-ae epoch 0 batch 0"),
+              std::string::npos) << message;
+  }
+  EXPECT_FALSE(std::filesystem::exists(options.run_dir / "model.safetensors"));
+}

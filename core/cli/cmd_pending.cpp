@@ -18,7 +18,6 @@ void add_pending_commands(CLI::App& app) {
   // Remove a line here when its subcommand lands in its own cmd_*.cpp.
   static const std::vector<Pending> pending = {
       {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},
-      {"export-texture", "Bake a clip into an OpenEXR animation texture", "the retargeting issue"},
       {"bench", "Benchmarks of the generator and the dictionary", "the generator issue"},
       {"demo", "Speech to gestures to a rigged character, on the bundled defaults", "the retargeting issue"},
   };

@@ -14,6 +14,7 @@ void add_dataset_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);
 void add_rig_command(CLI::App& app);
 void add_export_bvh_command(CLI::App& app);
+void add_export_texture_command(CLI::App& app);
 void add_figure_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::add_retarget_command(app);
   cli::add_rig_command(app);
   cli::add_export_bvh_command(app);
+  cli::add_export_texture_command(app);
   cli::add_figure_command(app);
   cli::add_study_command(app);
   cli::add_pending_commands(app);

@@ -230,3 +230,50 @@ TEST(GltfExport, CesiumManByNodeIndexWhenPresent) {
 
 }  // namespace
 }  // namespace gesturegen
+
+#include "retarget/texture_export.h"
+
+namespace gesturegen {
+namespace {
+
+TEST(TextureExport, ReadBackEqualsTheGltfRotations) {
+  const auto dir = test::scratch_dir("texture_export");
+  write_clip(dir / "swing.clip.json", swinging_clip(25));
+  RetargetRequest gltf;
+  gltf.clip_path = dir / "swing.clip.json";
+  gltf.rig_path = test::source_dir() / "assets/rigs/default.glb";
+  gltf.out_path = dir / "swing.glb";
+  retarget_clip_to_gltf(gltf);
+  const auto model = load_with_tinygltf(gltf.out_path);
+  const auto& animation = model.animations.back();
+  for (bool half : {false, true}) {
+    TextureExportRequest request;
+    request.clip_path = gltf.clip_path;
+    request.rig_path = gltf.rig_path;
+    request.out_path = dir / (half ? "swing_half.exr" : "swing.exr");
+    request.half = half;
+    export_clip_texture(request);
+    const RotationTexture texture = read_rotation_texture(request.out_path);
+    EXPECT_DOUBLE_EQ(texture.fps, 15.0);
+    ASSERT_EQ(texture.rotations.size(), 25u);
+    ASSERT_EQ(texture.bones.size(), animation.channels.size());
+    for (const auto& channel : animation.channels) {
+      const std::string& node_name = model.nodes[channel.target_node].name;
+      const auto column = std::find(texture.bones.begin(), texture.bones.end(), node_name);
+      ASSERT_NE(column, texture.bones.end()) << node_name;
+      const auto xyzw = read_floats(model, animation.samplers[channel.sampler].output);
+      for (size_t f = 0; f < 25; ++f) {
+        const auto& q = texture.rotations[f][column - texture.bones.begin()];
+        const float tolerance = half ? 1e-3f : 0;  // float: bit-exact; half: 11-bit mantissa
+        EXPECT_NEAR(q.x(), xyzw[4 * f], tolerance);
+        EXPECT_NEAR(q.y(), xyzw[4 * f + 1], tolerance);
+        EXPECT_NEAR(q.z(), xyzw[4 * f + 2], tolerance);
+        EXPECT_NEAR(q.w(), xyzw[4 * f + 3], tolerance);
+      }
+    }
+  }
+  EXPECT_THROW(read_rotation_texture(dir / "swing.glb"), InputError);
+}
+
+}  // namespace
+}  // namespace gesturegen

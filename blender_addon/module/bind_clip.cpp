@@ -6,8 +6,6 @@
 
 namespace gesturegen::python {
 
-namespace {
-
 py::dict clip_to_dict(Clip&& clip) {
   py::dict result;
   result["fps"] = clip.fps;
@@ -36,8 +34,6 @@ py::dict clip_to_dict(Clip&& clip) {
   result["dir_vecs"] = to_numpy(std::move(clip.dir_vecs));
   return result;
 }
-
-}  // namespace
 
 void bind_clip(py::module_& m) {
   m.def(

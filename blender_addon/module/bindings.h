@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "core/data/clip.h"
 #include "core/skeleton/pose_sequence.h"
 
 namespace gesturegen::python {
@@ -17,12 +18,17 @@ void bind_metrics(py::module_& m);
 void bind_text(py::module_& m);
 void bind_retarget(py::module_& m);
 void bind_audio(py::module_& m);
+void bind_model(py::module_& m);  // only with libtorch (GESTUREGEN_HAVE_MODEL)
 
 // (frames, 9, 3) float32 array that owns `poses` (moved in; no copy).
 py::array_t<float> to_numpy(PoseSequence&& poses);
 
 // Reads a (frames, 9, 3) or (frames, 27) array of direction vectors; `what` names it in errors.
 PoseSequence pose_sequence_from_numpy(const py::handle& array, const char* what);
+
+// read_clip's dict for a clip (dir_vecs moved into numpy, no copy): fps, skeleton, frame, audio,
+// audio_offset_s, transcript, provenance, dir_vecs (frames, 9, 3).
+py::dict clip_to_dict(Clip&& clip);
 
 // A 1-D float32 array that owns `values` (moved in; no copy).
 py::array_t<float> to_numpy(std::vector<float>&& values);

@@ -1,9 +1,6 @@
 // gesturegen generate: a gesture clip from speech audio (and a transcript) or from text.
-#include <cstring>
-
 #include <fmt/core.h>
 
-#include "core/audio/audio_io.h"
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
 #include "core/common/input_error.h"
@@ -12,18 +9,6 @@
 
 namespace gesturegen::cli {
 
-namespace {
-// CLIP.clip.json → CLIP.wav (the voice's audio beside the clip).
-std::filesystem::path wav_beside(const std::filesystem::path& clip_path) {
-  std::string name = clip_path.filename().string();
-  for (const char* suffix : {".clip.json", ".json"})
-    if (name.size() > std::strlen(suffix) && name.compare(name.size() - std::strlen(suffix), std::string::npos, suffix) == 0) {
-      name.resize(name.size() - std::strlen(suffix));
-      break;
-    }
-  return clip_path.parent_path() / (name + ".wav");
-}
-}  // namespace
 
 void add_generate_command(CLI::App& app) {
   struct Options {
@@ -50,14 +35,7 @@ void add_generate_command(CLI::App& app) {
     if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
     GeneratedClip generated = generate_clip(request);
     const std::filesystem::path out = options->out;
-    if (generated.speech) {
-      const auto wav = wav_beside(out);
-      write_wav(wav, *generated.speech);
-      generated.clip.audio = AudioReference{wav.filename().string(), 0.0};
-    } else if (request.audio) {
-      generated.clip.audio = AudioReference{std::filesystem::absolute(*request.audio).string(), 0.0};
-    }
-    write_clip(out, generated.clip);
+    save_generated_clip(out, generated, request);
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),
                generated.clip.duration_s(), generated.clip.provenance["model"].get<std::string>());
   });

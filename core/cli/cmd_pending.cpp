@@ -19,7 +19,6 @@ void add_pending_commands(CLI::App& app) {
   static const std::vector<Pending> pending = {
       {"evaluate", "Evaluate a model on a dataset split", "the baselines issue"},
       {"bench", "Benchmarks of the generator and the dictionary", "the generator issue"},
-      {"demo", "Speech to gestures to a rigged character, on the bundled defaults", "the retargeting issue"},
   };
   for (const Pending& command : pending) {
     CLI::App* sub = app.add_subcommand(command.name, std::string(command.description) + " (not built yet)");

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   cli::add_export_texture_command(app);
   cli::add_figure_command(app);
   cli::add_study_command(app);
+  cli::add_demo_command(app);
   cli::add_pending_commands(app);
 
   try {

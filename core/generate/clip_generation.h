@@ -34,4 +34,10 @@ std::filesystem::path default_model_path();
 // Throws InputError for a missing/bad model, audio or transcript (naming the file).
 GeneratedClip generate_clip(const ClipRequest& request);
 
+// Writes `generated` to clip_path (atomically). Spoken text gets its WAV beside the clip
+// (take.clip.json → take.wav), referenced by a relative path; audio the request read is
+// referenced by its absolute path. Returns the WAV written, or an empty path.
+std::filesystem::path save_generated_clip(const std::filesystem::path& clip_path, GeneratedClip& generated,
+                                          const ClipRequest& request);
+
 }  // namespace gesturegen

@@ -1,0 +1,85 @@
+// Python: the generator (core/generate/clip_generation.h), present when the module is built with
+// libtorch (GESTUREGEN_HAVE_MODEL).
+//   load_model(path=None) -> Model      None: $GESTUREGEN_MODEL, else assets/models/demo.safetensors
+//   Model.path                          the model file
+//   Model.generate(audio=None, transcript=None, text=None, wav_path=None) -> clip dict
+// The clip dict has read_clip's keys: dir_vecs (frames, 9, 3) float32 in the DATASET frame
+// (up −y), fps (15), skeleton, frame, audio (path or None), audio_offset_s, transcript,
+// provenance. With text, the built-in voice speaks it and its WAV is written to wav_path (a
+// temporary file when None); clip["audio"] is that path. Exactly one of audio / text.
+#if defined(GESTUREGEN_HAVE_MODEL)
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <pybind11/stl.h>
+
+#include "blender_addon/module/bindings.h"
+#include "core/audio/audio_io.h"
+#include "core/common/input_error.h"
+#include "core/generate/clip_generation.h"
+
+namespace gesturegen::python {
+
+namespace {
+
+struct Model {
+  std::filesystem::path path;
+};
+
+std::filesystem::path temporary_wav() {
+  static std::atomic<int> counter{0};
+  return std::filesystem::temp_directory_path() /
+         ("gesturegen-speech-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".wav");
+}
+
+}  // namespace
+
+void bind_model(py::module_& m) {
+  py::class_<Model>(m, "Model", "A gesture model file; generate() runs it on speech.")
+      .def_property_readonly("path", [](const Model& model) { return model.path.string(); })
+      .def(
+          "generate",
+          [](const Model& model, std::optional<std::string> audio, std::optional<std::string> transcript,
+             std::optional<std::string> text, std::optional<std::string> wav_path) {
+            ClipRequest request;
+            request.model = model.path;
+            if (audio) request.audio = *audio;
+            if (transcript) request.transcript = *transcript;
+            if (text) request.text = *text;
+            if (audio && text) throw InputError("generate", "text", "give audio or text, not both");
+            if (!audio && !text) throw InputError("generate", "audio", "give audio (and a transcript) or text");
+            GeneratedClip generated;
+            {
+              py::gil_scoped_release release;
+              generated = generate_clip(request);
+              if (generated.speech) {
+                const std::filesystem::path wav = wav_path ? std::filesystem::path(*wav_path) : temporary_wav();
+                write_wav(wav, *generated.speech);
+                generated.clip.audio = AudioReference{std::filesystem::absolute(wav).string(), 0.0};
+              } else if (audio) {
+                generated.clip.audio = AudioReference{std::filesystem::absolute(*audio).string(), 0.0};
+              }
+            }
+            return clip_to_dict(std::move(generated.clip));
+          },
+          py::arg("audio") = py::none(), py::arg("transcript") = py::none(), py::arg("text") = py::none(),
+          py::arg("wav_path") = py::none(),
+          "Generates a clip (dataset frame, 15 fps) for speech audio (+ transcript) or for text spoken by "
+          "the built-in voice (its WAV written to wav_path or a temporary file). Returns read_clip's dict.");
+  m.def(
+      "load_model",
+      [](std::optional<std::string> path) {
+        Model model{path ? std::filesystem::path(*path) : default_model_path()};
+        if (!std::filesystem::is_regular_file(model.path))
+          throw InputError(model.path.string(), "", "is not a model file (does not exist)");
+        return model;
+      },
+      py::arg("path") = py::none(),
+      "A model by path (None: $GESTUREGEN_MODEL, else the bundled assets/models/demo.safetensors). "
+      "The file is checked (format version, architecture) when generate() loads it.");
+}
+
+}  // namespace gesturegen::python
+#endif  // GESTUREGEN_HAVE_MODEL

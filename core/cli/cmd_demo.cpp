@@ -1,0 +1,102 @@
+// gesturegen demo: the main job on the bundled defaults — a sentence spoken by the built-in
+// voice → gestures from the demo model → the default character → glTF, BVH, WAV and a video.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/core.h>
+
+#include "core/cli/commands.h"
+#include "core/cli/exit_codes.h"
+#include "core/common/atomic_file.h"
+#include "core/common/input_error.h"
+#include "core/generate/clip_generation.h"
+#include "retarget/bvh_export.h"
+#include "retarget/gltf_export.h"
+
+namespace gesturegen::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path source_path(const char* relative) { return fs::path(GESTUREGEN_SOURCE_DIR) / relative; }
+
+std::string bundled_sentence() {
+  std::string text = read_whole_file(source_path("assets/demo/sentence.txt"));
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+bool blender_available() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
+
+// Renders DIR/demo.glb with its speech through scripts/render_clip.py in headless Blender.
+void render_video(const fs::path& glb, const fs::path& wav, const fs::path& mp4) {
+  const std::string command = fmt::format(
+      "blender -b --factory-startup --python-exit-code 1 --python '{}' -- --glb '{}' --animation demo "
+      "--audio '{}' --out '{}' > '{}' 2>&1",
+      source_path("scripts/render_clip.py").string(), glb.string(), wav.string(), mp4.string(),
+      (mp4.parent_path() / "render.log").string());
+  if (std::system(command.c_str()) != 0)
+    throw std::runtime_error("the Blender render failed; see " + (mp4.parent_path() / "render.log").string());
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app) {
+  struct Options {
+    std::string out = "out/demo", text, model, rig;
+    bool no_video = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "demo",
+      "Speech to gestures to a rigged character, on the bundled defaults: the voice speaks a sentence\n"
+      "(assets/demo/sentence.txt or --text), the demo model gestures to it, the default character\n"
+      "performs it. Writes DIR/demo.wav, demo.clip.json, demo.glb, demo.bvh and, when Blender is\n"
+      "installed, demo.mp4 (a headless render with sound).");
+  sub->add_option("--out", options->out, "Folder for the results (default out/demo)");
+  sub->add_option("--text", options->text, "Sentence to speak instead of the bundled one");
+  sub->add_option("--model", options->model, "Model file (default: the bundled demo model)");
+  sub->add_option("--rig", options->rig, "Character .glb/.gltf (default: assets/rigs/default.glb)");
+  sub->add_flag("--no-video", options->no_video, "Skip the Blender render");
+#if defined(GESTUREGEN_HAVE_MODEL)
+  sub->callback([options] {
+    const fs::path out = options->out;
+    fs::create_directories(out);
+    ClipRequest request;
+    request.model = options->model;
+    request.text = options->text.empty() ? bundled_sentence() : options->text;
+    fmt::print("demo: speaking \"{}\"\n", *request.text);
+    GeneratedClip generated = generate_clip(request);
+    const fs::path clip_path = out / "demo.clip.json";
+    const fs::path wav = save_generated_clip(clip_path, generated, request);
+    fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", generated.clip.frame_count(),
+               generated.clip.duration_s(), clip_path.string());
+
+    RetargetRequest retarget;
+    retarget.clip_path = clip_path;
+    retarget.rig_path = options->rig.empty() ? source_path("assets/rigs/default.glb") : fs::path(options->rig);
+    retarget.out_path = out / "demo.glb";
+    retarget.name = "demo";
+    const RetargetResult result = retarget_clip_to_gltf(retarget);
+    fmt::print("demo: {} joints animated on {} → {}\n", result.animated_joints, retarget.rig_path.string(),
+               retarget.out_path.string());
+
+    const BvhExportResult bvh = export_clip_bvh(clip_path, out / "demo.bvh");
+    fmt::print("demo: {} joints × {} frames → {}\n", bvh.joints, bvh.frames, (out / "demo.bvh").string());
+
+    if (options->no_video) return;
+    if (!blender_available()) {
+      fmt::print("demo: Blender is not installed, so no video (scripts/setup.sh installs it)\n");
+      return;
+    }
+    render_video(retarget.out_path, wav, out / "demo.mp4");
+    fmt::print("demo: video with sound → {}\n", (out / "demo.mp4").string());
+  });
+#else
+  sub->callback([] { throw PendingCommand("demo", "this gesturegen was built without libtorch, so it has no generator"); });
+#endif
+}
+
+}  // namespace gesturegen::cli

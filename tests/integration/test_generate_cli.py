@@ -1,0 +1,98 @@
+"""`gesturegen generate` and `gesturegen demo` with the bundled demo model, as a user runs them."""
+import json
+import shutil
+import subprocess
+import unittest
+import wave
+
+import numpy as np
+
+import gesturegen
+from gesturegen_testing import SOURCE_DIR, run_cli, scratch
+
+DEMO_MODEL = SOURCE_DIR / "assets" / "models" / "demo.safetensors"
+
+
+def has_generator():
+    return "not built yet" not in run_cli("--help").stdout.split("generate", 1)[1].split("\n", 1)[0]
+
+
+@unittest.skipUnless(DEMO_MODEL.exists(), "no bundled demo model")
+class Generate(unittest.TestCase):
+    def setUp(self):
+        if not has_generator():
+            self.skipTest("gesturegen was built without libtorch")
+        self.dir = scratch(self)
+
+    def test_text_is_spoken_and_the_clip_follows_the_speech(self):
+        out = self.dir / "hello.clip.json"
+        run_cli("generate", "--text", "Hello there, this is a short test of the voice.", "--out", out)
+        clip = gesturegen.read_clip(str(out))
+        wav = self.dir / "hello.wav"
+        self.assertTrue(wav.exists(), "the spoken WAV is written beside the clip")
+        with wave.open(str(wav)) as w:
+            seconds = w.getnframes() / w.getframerate()
+        self.assertEqual(clip["audio"], "hello.wav")
+        self.assertLessEqual(abs(len(clip["dir_vecs"]) - seconds * 15), 1.0)
+        np.testing.assert_allclose(np.linalg.norm(clip["dir_vecs"], axis=2), 1.0, atol=1e-5)
+        self.assertGreater(float(np.abs(np.diff(clip["dir_vecs"], axis=0)).max()), 0.0, "it moves")
+        self.assertIn("model", clip["provenance"])
+
+    def test_the_same_input_gives_the_same_clip(self):
+        a, b = self.dir / "a.clip.json", self.dir / "b.clip.json"
+        for path in (a, b):
+            run_cli("generate", "--text", "Same words, same gestures.", "--out", path)
+        self.assertEqual(json.loads(a.read_text())["dir_vecs"], json.loads(b.read_text())["dir_vecs"])
+
+    def test_audio_with_a_transcript_and_audio_alone(self):
+        speech = gesturegen.speak("We point over there and then we come back.")
+        wav = self.dir / "speech.wav"
+        gesturegen.write_wav(str(wav), speech["samples"])
+        words = self.dir / "speech.json"
+        words.write_text(json.dumps(speech["transcript"]))
+        with_text, alone = self.dir / "t.clip.json", self.dir / "a.clip.json"
+        run_cli("generate", "--audio", wav, "--transcript", words, "--out", with_text)
+        run_cli("generate", "--audio", wav, "--out", alone)
+        g1, g2 = gesturegen.read_clip(str(with_text)), gesturegen.read_clip(str(alone))
+        self.assertEqual(g1["dir_vecs"].shape, g2["dir_vecs"].shape)
+        self.assertFalse(np.array_equal(g1["dir_vecs"], g2["dir_vecs"]), "the transcript reaches the model")
+
+    def test_bad_input_is_refused(self):
+        empty = self.dir / "empty.wav"
+        with wave.open(str(empty), "wb") as w:
+            w.setnchannels(1), w.setsampwidth(2), w.setframerate(16000)
+        cases = [
+            (["--audio", empty], "empty.wav"),
+            (["--audio", self.dir / "missing.wav"], "missing.wav"),
+            (["--model", self.dir / "nope.safetensors", "--text", "hi"], "nope.safetensors"),
+        ]
+        for args, named in cases:
+            with self.subTest(named):
+                result = run_cli("generate", *args, "--out", self.dir / "x.clip.json", check=False)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertIn(named, result.stderr)
+                self.assertFalse((self.dir / "x.clip.json").exists())
+
+
+@unittest.skipUnless(DEMO_MODEL.exists(), "no bundled demo model")
+class Demo(unittest.TestCase):
+    def test_demo_writes_the_character_animation_bvh_and_speech(self):
+        if not has_generator():
+            self.skipTest("gesturegen was built without libtorch")
+        out = scratch(self) / "demo"
+        run_cli("demo", "--out", out, "--text", "Look at this, and now at that.", "--no-video")
+        for name in ("demo.wav", "demo.clip.json", "demo.glb", "demo.bvh"):
+            self.assertTrue((out / name).stat().st_size > 0, name)
+        clip = gesturegen.read_clip(str(out / "demo.clip.json"))
+        bvh = (out / "demo.bvh").read_text()
+        self.assertIn(f"Frames: {len(clip['dir_vecs'])}", bvh)
+        validator = SOURCE_DIR / "tests" / "tools" / "validate_gltf.mjs"
+        ran = subprocess.run([shutil.which("node") or "node", str(validator), str(out / "demo.glb")],
+                             capture_output=True, text=True)
+        self.assertEqual(ran.returncode, 0, ran.stdout + ran.stderr)
+        report = json.loads(ran.stdout)
+        self.assertEqual((report["errors"], report["warnings"]), (0, 0), report["messages"])
+
+
+if __name__ == "__main__":
+    unittest.main()

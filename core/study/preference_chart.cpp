@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/markup_escape.h"
 #include "core/image/bitmap_font.h"
 #include "core/image/shapes.h"
 
@@ -69,19 +70,6 @@ std::string percent_label(double percent) {
   return buffer;
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -97,14 +85,14 @@ std::string preference_chart_svg(const PreferenceReport& report, const std::stri
   svg += buffer;
   std::snprintf(buffer, sizeof buffer, "<text x=\"%d\" y=\"%d\" font-size=\"16\" font-weight=\"bold\">", kMargin,
                 kMargin + 18);
-  svg += buffer + xml_escape(title_of(question) + " (" + std::to_string(report.raters) + " raters)") + "</text>\n";
+  svg += buffer + escape_markup(title_of(question) + " (" + std::to_string(report.raters) + " raters)") + "</text>\n";
   for (std::size_t r = 0; r < chart.rows.size(); ++r) {
     const Row& row = chart.rows[r];
     const int top = chart.row_top(static_cast<int>(r));
     const double text_y = top + kBarHeight / 2.0 + 5;
     std::snprintf(buffer, sizeof buffer, "<g class=\"pair\">\n<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">",
                   chart.bar_left() - kGap, text_y);
-    svg += buffer + xml_escape(row.left_label) + "</text>\n";
+    svg += buffer + escape_markup(row.left_label) + "</text>\n";
     for (const Segment& segment : row.segments) {
       const double x = chart.bar_left() + segment.from * kBarWidth, w = (segment.to - segment.from) * kBarWidth;
       std::snprintf(buffer, sizeof buffer,
@@ -118,7 +106,7 @@ std::string preference_chart_svg(const PreferenceReport& report, const std::stri
       }
     }
     std::snprintf(buffer, sizeof buffer, "<text x=\"%d\" y=\"%.1f\">", chart.bar_left() + kBarWidth + kGap, text_y);
-    svg += buffer + xml_escape(row.right_label) + "</text>\n</g>\n";
+    svg += buffer + escape_markup(row.right_label) + "</text>\n</g>\n";
   }
   svg += "</svg>\n";
   return svg;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/markup_escape.h"
 #include "core/common/atomic_file.h"
 
 namespace gesturegen::study {
@@ -162,19 +163,6 @@ std::string replace_all(std::string text, const std::string& token, const std::s
   return text;
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -183,7 +171,7 @@ std::string questionnaire_html(const StudyKey& key, const std::string& title) {
   for (const StudyPair& pair : key.pairs) pairs.push_back({{"id", pair.id}, {"video", pair.video}});
   // "</" cannot end the script early: JSON-escape the slash.
   const std::string pairs_js = replace_all(pairs.dump(), "</", "<\\/");
-  std::string page = replace_all(kPageHead, "@TITLE@", html_escape(title));
+  std::string page = replace_all(kPageHead, "@TITLE@", escape_markup(title));
   page = replace_all(page, "@PAIRS@", pairs_js);
   return page + kPageScript;
 }

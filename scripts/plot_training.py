@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""Draws the training curves of a `gesturegen train` run folder (RUN/log.jsonl) to a PNG:
+the pose-autoencoder loss, the generator's L1 and adversarial terms, the discriminator loss,
+the triplet loss, and the validation L1 of each epoch against the mean-pose baseline.
+
+    /usr/bin/python3 scripts/plot_training.py RUN [--out RUN/training.png]
+"""
+import argparse
+import json
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_log(path):
+    records = []
+    for number, line in enumerate(path.read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError as error:
+            sys.exit(f"{path}: line {number}: not JSON ({error})")
+    return records
+
+
+def series(records, stage, key, event=None):
+    xs, ys = [], []
+    for r in records:
+        if r.get("stage") == stage and r.get("event") == event and key in r:
+            xs.append(r["step"] if event is None else r["epoch"] + 1)
+            ys.append(r[key])
+    return xs, ys
+
+
+def smooth(values, window=20):
+    out, total = [], 0.0
+    for i, v in enumerate(values):
+        total += v
+        if i >= window:
+            total -= values[i - window]
+        out.append(total / min(i + 1, window))
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run", type=pathlib.Path)
+    parser.add_argument("--out", type=pathlib.Path)
+    args = parser.parse_args()
+    log = args.run / "log.jsonl"
+    if not log.is_file():
+        sys.exit(f"{log}: no such file (is {args.run} a gesturegen train run folder?)")
+    records = read_log(log)
+    out = args.out or args.run / "training.png"
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7))
+    ax = axes[0][0]
+    x, y = series(records, "pose-ae", "loss_pose_ae")
+    ax.plot(x, y, alpha=0.3, color="C0")
+    ax.plot(x, smooth(y), color="C0", label="pose AE loss (L1 + velocity L1)")
+    ax.set_yscale("log"), ax.set_xlabel("step"), ax.set_title("pose autoencoder"), ax.legend()
+
+    ax = axes[0][1]
+    for key, colour in (("l1", "C1"), ("adv_g", "C2"), ("loss_d", "C3")):
+        x, y = series(records, "gan", key)
+        if y:
+            ax.plot(x, smooth(y), color=colour, label=key)
+    ax.set_xlabel("step"), ax.set_title("GAN stage (smoothed over 20 batches)"), ax.legend()
+
+    ax = axes[1][0]
+    x, y = series(records, "gan", "triplet")
+    if y:
+        ax.plot(x, smooth(y), color="C4", label="triplet loss (query encoder)")
+    ax.set_xlabel("step"), ax.set_title("dictionary"), ax.legend()
+
+    ax = axes[1][1]
+    for stage, key, label in (("pose-ae", "pose_ae_l1", "pose AE reconstruction"),
+                              ("gan", "l1", "generator")):
+        x, y = series(records, stage, key, event="validation")
+        if y:
+            ax.plot(x, y, marker="o", label=f"{label} (validation L1)")
+    baseline = [r["mean_pose_l1"] for r in records if r.get("event") == "validation" and "mean_pose_l1" in r]
+    if baseline:
+        ax.axhline(baseline[-1], color="grey", linestyle="--", label="always the mean pose")
+    ax.set_xlabel("epoch of its stage"), ax.set_title("validation"), ax.legend()
+
+    fig.suptitle(f"gesturegen train: {args.run}")
+    fig.tight_layout()
+    tmp = out.with_name(f".{out.name}.tmp.png")
+    fig.savefig(tmp, dpi=90)
+    tmp.replace(out)
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -54,6 +54,14 @@ class Schemas(unittest.TestCase):
                 self.assertIn(f"{kind}.schema.json", self.schemas, "an example without a schema")
                 validator_for(f"{kind}.schema.json", self.schemas).validate(json.loads(example.read_text()))
 
+    def test_every_bundled_model_config_validates(self):
+        configs = sorted((SOURCE_DIR / "assets" / "configs").glob("*.json"))
+        self.assertGreaterEqual(len(configs), 7)  # the paper's six, the ablation, tiny, demo
+        validator = validator_for("model_config.schema.json", self.schemas)
+        for config in configs:
+            with self.subTest(config.name):
+                validator.validate(json.loads(config.read_text()))
+
     def test_the_minimal_clip_example_is_read_by_gesturegen(self):
         clip = gesturegen.read_clip(str(SCHEMA_DIR / "examples" / "minimal.clip.json"))
         self.assertEqual(clip["dir_vecs"].shape, (1, 9, 3))

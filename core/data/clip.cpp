@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/text/transcript_json.h"
@@ -113,20 +114,7 @@ Clip parse_clip(const json& document, const std::string& source) {
 }
 
 Clip read_clip(const std::filesystem::path& path) {
-  const std::string text = read_whole_file(path);
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    // Python's json module writes NaN/Infinity literals, which are not JSON: say so plainly.
-    const size_t at = error.byte > 0 ? error.byte - 1 : 0;
-    const std::string token = text.substr(at >= 8 ? at - 8 : 0, 16);
-    if (token.find("NaN") != std::string::npos || token.find("Infinity") != std::string::npos)
-      throw InputError(path.string(), "byte " + std::to_string(error.byte),
-                       "holds NaN or Infinity; a clip's numbers must be finite");
-    throw InputError(path.string(), "", std::string("is not valid JSON (") + error.what() + ")");
-  }
-  return parse_clip(document, path.string());
+  return parse_clip(read_json_file(path), path.string());
 }
 
 json clip_to_json(const Clip& clip) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/data/dataset.h"
@@ -67,11 +68,7 @@ class MappedDataset : public Dataset {
     const std::string where = folder.string();
     const fs::path manifest_path = folder / "manifest.json";
     if (!fs::exists(manifest_path)) throw InputError(where, "manifest.json", "is missing: not a gesturegen dataset");
-    try {
-      manifest_ = nlohmann::json::parse(read_whole_file(manifest_path));
-    } catch (const nlohmann::json::parse_error& error) {
-      throw InputError(manifest_path.string(), "", std::string("is not valid JSON (") + error.what() + ")");
-    }
+    manifest_ = read_json_file(manifest_path);
     const std::string source = manifest_path.string();
     if (manifest_.value("format", std::string()) != kDatasetFormat)
       throw InputError(source, "format", std::string("must be \"") + kDatasetFormat + "\"");

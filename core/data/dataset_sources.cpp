@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/data/bvh_import.h"
@@ -24,13 +25,6 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-nlohmann::json read_json(const fs::path& path) {
-  try {
-    return nlohmann::json::parse(read_whole_file(path));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(path.string(), "", std::string("is not valid JSON (") + error.what() + ")");
-  }
-}
 
 // Transcript beside a WAV: STEM.TextGrid, else STEM.json (which is not a clip).
 std::optional<fs::path> transcript_for(const fs::path& folder, const std::string& stem) {
@@ -52,7 +46,7 @@ void check_every_wav_has_a_transcript(const fs::path& folder) {
 
 // The clip list of an index file (corpus.json / ted_export.json): {"clips": [{"name", "speaker"}]}.
 std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char* expected_format) {
-  const nlohmann::json index = read_json(index_path);
+  const nlohmann::json index = read_json_file(index_path);
   if (!index.is_object() || index.value("format", std::string()) != expected_format)
     throw InputError(index_path.string(), "format", std::string("must be \"") + expected_format + "\"");
   if (!index.contains("clips") || !index["clips"].is_array())
@@ -73,7 +67,7 @@ std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char
 std::vector<SourceClipRef> bvh_clips(const fs::path& folder) {
   std::map<std::string, std::string> speakers;
   if (fs::exists(folder / "speakers.json")) {
-    const nlohmann::json table = read_json(folder / "speakers.json");
+    const nlohmann::json table = read_json_file(folder / "speakers.json");
     if (!table.is_object()) throw InputError((folder / "speakers.json").string(), "", "must map file stems to speaker names");
     for (const auto& [stem, who] : table.items()) speakers[stem] = who.is_string() ? who.get<std::string>() : who.dump();
   }

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 
@@ -193,14 +194,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
 }
 
 ModelConfig read_model_config(const std::filesystem::path& path) {
-  const std::string text = read_whole_file(path);
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(path.string(), "", std::string("is not valid JSON: ") + error.what());
-  }
-  return parse_model_config(document, path.string());
+  return parse_model_config(read_json_file(path), path.string());
 }
 
 nlohmann::json architecture_json(const ModelConfig& c) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 
@@ -78,14 +79,7 @@ json bone_map_to_json(const BoneMap& map) {
 }
 
 BoneMap read_bone_map(const std::filesystem::path& path) {
-  const std::string text = read_whole_file(path);
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    throw InputError(path.string(), "", std::string("is not valid JSON: ") + error.what());
-  }
-  return parse_bone_map(document, path.string());
+  return parse_bone_map(read_json_file(path), path.string());
 }
 
 void write_bone_map(const std::filesystem::path& path, const BoneMap& map) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 
@@ -66,13 +67,7 @@ std::vector<RaterAnswers> read_rater_answers(const fs::path& folder, const Study
   if (files.empty()) throw InputError(folder.string(), "", "holds no answer files (*.json)");
   std::vector<RaterAnswers> all;
   for (const fs::path& file : files) {
-    json document;
-    try {
-      document = json::parse(read_whole_file(file));
-    } catch (const json::parse_error& error) {
-      throw InputError(file.string(), "", std::string("is not valid JSON: ") + error.what());
-    }
-    all.push_back(parse_rater_answers(document, file.string(), key));
+    all.push_back(parse_rater_answers(read_json_file(file), file.string(), key));
   }
   return all;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 
@@ -111,13 +112,7 @@ StudyKey parse_study_key(const json& document, const std::string& source) {
 }
 
 StudyKey read_study_key(const std::filesystem::path& path) {
-  json document;
-  try {
-    document = json::parse(read_whole_file(path));
-  } catch (const json::parse_error& error) {
-    throw InputError(path.string(), "", std::string("is not valid JSON: ") + error.what());
-  }
-  return parse_study_key(document, path.string());
+  return parse_study_key(read_json_file(path), path.string());
 }
 
 }  // namespace gesturegen::study

@@ -4,6 +4,7 @@
 #include <regex>
 #include <set>
 
+#include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 
@@ -135,14 +136,7 @@ StudySpec parse_study_spec(const json& document, const std::string& source, cons
 }
 
 StudySpec read_study_spec(const fs::path& path) {
-  const std::string text = read_whole_file(path);
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    throw InputError(path.string(), "", std::string("is not valid JSON: ") + error.what());
-  }
-  return parse_study_spec(document, path.string(), fs::absolute(path).parent_path());
+  return parse_study_spec(read_json_file(path), path.string(), fs::absolute(path).parent_path());
 }
 
 json study_spec_to_json(const StudySpec& spec) {

@@ -13,6 +13,7 @@ namespace gesturegen {
 namespace {
 
 using test::TestTier;
+using test::expect_refused;
 
 // A phones tier FIRST, so that picking the first tier would give the wrong answer.
 const std::vector<TestTier> kTwoTiers = {
@@ -20,17 +21,6 @@ const std::vector<TestTier> kTwoTiers = {
     {"words", {{0, 0.3, ""}, {0.3, 0.8, "hello"}, {0.8, 1.2, "there"}, {1.2, 1.5, "   "}, {1.5, 2.0, "friend"}}},
 };
 
-std::string expect_refused(const std::filesystem::path& path) {
-  try {
-    read_transcript(path);
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(path.string()), std::string::npos)
-        << "the message must name the file: " << error.what();
-    return error.what();
-  }
-  ADD_FAILURE() << path << " was accepted";
-  return "";
-}
 
 void expect_hello_there_friend(const TranscriptFile& file) {
   EXPECT_EQ(file.form, TranscriptForm::TextGrid);

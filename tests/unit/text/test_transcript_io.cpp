@@ -13,17 +13,8 @@
 namespace gesturegen {
 namespace {
 
-std::string refusal(const std::filesystem::path& path) {
-  try {
-    read_transcript(path);
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(path.string()), std::string::npos)
-        << "the message must name the file: " << error.what();
-    return error.what();
-  }
-  ADD_FAILURE() << path << " was accepted";
-  return "";
-}
+using test::expect_refused;
+
 
 TEST(JsonTranscript, ReadsTheArrayFormAndDropsSilentEntries) {
   const auto dir = test::scratch_dir("text-json-array");
@@ -64,7 +55,7 @@ TEST(JsonTranscript, RefusesEntriesMissingWordStartOrEndNamingTheField) {
   };
   for (const auto& [text, expected] : cases) {
     test::write_bytes(dir / "t.json", text);
-    const std::string message = refusal(dir / "t.json");
+    const std::string message = expect_refused(dir / "t.json");
     EXPECT_NE(message.find(expected), std::string::npos) << text << " gave: " << message;
   }
 }
@@ -78,7 +69,7 @@ TEST(JsonTranscript, RefusesBadTimes) {
   };
   for (const auto& [text, expected] : cases) {
     test::write_bytes(dir / "t.json", text);
-    const std::string message = refusal(dir / "t.json");
+    const std::string message = expect_refused(dir / "t.json");
     EXPECT_NE(message.find(expected), std::string::npos) << text << " gave: " << message;
   }
 }
@@ -86,7 +77,7 @@ TEST(JsonTranscript, RefusesBadTimes) {
 TEST(JsonTranscript, RefusesTextThatIsNotJsonNamingTheLine) {
   const auto dir = test::scratch_dir("text-json-syntax");
   test::write_bytes(dir / "t.json", "[\n{\"word\": \"a\", \"start\": 0, \"end\": 1},\n{\"word\": \"b\" \"start\": 1}\n]");
-  const std::string message = refusal(dir / "t.json");
+  const std::string message = expect_refused(dir / "t.json");
   EXPECT_NE(message.find("line 3"), std::string::npos) << message;
   EXPECT_NE(message.find("not valid JSON"), std::string::npos) << message;
 }
@@ -162,15 +153,15 @@ TEST(TranscriptForm, IsRecognisedByContentNotByExtension) {
 
 TEST(TranscriptFile, RefusesMissingEmptyAndBinaryFiles) {
   const auto dir = test::scratch_dir("text-refuse");
-  EXPECT_NE(refusal(dir / "absent.json").find("no such file"), std::string::npos);
+  EXPECT_NE(expect_refused(dir / "absent.json").find("no such file"), std::string::npos);
   test::write_bytes(dir / "empty.txt", " \n\t\n");
-  EXPECT_NE(refusal(dir / "empty.txt").find("empty"), std::string::npos);
+  EXPECT_NE(expect_refused(dir / "empty.txt").find("empty"), std::string::npos);
   test::write_bytes(dir / "dashes.txt", "-- ... !");
-  EXPECT_NE(refusal(dir / "dashes.txt").find("no words"), std::string::npos);
+  EXPECT_NE(expect_refused(dir / "dashes.txt").find("no words"), std::string::npos);
   test::write_bytes(dir / "audio.wav", std::string("RIFF\x24\x08\0\0WAVEfmt \x10\0\0\0\x01\0", 22));
-  EXPECT_NE(refusal(dir / "audio.wav").find("not a text file"), std::string::npos);
+  EXPECT_NE(expect_refused(dir / "audio.wav").find("not a text file"), std::string::npos);
   test::write_bytes(dir / "latin1.txt", "caf\xE9");  // Latin-1 é: not UTF-8
-  EXPECT_NE(refusal(dir / "latin1.txt").find("not UTF-8"), std::string::npos);
+  EXPECT_NE(expect_refused(dir / "latin1.txt").find("not UTF-8"), std::string::npos);
 }
 
 TEST(CheckTranscriptWithin, AllowsFiftyMillisecondsPastTheAudioAndNoMore) {

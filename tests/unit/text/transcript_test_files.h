@@ -1,11 +1,16 @@
 #pragma once
 // Writing transcript files for the text tests: exact bytes, UTF-16 with a byte-order mark, and
 // TextGrids in Praat's long and short text forms built from a list of tiers.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/common/input_error.h"
+#include "core/text/transcript_io.h"
 
 namespace gesturegen::test {
 
@@ -78,6 +83,20 @@ inline std::string short_textgrid(const std::vector<TestTier>& tiers, double xma
       t += number_text(interval.xmin) + "\n" + number_text(interval.xmax) + "\n" + praat_string(interval.text) + "\n";
   }
   return t;
+}
+
+// Reads `path` expecting a refusal; fails the test unless InputError is thrown and its message
+// names the file. Returns the message for further checks.
+inline std::string expect_refused(const std::filesystem::path& path) {
+  try {
+    read_transcript(path);
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find(path.string()), std::string::npos)
+        << "the message must name the file: " << error.what();
+    return error.what();
+  }
+  ADD_FAILURE() << path << " was accepted";
+  return "";
 }
 
 }  // namespace gesturegen::test

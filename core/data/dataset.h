@@ -16,6 +16,7 @@ namespace gesturegen {
 constexpr int kSegmentFrames = 34;     // l_seg at 15 fps
 constexpr int kSegmentMelFrames = 70;  // log-Mel frames per segment (hop 512 at 16 kHz)
 constexpr int kMels = 128;
+constexpr int kSegmentAudioSamples = 36267;  // raw 16 kHz samples per segment: ceil(34 / 15 s × 16,000)
 
 enum class Split { Train = 0, Val = 1, Test = 2 };
 

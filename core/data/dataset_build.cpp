@@ -29,7 +29,7 @@ bool little_endian() {
   return *reinterpret_cast<const uint8_t*>(&probe) == 1;
 }
 
-int segment_audio_samples() { return static_cast<int>(std::ceil(kSegmentFrames / 15.0 * kModelSampleRate - 1e-9)); }
+
 int64_t segment_first_sample(int first_frame) { return std::llround(first_frame * double(kModelSampleRate) / 15.0); }
 
 // One raw array file, appended to as segments come.
@@ -95,7 +95,7 @@ nlohmann::json build_dataset(const DatasetBuildOptions& options) {
         text(temp, "text.f32", "float32"), word_ids(temp, "word_ids.i32", "int32"), speaker_ids(temp, "speaker.i32", "int32"),
         clip_ids(temp, "clip.i32", "int32"), first_frames(temp, "first_frame.i32", "int32"),
         audio_offsets(temp, "audio_offset.i64", "int64"), audio(temp, "audio.f32", "float32");
-    const int audio_per_segment = segment_audio_samples();
+    const int audio_per_segment = kSegmentAudioSamples;
     const int mel_frames = log_mel_frames_per_segment(kSegmentFrames, 15.0);
     if (mel_frames != kSegmentMelFrames) throw std::logic_error("log-Mel frames per segment disagree with dataset.h");
     const HashedTextFeaturiser featuriser;

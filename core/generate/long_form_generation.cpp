@@ -9,6 +9,7 @@
 #include "core/data/dataset.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/frame_alignment.h"
+#include "core/text/word_token.h"
 
 namespace gesturegen {
 
@@ -62,16 +63,24 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   for (int u = 0; u < units; ++u) {
     const int first = u * kGenerationStride;
     const LogMelSpectrogram mel = log_mel_frames_for_segment(clip_mel, first, covered_frames, kSegmentFrames, 15.0);
-    auto mel_tensor = torch::from_blob(const_cast<float*>(mel.values.data()), {1, kMels, kSegmentMelFrames}).clone();
+    SegmentInputs in;
+    in.log_mel = torch::from_blob(const_cast<float*>(mel.values.data()), {1, kMels, kSegmentMelFrames}).clone();
     std::vector<std::string> unit_words(words.begin() + first, words.begin() + first + kSegmentFrames);
     const TextFeature text = featuriser.featurise(unit_words);
-    auto text_tensor = torch::from_blob(const_cast<float*>(text.data()), {1, kTextFeatureDims}).clone();
-    torch::Tensor seed = torch::zeros({1, seed_frames, ted10::kPoseDims}), mask = torch::zeros({1});
+    in.text_feature = torch::from_blob(const_cast<float*>(text.data()), {1, kTextFeatureDims}).clone();
+    in.word_tokens = torch::empty({1, kSegmentFrames}, torch::kInt64);
+    for (int f = 0; f < kSegmentFrames; ++f) in.word_tokens[0][f] = word_token(unit_words[size_t(f)]);
+    // The same window of raw speech the dataset builder stores with a segment.
+    const size_t audio_start = size_t(std::llround(first * double(kModelSampleRate) / 15.0));
+    in.audio = torch::from_blob(samples.data() + audio_start, {1, int64_t(kSegmentAudioSamples)}).clone();
+    in.speaker = torch::full({1}, int64_t(-1), torch::kInt64);
+    in.seed = torch::zeros({1, seed_frames, ted10::kPoseDims});
+    in.seed_mask = torch::zeros({1});
     if (previous.defined()) {
-      seed = previous.narrow(1, kSegmentFrames - seed_frames, seed_frames);
-      mask = torch::ones({1});
+      in.seed = previous.narrow(1, kSegmentFrames - seed_frames, seed_frames);
+      in.seed_mask = torch::ones({1});
     }
-    previous = network->generate(mel_tensor, text_tensor, seed, mask).poses.contiguous();
+    previous = network->generate(in).poses.contiguous();
     PoseSequence unit(kSegmentFrames, ted10::kPoseDims);
     std::memcpy(unit.data(), previous.data_ptr<float>(), sizeof(float) * unit.size());
     outputs.push_back(unit);

@@ -15,15 +15,14 @@ GestureNetworkImpl::GestureNetworkImpl(const ModelConfig& config) : config_(conf
   discriminator_ = register_module("discriminator", Discriminator(config.discriminator));
 }
 
-GeneratedSegments GestureNetworkImpl::generate(const torch::Tensor& log_mel, const torch::Tensor& text_feature,
-                                               const torch::Tensor& seed, const torch::Tensor& seed_mask) {
+GeneratedSegments GestureNetworkImpl::generate(const SegmentInputs& inputs) {
   GeneratedSegments out;
   torch::Tensor value;
   if (dictionary_) {
-    out.lookup = dictionary_->lookup(text_feature);
+    out.lookup = dictionary_->lookup(inputs.text_feature);
     value = out.lookup->value;
   }
-  out.poses = generator_->forward(log_mel, seed, seed_mask, value);
+  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, value);
   return out;
 }
 

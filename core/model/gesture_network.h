@@ -5,8 +5,8 @@
 // the memory's keys/values/ages) is in named_parameters()/named_buffers() under the prefixes
 // pose_autoencoder., dictionary., generator., discriminator. — which the checkpoint writes.
 //
-// Inputs, all batched: log_mel B × 128 × 70 (dB), text_feature B × 384, seed B × 4 × 27 and
-// seed_mask B (see pose_generator.h). Poses are mean-subtracted dir-vecs in the dataset frame.
+// Inputs: one SegmentInputs batch (segment_inputs.h). Poses are mean-subtracted dir-vecs in the
+// dataset frame.
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +17,7 @@
 #include "core/model/model_config.h"
 #include "core/model/pose_autoencoder.h"
 #include "core/model/pose_generator.h"
+#include "core/model/segment_inputs.h"
 
 namespace gesturegen {
 
@@ -30,8 +31,7 @@ class GestureNetworkImpl : public torch::nn::Module {
   explicit GestureNetworkImpl(const ModelConfig& config);
 
   // Reads the memory (never changes it) and runs the generator.
-  GeneratedSegments generate(const torch::Tensor& log_mel, const torch::Tensor& text_feature,
-                             const torch::Tensor& seed, const torch::Tensor& seed_mask);
+  GeneratedSegments generate(const SegmentInputs& inputs);
 
   const ModelConfig& config() const { return config_; }
   PoseAutoencoder& pose_autoencoder() { return pose_autoencoder_; }

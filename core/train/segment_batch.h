@@ -1,21 +1,28 @@
 #pragma once
-// Dataset segments as tensors, for training and validation (implemented in trainer.cpp).
+// Dataset segments as tensors, for training, validation and evaluation (segment_batch.cpp).
 #include <vector>
 
 #include <torch/torch.h>
 
 #include "core/data/dataset.h"
 #include "core/model/gesture_network.h"
+#include "core/model/segment_inputs.h"
 
 namespace gesturegen {
 
-// The segments `indices` of a split, in that order.
+// The segments `indices` of a split, in that order. The inputs' seed is the first
+// `seed_frames` ground-truth frames with mask 1, as in training and the paper's evaluation.
 struct SegmentBatch {
-  torch::Tensor poses;         // B × 34 × 27, mean-subtracted dir-vecs, dataset frame
-  torch::Tensor log_mel;       // B × 128 × 70, dB
-  torch::Tensor text_feature;  // B × 384
+  torch::Tensor poses;   // B × 34 × 27, mean-subtracted dir-vecs, dataset frame (the target)
+  SegmentInputs inputs;
 };
-SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices);
+SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices,
+                                int64_t seed_frames);
+
+// Calls fn(batch, first_index) for consecutive batches of at most batch_size segments covering
+// the whole split in order.
+void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_t seed_frames,
+                    const std::function<void(const SegmentBatch&, int64_t)>& fn);
 
 // Mean L1 of the generator on a split (eval mode, seed = ground truth, memory read only).
 double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size);

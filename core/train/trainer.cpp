@@ -107,14 +107,12 @@ double pose_ae_validation_l1(GestureNetwork& network, const Dataset& data, Split
   network->eval();
   double sum = 0;
   int64_t count = 0;
-  for (int64_t start = 0; start < data.size(split); start += batch_size) {
-    std::vector<int64_t> idx;
-    for (int64_t i = start; i < std::min(data.size(split), start + batch_size); ++i) idx.push_back(i);
-    auto batch = make_segment_batch(data, split, idx);
-    auto rec = network->pose_autoencoder()->forward(batch.poses);
-    sum += (rec - batch.poses).abs().sum().item<double>();
-    count += batch.poses.numel();
-  }
+  for_each_batch(data, split, batch_size, network->config().generator.seed_frames,
+                 [&](const SegmentBatch& batch, int64_t) {
+                   auto rec = network->pose_autoencoder()->forward(batch.poses);
+                   sum += (rec - batch.poses).abs().sum().item<double>();
+                   count += batch.poses.numel();
+                 });
   return count ? sum / double(count) : -1;
 }
 
@@ -125,41 +123,6 @@ struct Position {
 };
 
 }  // namespace
-
-SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices) {
-  const int64_t b = int64_t(indices.size());
-  SegmentBatch batch;
-  batch.poses = torch::empty({b, kSegmentFrames, ted10::kPoseDims});
-  batch.log_mel = torch::empty({b, kMels, kSegmentMelFrames});
-  batch.text_feature = torch::empty({b, kTextFeatureDims});
-  for (int64_t i = 0; i < b; ++i) {
-    const SegmentView view = data.segment(split, indices[i]);
-    const PoseSequence poses = subtract_mean_pose(
-        Eigen::Map<const PoseSequence>(view.poses, kSegmentFrames, ted10::kPoseDims));
-    std::memcpy(batch.poses[i].data_ptr<float>(), poses.data(), sizeof(float) * poses.size());
-    std::memcpy(batch.log_mel[i].data_ptr<float>(), view.log_mel, sizeof(float) * kMels * kSegmentMelFrames);
-    std::memcpy(batch.text_feature[i].data_ptr<float>(), view.text_feature, sizeof(float) * kTextFeatureDims);
-  }
-  return batch;
-}
-
-double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
-  torch::NoGradGuard no_grad;
-  network->eval();
-  const int64_t seed_frames = network->config().generator.seed_frames;
-  double sum = 0;
-  int64_t count = 0;
-  for (int64_t start = 0; start < data.size(split); start += batch_size) {
-    std::vector<int64_t> idx;
-    for (int64_t i = start; i < std::min(data.size(split), start + batch_size); ++i) idx.push_back(i);
-    auto batch = make_segment_batch(data, split, idx);
-    auto out = network->generate(batch.log_mel, batch.text_feature, batch.poses.narrow(1, 0, seed_frames),
-                                 torch::ones({int64_t(idx.size())}));
-    sum += (out.poses - batch.poses).abs().sum().item<double>();
-    count += batch.poses.numel();
-  }
-  return count ? sum / double(count) : -1;
-}
 
 TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options) {
   const auto& t = config.training;
@@ -246,7 +209,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
       const auto order = epoch_order(train_size, t.seed, stage, pos.epoch);
       for (; pos.batch < batches_per_epoch; ++pos.batch, ++pos.step) {
         std::vector<int64_t> idx(order.begin() + pos.batch * batch_size, order.begin() + (pos.batch + 1) * batch_size);
-        auto batch = make_segment_batch(data, Split::Train, idx);
+        auto batch = make_segment_batch(data, Split::Train, idx, seed_frames);
         const std::string where = std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch) + " batch " +
                                   std::to_string(pos.batch);
         nlohmann::json line = {{"stage", stage_name(stage)}, {"epoch", pos.epoch}, {"batch", pos.batch}, {"step", pos.step}};
@@ -267,8 +230,8 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
             torch::NoGradGuard no_grad;
             target_value = network->pose_autoencoder()->encode(batch.poses);
           }
-          auto seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
-          auto out = network->generate(batch.log_mel, batch.text_feature, batch.poses.narrow(1, 0, seed_frames), seed_mask);
+          batch.inputs.seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
+          auto out = network->generate(batch.inputs);
           const bool adversarial = pos.epoch >= t.adversarial_start_epoch && t.adversarial_weight > 0;
           if (adversarial) {
             auto loss_d = adversarial_target_loss(network->discriminator()->forward(batch.poses), true, t.adversarial_loss) +

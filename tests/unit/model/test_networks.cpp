@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/model/gesture_network.h"
+#include "test_support/model_inputs.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;
@@ -25,7 +26,7 @@ TEST(Networks, EveryBackboneGivesPerFrameFeaturesAndPoses) {
     auto mel = torch::rand({3, 128, 70}) * -80.0;
     auto u = net->generator()->audio_encoder()->forward(mel);
     EXPECT_EQ(u.sizes(), (std::vector<int64_t>{3, 34, c.generator.audio_feature_dims})) << to_string(backbone);
-    auto out = net->generate(mel, torch::randn({3, 384}), torch::zeros({3, 4, 27}), torch::ones({3}));
+    auto out = net->generate(test::segment_inputs(3, mel, torch::randn({3, 384}), torch::zeros({3, 4, 27})));
     EXPECT_EQ(out.poses.sizes(), (std::vector<int64_t>{3, 34, 27}));
     ASSERT_TRUE(out.lookup.has_value());
     EXPECT_EQ(out.lookup->value.sizes(), (std::vector<int64_t>{3, 32}));
@@ -65,7 +66,7 @@ TEST(Networks, NoDictionaryConfigIsTheSameGeneratorWithoutMemory) {
             first_conv_difference);
   EXPECT_EQ(a->parameter_counts()["audio_encoder"], b->parameter_counts()["audio_encoder"]);
   b->eval();
-  auto out = b->generate(torch::zeros({1, 128, 70}), torch::zeros({1, 384}), torch::zeros({1, 4, 27}), torch::zeros({1}));
+  auto out = b->generate(test::segment_inputs(1, torch::zeros({1, 128, 70}), torch::zeros({1, 384})));
   EXPECT_FALSE(out.lookup.has_value());
   EXPECT_EQ(out.poses.sizes(), (std::vector<int64_t>{1, 34, 27}));
 }

@@ -8,6 +8,7 @@
 #include "core/common/input_error.h"
 #include "core/train/checkpoint.h"
 #include "core/train/safetensors.h"
+#include "test_support/model_inputs.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;
@@ -41,12 +42,12 @@ TEST(Checkpoint, SaveThenLoadGivesIdenticalOutputsAndMemory) {
   }
   net->eval();
   auto mel = torch::rand({2, 128, 70}) * -80, text = torch::randn({2, 384}), seed = torch::randn({2, 4, 27});
-  auto before = net->generate(mel, text, seed, torch::ones({2})).poses;
+  auto before = net->generate(test::segment_inputs(2, mel, text, seed)).poses;
   const auto path = test::scratch_dir("checkpoint_round_trip") / "m.safetensors";
   save_checkpoint(path, net);
   auto loaded = load_checkpoint(path).network;
   loaded->eval();
-  EXPECT_TRUE(torch::equal(loaded->generate(mel, text, seed, torch::ones({2})).poses, before));
+  EXPECT_TRUE(torch::equal(loaded->generate(test::segment_inputs(2, mel, text, seed)).poses, before));
   EXPECT_TRUE(torch::equal(loaded->dictionary()->keys(), net->dictionary()->keys()));
   EXPECT_TRUE(torch::equal(loaded->dictionary()->values(), net->dictionary()->values()));
   EXPECT_TRUE(torch::equal(loaded->dictionary()->ages(), net->dictionary()->ages()));

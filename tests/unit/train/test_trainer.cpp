@@ -46,7 +46,7 @@ TEST(Trainer, TinyModelOverfitsAHandfulOfSegments) {
   {
     std::vector<int64_t> all(8);
     std::iota(all.begin(), all.end(), 0);
-    mean_pose_l1_train = make_segment_batch(data, Split::Train, all).poses.abs().mean().item<double>();
+    mean_pose_l1_train = make_segment_batch(data, Split::Train, all, 4).poses.abs().mean().item<double>();
   }
   std::cout << "train L1 " << train_l1 << ", val L1 " << result.validation_l1 << ", mean-pose L1 "
             << result.mean_pose_l1 << " (train " << mean_pose_l1_train << "), " << result.segments_trained / result.seconds << " segments/s\n";

@@ -1,0 +1,69 @@
+#include "core/train/segment_batch.h"
+
+#include <cstring>
+
+#include "core/skeleton/normalisation.h"
+#include "core/text/text_featuriser.h"
+#include "core/text/word_token.h"
+
+namespace gesturegen {
+
+SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices,
+                                int64_t seed_frames) {
+  const int64_t b = int64_t(indices.size());
+  const int samples = data.audio_samples();
+  const auto& vocabulary = data.vocabulary();
+  SegmentBatch batch;
+  SegmentInputs& in = batch.inputs;
+  batch.poses = torch::empty({b, kSegmentFrames, ted10::kPoseDims});
+  in.log_mel = torch::empty({b, kMels, kSegmentMelFrames});
+  in.text_feature = torch::empty({b, kTextFeatureDims});
+  in.word_tokens = torch::empty({b, kSegmentFrames}, torch::kInt64);
+  in.audio = torch::empty({b, samples});
+  in.speaker = torch::empty({b}, torch::kInt64);
+  auto tokens = in.word_tokens.accessor<int64_t, 2>();
+  auto speakers = in.speaker.accessor<int64_t, 1>();
+  for (int64_t i = 0; i < b; ++i) {
+    const SegmentView view = data.segment(split, indices[i]);
+    const PoseSequence poses = subtract_mean_pose(
+        Eigen::Map<const PoseSequence>(view.poses, kSegmentFrames, ted10::kPoseDims));
+    std::memcpy(batch.poses[i].data_ptr<float>(), poses.data(), sizeof(float) * poses.size());
+    std::memcpy(in.log_mel[i].data_ptr<float>(), view.log_mel, sizeof(float) * kMels * kSegmentMelFrames);
+    std::memcpy(in.text_feature[i].data_ptr<float>(), view.text_feature, sizeof(float) * kTextFeatureDims);
+    std::memcpy(in.audio[i].data_ptr<float>(), view.audio, sizeof(float) * size_t(samples));
+    for (int f = 0; f < kSegmentFrames; ++f) {
+      const int32_t id = view.word_ids[f];
+      tokens[i][f] = id > 0 && size_t(id) < vocabulary.size() ? word_token(vocabulary[size_t(id)]) : 0;
+    }
+    speakers[i] = view.speaker;
+  }
+  in.seed = batch.poses.narrow(1, 0, seed_frames);
+  in.seed_mask = torch::ones({b});
+  return batch;
+}
+
+void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_t seed_frames,
+                    const std::function<void(const SegmentBatch&, int64_t)>& fn) {
+  const int64_t size = data.size(split);
+  for (int64_t start = 0; start < size; start += batch_size) {
+    std::vector<int64_t> indices;
+    for (int64_t i = start; i < std::min(size, start + batch_size); ++i) indices.push_back(i);
+    fn(make_segment_batch(data, split, indices, seed_frames), start);
+  }
+}
+
+double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
+  torch::NoGradGuard no_grad;
+  network->eval();
+  double sum = 0;
+  int64_t count = 0;
+  for_each_batch(data, split, batch_size, network->config().generator.seed_frames,
+                 [&](const SegmentBatch& batch, int64_t) {
+                   auto out = network->generate(batch.inputs);
+                   sum += (out.poses - batch.poses).abs().sum().item<double>();
+                   count += batch.poses.numel();
+                 });
+  return count ? sum / double(count) : -1;
+}
+
+}  // namespace gesturegen

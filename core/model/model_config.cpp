@@ -93,6 +93,9 @@ class ObjectReader {
 
 const std::vector<std::pair<std::string, AudioBackbone>> kBackbones = {
     {"unet", AudioBackbone::UNet}, {"ast", AudioBackbone::AST}, {"mixed", AudioBackbone::Mixed}};
+const std::vector<std::pair<std::string, ModelFamily>> kFamilies = {
+    {"memory-gan", ModelFamily::MemoryGan}, {"seq2seq", ModelFamily::Seq2Seq},
+    {"joint-embedding", ModelFamily::JointEmbedding}, {"trimodal", ModelFamily::Trimodal}};
 const std::vector<std::pair<std::string, AdversarialLoss>> kAdversarialLosses = {
     {"log", AdversarialLoss::Log}, {"lsgan", AdversarialLoss::LSGAN}};
 
@@ -112,6 +115,40 @@ void read_transformer(ObjectReader& r, TransformerConfig& c) {
     throw InputError(r.source(), r.field("heads"), "must divide model_dims (" + std::to_string(c.model_dims) + ")");
 }
 
+void read_baseline(ObjectReader& r, BaselineConfig& c) {
+  r.number("hidden", c.hidden, 1, 4096);
+  r.number("layers", c.layers, 1, 16);
+  r.number("dropout", c.dropout, 0.0, 0.9);
+  r.number("word_embedding_dims", c.word_embedding_dims, 1, 4096);
+  r.number("embedding_dims", c.embedding_dims, 1, 4096);
+  r.number("text_channels", c.text_channels, 1, 4096);
+  r.number("text_levels", c.text_levels, 1, 8);
+  r.number("text_kernel", c.text_kernel, 1, 15);
+  r.number("speaker_count", c.speaker_count, 1, 1e6);
+  r.number("speaker_embedding_dims", c.speaker_embedding_dims, 1, 1024);
+  r.number("regression_weight", c.regression_weight, 0.0, 1e6);
+  r.number("continuity_weight", c.continuity_weight, 0.0, 1e6);
+  r.number("variance_weight", c.variance_weight, 0.0, 1e6);
+  r.number("embedding_weight", c.embedding_weight, 0.0, 1e6);
+  r.number("kl_weight", c.kl_weight, 0.0, 1e6);
+  if (c.text_kernel % 2 == 0)
+    throw InputError(r.source(), r.field("text_kernel"), "must be odd (the text convolutions keep the 34 frames)");
+}
+
+// The sizes (what the architecture is made of) …
+nlohmann::json baseline_sizes_json(const BaselineConfig& c) {
+  return {{"hidden", c.hidden}, {"layers", c.layers}, {"dropout", c.dropout},
+          {"word_embedding_dims", c.word_embedding_dims}, {"embedding_dims", c.embedding_dims},
+          {"text_channels", c.text_channels}, {"text_levels", c.text_levels}, {"text_kernel", c.text_kernel},
+          {"speaker_count", c.speaker_count}, {"speaker_embedding_dims", c.speaker_embedding_dims}};
+}
+// … and the loss weights (training only, like the training section: a run may change them).
+nlohmann::json baseline_loss_weights_json(const BaselineConfig& c) {
+  return {{"regression_weight", c.regression_weight}, {"continuity_weight", c.continuity_weight},
+          {"variance_weight", c.variance_weight}, {"embedding_weight", c.embedding_weight},
+          {"kl_weight", c.kl_weight}};
+}
+
 nlohmann::json unet_json(const UNetConfig& c) {
   return {{"pre_channels", c.pre_channels}, {"pre_layers", c.pre_layers}, {"channels", c.channels}};
 }
@@ -128,6 +165,12 @@ std::string to_string(AudioBackbone backbone) {
   return "?";
 }
 
+std::string to_string(ModelFamily family) {
+  for (const auto& [name, f] : kFamilies)
+    if (f == family) return name;
+  return "?";
+}
+
 ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source) {
   ModelConfig c;
   ObjectReader r(document, source, "");
@@ -140,6 +183,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
   if (version != 1) throw InputError(source, "version", "is " + std::to_string(version) + "; this build reads version 1");
   r.text("name", c.name);
   r.text("description", c.description);
+  r.choice("family", c.family, kFamilies);
   r.object("pose_autoencoder", [&](ObjectReader& s) {
     s.number("latent_dims", c.pose_autoencoder.latent_dims, 1, 1024);
     s.number("hidden", c.pose_autoencoder.hidden, 1, 8192);
@@ -171,6 +215,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.object("mixed_transformer", [&](ObjectReader& u) { read_transformer(u, g.mixed_transformer); });
   });
   r.object("discriminator", [&](ObjectReader& s) { s.number("channels", c.discriminator.channels, 1, 4096); });
+  r.object("baseline", [&](ObjectReader& s) { read_baseline(s, c.baseline); });
   r.object("training", [&](ObjectReader& s) {
     auto& t = c.training;
     s.number("batch_size", t.batch_size, 1, 65536);
@@ -190,6 +235,10 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.number("no_seed_probability", t.no_seed_probability, 0.0, 1.0);
     s.number("seed", t.seed, 0, 1.8e19);
   });
+  if (c.family != ModelFamily::MemoryGan && c.dictionary.enabled)
+    throw InputError(source, "dictionary.enabled",
+                     "must be false for the " + to_string(c.family) +
+                         " family: the baselines have no dictionary network (write \"dictionary\": {\"enabled\": false})");
   return c;
 }
 
@@ -199,7 +248,11 @@ ModelConfig read_model_config(const std::filesystem::path& path) {
 
 nlohmann::json architecture_json(const ModelConfig& c) {
   const auto& g = c.generator;
+  // The baseline's sizes are included for every family (memory-gan ignores them), so one rule
+  // decides what a checkpoint must match; its loss weights are training settings.
   return {
+      {"family", to_string(c.family)},
+      {"baseline", baseline_sizes_json(c.baseline)},
       {"pose_autoencoder", {{"latent_dims", c.pose_autoencoder.latent_dims}, {"hidden", c.pose_autoencoder.hidden}}},
       {"dictionary", {{"enabled", c.dictionary.enabled}, {"memory_size", c.dictionary.memory_size},
                       {"key_dims", c.dictionary.key_dims}, {"top_k", c.dictionary.top_k},
@@ -220,6 +273,7 @@ nlohmann::json model_config_to_json(const ModelConfig& c) {
   j["format"] = "gesturegen-model-config";
   j["version"] = 1;
   j["name"] = c.name;
+  j["baseline"].update(baseline_loss_weights_json(c.baseline));
   if (!c.description.empty()) j["description"] = c.description;
   const auto& t = c.training;
   j["training"] = {{"batch_size", t.batch_size}, {"pose_ae_epochs", t.pose_ae_epochs},

@@ -5,6 +5,9 @@
 // "tiny" for tests and the demo). A config with "dictionary.enabled": false is the
 // Speech2Gesture ablation: the same generator whose decoder sees no dictionary output.
 // Times are in frames at 15 fps; the pose layout is ted10 dir-vecs (27 floats per frame).
+// "family" picks the model: the memory-network generator (the paper's system) or one of the
+// baselines of the paper's Table 2 (docs/model.md, "Baselines"); a baseline reads its sizes and
+// loss weights from the "baseline" section and has no dictionary.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -16,6 +19,9 @@ namespace gesturegen {
 
 enum class AudioBackbone { UNet, AST, Mixed };
 enum class AdversarialLoss { Log, LSGAN };
+// memory-gan: dictionary network + pose generation GAN (or, without dictionary, Speech2Gesture).
+// The others are the TED baselines, core/model/baseline.h.
+enum class ModelFamily { MemoryGan, Seq2Seq, JointEmbedding, Trimodal };
 
 struct DictionaryConfig {
   bool enabled = true;           // false: the Speech2Gesture ablation (no memory at all)
@@ -64,6 +70,36 @@ struct DiscriminatorConfig {
   int64_t channels = 128;
 };
 
+// Sizes and loss weights of the baseline families (ignored by memory-gan). Defaults are the TED
+// reference's Seq2Seq; the presets assets/configs/{seq2seq,joint-embedding,trimodal}.json set
+// each family's own. Which family reads what:
+//   seq2seq          word_embedding_dims, hidden, layers, dropout;
+//                    loss regression_weight·MSE + continuity_weight·continuity + variance_weight·variance
+//   joint-embedding  hidden, layers, dropout, embedding_dims (the shared space);
+//                    loss regression_weight·(both L1 reconstructions) + embedding_weight·distance
+//   trimodal         word_embedding_dims, text_channels, text_levels, text_kernel, embedding_dims
+//                    (audio and text features per frame), speaker_count, speaker_embedding_dims,
+//                    hidden, layers, dropout;
+//                    loss regression_weight·Huber + kl_weight·KL + training.adversarial_weight·adv
+//                    (from training.adversarial_start_epoch)
+struct BaselineConfig {
+  int64_t hidden = 200;                  // GRU width
+  int64_t layers = 2;                    // GRU layers
+  double dropout = 0.1;
+  int64_t word_embedding_dims = 300;     // learned, over kWordTokenCount hashed tokens
+  int64_t embedding_dims = 32;
+  int64_t text_channels = 300;           // Trimodal's text TCN
+  int64_t text_levels = 4;
+  int64_t text_kernel = 3;               // odd
+  int64_t speaker_count = 64;            // Trimodal: speaker indices 0 … speaker_count − 1
+  int64_t speaker_embedding_dims = 16;
+  double regression_weight = 250.0;
+  double continuity_weight = 0.1;
+  double variance_weight = 25.0;
+  double embedding_weight = 1.0;
+  double kl_weight = 0.1;
+};
+
 struct TrainingConfig {
   int64_t batch_size = 64;
   int64_t pose_ae_epochs = 20;
@@ -86,20 +122,24 @@ struct TrainingConfig {
 struct ModelConfig {
   std::string name = "unet-dynamic";
   std::string description;  // free text for people
+  ModelFamily family = ModelFamily::MemoryGan;
   PoseAutoencoderConfig pose_autoencoder;
   DictionaryConfig dictionary;
   GeneratorConfig generator;
   DiscriminatorConfig discriminator;
+  BaselineConfig baseline;
   TrainingConfig training;
 };
 
 // Parses and validates (every field optional, defaults above; unknown fields are refused so a
-// typo never silently falls back to a default). `source` names the document in errors.
+// typo never silently falls back to a default). `source` names the document in errors. A
+// baseline family with dictionary.enabled true is refused (baselines have no memory).
 ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source);
 ModelConfig read_model_config(const std::filesystem::path& path);
 nlohmann::json model_config_to_json(const ModelConfig& config);
 
 std::string to_string(AudioBackbone backbone);
+std::string to_string(ModelFamily family);  // "memory-gan", "seq2seq", "joint-embedding", "trimodal"
 
 // The part of the config that fixes tensor shapes (everything but training): two configs with
 // equal architecture_json load each other's weights.

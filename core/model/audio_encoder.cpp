@@ -22,9 +22,9 @@ torch::Tensor ConvNormImpl::forward(const torch::Tensor& x) {
   return F::leaky_relu(norm_->forward(conv_->forward(x)), F::LeakyReLUFuncOptions().negative_slope(0.2));
 }
 
-namespace {
-
 torch::Tensor scale_log_mel(const torch::Tensor& log_mel_db) { return log_mel_db / 40.0 + 1.0; }
+
+namespace {
 
 torch::Tensor resample_time(const torch::Tensor& x, int64_t frames) {  // B × C × T → B × C × frames
   if (x.size(2) == frames) return x;

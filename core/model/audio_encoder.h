@@ -37,6 +37,9 @@ TORCH_MODULE(ConvNorm);
 
 std::shared_ptr<AudioEncoderImpl> make_audio_encoder(const GeneratorConfig& config);
 
+// dB / 40 + 1: the log-Mel as every encoder of it reads it (−80…0 dB → −1…1).
+torch::Tensor scale_log_mel(const torch::Tensor& log_mel_db);
+
 int64_t parameter_count(const torch::nn::Module& module);
 
 }  // namespace gesturegen

@@ -4,6 +4,10 @@
 // pose generation network and the discriminator. Every tensor (weights, BatchNorm statistics,
 // the memory's keys/values/ages) is in named_parameters()/named_buffers() under the prefixes
 // pose_autoencoder., dictionary., generator., discriminator. — which the checkpoint writes.
+// A baseline family (config.family, baseline.h) holds the pose autoencoder (trained first for
+// every family, so identical config + data give the identical autoencoder and FGD in its latent
+// compares systems) and its baseline module under baseline.; no generator and no dictionary;
+// a discriminator only where the baseline trains against one (Trimodal).
 //
 // Inputs: one SegmentInputs batch (segment_inputs.h). Poses are mean-subtracted dir-vecs in the
 // dataset frame.
@@ -12,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
+#include "core/model/baseline.h"
 #include "core/model/dictionary_network.h"
 #include "core/model/discriminator.h"
 #include "core/model/model_config.h"
@@ -30,17 +35,22 @@ class GestureNetworkImpl : public torch::nn::Module {
  public:
   explicit GestureNetworkImpl(const ModelConfig& config);
 
-  // Reads the memory (never changes it) and runs the generator.
+  // Reads the memory (never changes it) and runs the generator, or runs the baseline.
   GeneratedSegments generate(const SegmentInputs& inputs);
 
   const ModelConfig& config() const { return config_; }
   PoseAutoencoder& pose_autoencoder() { return pose_autoencoder_; }
   DictionaryNetwork& dictionary() { return dictionary_; }   // null without a dictionary
-  PoseGenerator& generator() { return generator_; }
-  Discriminator& discriminator() { return discriminator_; }
+  PoseGenerator& generator() { return generator_; }           // null for a baseline family
+  std::shared_ptr<BaselineImpl>& baseline() { return baseline_; }  // null for memory-gan
+  Discriminator& discriminator() { return discriminator_; }   // null where nothing trains against it
+  // The parameters the "gan" stage's generator optimiser trains.
+  std::vector<torch::Tensor> generator_parameters();
 
-  // {"audio_encoder": n, "seed_encoder": n, "decoder": n, "query_encoder": n,
+  // {"family": name, "audio_encoder": n, "seed_encoder": n, "decoder": n, "query_encoder": n,
   //  "pose_autoencoder": n, "discriminator": n, "generator_total": n, "memory_floats": n}
+  // (0 for parts a family lacks); a baseline family's generator_total is its baseline module's
+  // count, and "baseline" holds that module's part_counts().
   nlohmann::json parameter_counts() const;
 
  private:
@@ -48,6 +58,7 @@ class GestureNetworkImpl : public torch::nn::Module {
   PoseAutoencoder pose_autoencoder_{nullptr};
   DictionaryNetwork dictionary_{nullptr};
   PoseGenerator generator_{nullptr};
+  std::shared_ptr<BaselineImpl> baseline_;
   Discriminator discriminator_{nullptr};
 };
 TORCH_MODULE(GestureNetwork);

@@ -147,12 +147,13 @@ GeneratedClip generate_clip(const ClipRequest& request) {
   const ModelConfig& config = loaded.network->config();
   clip.provenance = {{"model", model_path.string()},
                      {"config", config.name},
-                     {"backbone", to_string(config.generator.backbone)},
+                     {"family", to_string(config.family)},
                      {"memory_mode", !config.dictionary.enabled ? "none"
                                      : config.dictionary.delta == 0 ? "static" : "dynamic"},
                      {"seed", config.training.seed},
                      {"inputs", inputs},
                      {"generator", "gesturegen " GESTUREGEN_VERSION}};
+  if (config.family == ModelFamily::MemoryGan) clip.provenance["backbone"] = to_string(config.generator.backbone);
   return result;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -116,6 +117,50 @@ double pose_ae_validation_l1(GestureNetwork& network, const Dataset& data, Split
   return count ? sum / double(count) : -1;
 }
 
+// The generator side of one "gan"-stage step: the prediction and the weighted terms of its loss
+// (the trainer adds the adversarial term). The memory GAN: L1 and the triplet loss, with the
+// dictionary read (not yet updated); a baseline family: its own training_step.
+struct GeneratorStep {
+  torch::Tensor poses;
+  std::vector<LossTerm> losses;
+  std::optional<DictionaryLookup> lookup;
+  torch::Tensor target_value;  // the pose encoder's latent of the target (memory GAN only)
+};
+
+GeneratorStep generator_step(GestureNetwork& network, const SegmentBatch& batch, const TrainingConfig& t) {
+  GeneratorStep g;
+  if (const auto& baseline = network->baseline()) {
+    BaselineTrainingStep step = baseline->training_step(batch.inputs, batch.poses);
+    g.poses = step.poses;
+    g.losses = std::move(step.losses);
+    return g;
+  }
+  {
+    torch::NoGradGuard no_grad;
+    g.target_value = network->pose_autoencoder()->encode(batch.poses);
+  }
+  auto out = network->generate(batch.inputs);
+  g.poses = out.poses;
+  g.lookup = out.lookup;
+  g.losses.push_back({"l1", torch::l1_loss(out.poses, batch.poses), t.l1_weight});
+  if (out.lookup) g.losses.push_back({"triplet", network->dictionary()->triplet_loss(*out.lookup, g.target_value), t.triplet_weight});
+  return g;
+}
+
+// What the trimodal family needs of a dataset, refused before any training.
+void check_dataset_fits(const ModelConfig& config, const Dataset& data) {
+  if (config.family != ModelFamily::Trimodal) return;
+  if (data.speaker_count() > config.baseline.speaker_count)
+    throw InputError("dataset", "speaker_count",
+                     "is " + std::to_string(data.speaker_count()) + " but the config's baseline.speaker_count is " +
+                         std::to_string(config.baseline.speaker_count) +
+                         ": the trimodal speaker embedding would not know every speaker; raise baseline.speaker_count");
+  if (data.audio_samples() != kSegmentAudioSamples)
+    throw InputError("dataset", "audio_samples",
+                     "is " + std::to_string(data.audio_samples()) + " per segment; the trimodal audio encoder reads " +
+                         std::to_string(kSegmentAudioSamples) + " (34 frames at 16 kHz)");
+}
+
 struct Position {
   TrainingStage stage = TrainingStage::PoseAutoencoder;
   int64_t epoch = 0, batch = 0, step = 0;
@@ -128,6 +173,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
   const auto& t = config.training;
   const int64_t train_size = data.size(Split::Train);
   if (train_size == 0) throw InputError("dataset", "train split", "has no segments to train on");
+  check_dataset_fits(config, data);
   std::filesystem::create_directories(options.run_dir);
   const auto checkpoint_path = options.run_dir / "checkpoint.safetensors";
   const auto model_path = options.run_dir / "model.safetensors";
@@ -136,15 +182,13 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
   if (options.threads > 0) torch::set_num_threads(options.threads);
   GestureNetwork network(config);
   auto& dictionary = network->dictionary();
-  std::vector<torch::Tensor> generator_params = network->generator()->parameters();
-  if (dictionary)
-    for (auto& p : dictionary->query_encoder()->parameters()) generator_params.push_back(p);
   const auto betas = std::make_tuple(t.beta1, t.beta2);
   torch::optim::Adam ae_opt(network->pose_autoencoder()->parameters(),
                             torch::optim::AdamOptions(t.pose_ae_learning_rate).betas(betas));
-  torch::optim::Adam g_opt(generator_params, torch::optim::AdamOptions(t.generator_learning_rate).betas(betas));
-  torch::optim::Adam d_opt(network->discriminator()->parameters(),
-                           torch::optim::AdamOptions(t.discriminator_learning_rate).betas(betas));
+  torch::optim::Adam g_opt(network->generator_parameters(), torch::optim::AdamOptions(t.generator_learning_rate).betas(betas));
+  std::optional<torch::optim::Adam> d_opt;  // only for families with a discriminator
+  if (network->discriminator())
+    d_opt.emplace(network->discriminator()->parameters(), torch::optim::AdamOptions(t.discriminator_learning_rate).betas(betas));
 
   Position pos;
   torch::manual_seed(t.seed);
@@ -162,7 +206,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
       pos.step = s.value("step", int64_t(0));
       take_adam(extras.training_tensors, ae_opt, "training.adam.pose_ae.");
       take_adam(extras.training_tensors, g_opt, "training.adam.generator.");
-      take_adam(extras.training_tensors, d_opt, "training.adam.discriminator.");
+      if (d_opt) take_adam(extras.training_tensors, *d_opt, "training.adam.discriminator.");
       if (extras.training_tensors.count("training.torch_rng")) set_torch_rng_state(extras.training_tensors.at("training.torch_rng"));
     } else {
       if (!pos.pose_ae_done)
@@ -192,7 +236,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
     if (with_training_state) {
       put_adam(extras.training_tensors, ae_opt, "training.adam.pose_ae.");
       put_adam(extras.training_tensors, g_opt, "training.adam.generator.");
-      put_adam(extras.training_tensors, d_opt, "training.adam.discriminator.");
+      if (d_opt) put_adam(extras.training_tensors, *d_opt, "training.adam.discriminator.");
       extras.training_tensors["training.torch_rng"] = torch_rng_state();
     }
     save_checkpoint(path, network, extras);
@@ -225,47 +269,40 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
         } else {
           network->train();
           network->pose_autoencoder()->eval();
-          torch::Tensor target_value;
-          {
-            torch::NoGradGuard no_grad;
-            target_value = network->pose_autoencoder()->encode(batch.poses);
-          }
           batch.inputs.seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
-          auto out = network->generate(batch.inputs);
-          const bool adversarial = pos.epoch >= t.adversarial_start_epoch && t.adversarial_weight > 0;
+          GeneratorStep g = generator_step(network, batch, t);
+          // One discriminator step for every family that has one (the memory GAN, Trimodal).
+          const bool adversarial = network->discriminator() && pos.epoch >= t.adversarial_start_epoch &&
+                                   t.adversarial_weight > 0;
           if (adversarial) {
             auto loss_d = adversarial_target_loss(network->discriminator()->forward(batch.poses), true, t.adversarial_loss) +
-                          adversarial_target_loss(network->discriminator()->forward(out.poses.detach()), false, t.adversarial_loss);
+                          adversarial_target_loss(network->discriminator()->forward(g.poses.detach()), false, t.adversarial_loss);
             check_finite(loss_d.item<double>(), "the discriminator loss", where);
-            d_opt.zero_grad();
+            d_opt->zero_grad();
             loss_d.backward();
-            d_opt.step();
+            d_opt->step();
             line["loss_d"] = loss_d.item<double>();
+            g.losses.push_back({"adv_g", adversarial_target_loss(network->discriminator()->forward(g.poses), true, t.adversarial_loss),
+                                t.adversarial_weight});
           }
-          auto l1 = torch::l1_loss(out.poses, batch.poses);
-          auto loss_g = t.l1_weight * l1;
-          if (adversarial) {
-            auto adv = adversarial_target_loss(network->discriminator()->forward(out.poses), true, t.adversarial_loss);
-            loss_g = loss_g + t.adversarial_weight * adv;
-            line["adv_g"] = adv.item<double>();
-          }
-          if (out.lookup) {
-            auto triplet = dictionary->triplet_loss(*out.lookup, target_value);
-            loss_g = loss_g + t.triplet_weight * triplet;
-            line["triplet"] = triplet.item<double>();
+          torch::Tensor loss_g = torch::zeros({});
+          for (const auto& term : g.losses) {
+            loss_g = loss_g + term.weight * term.value;
+            line[term.name] = term.value.item<double>();
           }
           check_finite(loss_g.item<double>(), "the generator loss", where);
           g_opt.zero_grad();
           loss_g.backward();
           g_opt.step();
           // The memory changes only now, after the generator read it for this step.
-          if (out.lookup) {
-            auto updates = dictionary->update(out.lookup->query, target_value);
+          if (g.lookup) {
+            auto updates = dictionary->update(g.lookup->query, g.target_value);
             int64_t positives = 0;
             for (const auto& u : updates) positives += u.positive;
             line["dictionary_positive"] = positives;
           }
-          line["l1"] = l1.item<double>();
+          // Every family logs the prediction's L1, the one number its curves share.
+          if (!line.contains("l1")) line["l1"] = torch::l1_loss(g.poses.detach(), batch.poses).item<double>();
           line["loss_g"] = loss_g.item<double>();
         }
         log_line(line);

@@ -9,6 +9,10 @@
 //              5. the dictionary is UPDATED with (q, Y) — after the generator read it.
 //            Adam β = (0.5, 0.999) for G and D. Adversarial terms start at
 //            training.adversarial_start_epoch.
+//            A baseline family (config.family, core/model/baseline.h) trains its module here on
+//            its own loss (BaselineImpl::training_step); Trimodal also against the same
+//            discriminator, through the same discriminator step, from the same epoch on.
+//            Every family's batch lines log each loss term by name, l1 and loss_g.
 // Run folder: config.json, log.jsonl (one JSON object per batch and per validation),
 // checkpoint.safetensors (everything, for --resume; rewritten atomically after every epoch and
 // on a stop request), model.safetensors (the inference model, no training state).
@@ -52,7 +56,8 @@ struct TrainResult {
 };
 
 // Throws InputError for a dataset with an empty train split, a --resume without a checkpoint,
-// or a checkpoint of another config; std::runtime_error when a loss becomes NaN/Inf (the last
+// a checkpoint of another config, or (trimodal) a dataset with more speakers than
+// baseline.speaker_count or segments of another audio length; std::runtime_error when a loss becomes NaN/Inf (the last
 // good checkpoint is kept).
 TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options);
 

@@ -64,3 +64,57 @@ TEST(ModelConfig, RefusesBadFieldsNamingThem) {
   EXPECT_NE(error_of({{"generator", {{"ast", {{"model_dims", 30}, {"heads", 4}}}}}}).find("generator.ast.heads"), std::string::npos);
   EXPECT_EQ(error_of(nlohmann::json::object()), "");
 }
+
+TEST(ModelConfig, BaselinePresetsNameTheirFamilyAndHaveNoDictionary) {
+  for (const auto& [family, name] : std::vector<std::pair<ModelFamily, std::string>>{
+           {ModelFamily::Seq2Seq, "seq2seq"}, {ModelFamily::JointEmbedding, "joint-embedding"},
+           {ModelFamily::Trimodal, "trimodal"}}) {
+    const ModelConfig c = preset(name);
+    EXPECT_EQ(c.family, family);
+    EXPECT_EQ(to_string(c.family), name);
+    EXPECT_FALSE(c.dictionary.enabled);
+    // The pose autoencoder and its training equal the paper presets', so every system's FGD is
+    // measured in the same latent space.
+    const ModelConfig paper = preset("unet-dynamic");
+    EXPECT_EQ(c.pose_autoencoder.latent_dims, paper.pose_autoencoder.latent_dims);
+    EXPECT_EQ(c.pose_autoencoder.hidden, paper.pose_autoencoder.hidden);
+    EXPECT_EQ(c.training.batch_size, paper.training.batch_size);
+    EXPECT_EQ(c.training.pose_ae_epochs, paper.training.pose_ae_epochs);
+    EXPECT_EQ(c.training.pose_ae_learning_rate, paper.training.pose_ae_learning_rate);
+    EXPECT_EQ(c.training.seed, paper.training.seed);
+  }
+  EXPECT_EQ(preset("seq2seq").baseline.hidden, 200);
+  EXPECT_EQ(preset("seq2seq").baseline.layers, 2);
+  EXPECT_DOUBLE_EQ(preset("seq2seq").baseline.dropout, 0.1);
+  EXPECT_EQ(preset("trimodal").baseline.speaker_embedding_dims, 16);
+  EXPECT_EQ(preset("joint-embedding").baseline.embedding_dims, 32);
+  for (const char* name : {"tiny", "unet-dynamic", "speech2gesture", "demo"})
+    EXPECT_EQ(preset(name).family, ModelFamily::MemoryGan) << name;
+}
+
+TEST(ModelConfig, BaselineFamilyWithADictionaryIsRefusedNamingTheField) {
+  const std::string error = error_of({{"family", "trimodal"}});  // dictionary.enabled defaults to true
+  EXPECT_NE(error.find("c.json: dictionary.enabled: must be false for the trimodal family"), std::string::npos) << error;
+  EXPECT_EQ(error_of({{"family", "trimodal"}, {"dictionary", {{"enabled", false}}}}), "");
+  EXPECT_NE(error_of({{"family", "lstm"}}).find("family: must be one of memory-gan, seq2seq, joint-embedding, trimodal"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"baseline", {{"text_kernel", 4}}}}).find("baseline.text_kernel: must be odd"), std::string::npos);
+  EXPECT_NE(error_of({{"baseline", {{"hiden", 4}}}}).find("baseline.hiden: is not a known setting"), std::string::npos);
+}
+
+TEST(ModelConfig, FamilyAndBaselineSizesAreArchitectureButLossWeightsAreNot) {
+  ModelConfig c = preset("trimodal");
+  const ModelConfig back = parse_model_config(model_config_to_json(c), "round trip");
+  EXPECT_EQ(model_config_to_json(back), model_config_to_json(c));
+  EXPECT_DOUBLE_EQ(back.baseline.kl_weight, c.baseline.kl_weight);
+  EXPECT_EQ(architecture_json(c)["family"], "trimodal");
+  ModelConfig other_family = c;
+  other_family.family = ModelFamily::JointEmbedding;
+  EXPECT_NE(architecture_json(other_family), architecture_json(c));
+  ModelConfig other_size = c;
+  other_size.baseline.speaker_count += 1;
+  EXPECT_NE(architecture_json(other_size), architecture_json(c));
+  ModelConfig other_weight = c;
+  other_weight.baseline.kl_weight = 1.0;
+  EXPECT_EQ(architecture_json(other_weight), architecture_json(c));
+}

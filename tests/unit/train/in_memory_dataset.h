@@ -1,6 +1,9 @@
 #pragma once
 // A Dataset held in memory for model tests: a handful of segments whose poses follow their
 // audio (the arm swings with the spectrogram's loudness), so a model can learn them.
+// With Inputs::full (the baselines' tests) the raw audio is a full 36,267-sample window whose
+// 200 Hz tone follows the same loudness, the words say how loud each frame is ("soft", "loud"
+// while the envelope is up, pads otherwise), and segments cycle through `speakers` speakers.
 #include <cmath>
 #include <random>
 
@@ -17,10 +20,17 @@ class InMemoryDataset : public Dataset {
     std::vector<int32_t> words;
   };
 
+  struct Inputs {
+    bool full = false;   // full-length audio and loudness words
+    int speakers = 1;
+  };
+
   // `count` segments per split (train and val share the generator, different phases).
-  InMemoryDataset(int count, uint64_t seed = 3) {
+  InMemoryDataset(int count, uint64_t seed = 3) : InMemoryDataset(count, Inputs{}, seed) {}
+  InMemoryDataset(int count, Inputs inputs, uint64_t seed = 3) : inputs_(inputs) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(0.f, 1.f);
+    if (inputs_.full) vocabulary_ = {"", "soft", "loud"};
     for (int split = 0; split < 2; ++split)
       for (int s = 0; s < count; ++s) records_[split].push_back(make(rng, u));
   }
@@ -28,12 +38,13 @@ class InMemoryDataset : public Dataset {
   int64_t size(Split split) const override { return split == Split::Test ? 0 : int64_t(records_[int(split)].size()); }
   SegmentView segment(Split split, int64_t index) const override {
     const Record& r = records_[int(split)].at(index);
-    return {r.poses.data(), r.log_mel.data(), r.text.data(), r.words.data(), r.audio.data(), 0, 0, int32_t(index * 10)};
+    return {r.poses.data(), r.log_mel.data(), r.text.data(), r.words.data(), r.audio.data(),
+            int32_t(index % inputs_.speakers), 0, int32_t(index * 10)};
   }
-  int audio_samples() const override { return 4; }
+  int audio_samples() const override { return inputs_.full ? kSegmentAudioSamples : 4; }
   const std::vector<std::string>& vocabulary() const override { return vocabulary_; }
   const std::vector<std::string>& clip_names() const override { return clips_; }
-  int speaker_count() const override { return 1; }
+  int speaker_count() const override { return inputs_.speakers; }
   const nlohmann::json& manifest() const override { return manifest_; }
 
  private:
@@ -57,11 +68,20 @@ class InMemoryDataset : public Dataset {
       }
     r.text.assign(kTextFeatureDims, 0.f);
     r.text[int(loud * 10) % kTextFeatureDims] = 1.f;
-    r.audio.assign(4, 0.f);
+    r.audio.assign(size_t(audio_samples()), 0.f);
     r.words.assign(kSegmentFrames, 0);
+    if (inputs_.full) {
+      for (size_t i = 0; i < r.audio.size(); ++i) {
+        const int frame = std::min(kSegmentFrames - 1, int(i * 15 / 16000));
+        r.audio[i] = 0.8f * loud * envelope[frame] * std::sin(2.f * 3.14159265f * 200.f * float(i) / 16000.f);
+      }
+      for (int f = 0; f < kSegmentFrames; ++f)
+        if (envelope[f] > 0.5f) r.words[f] = loud > 0.5f ? 2 : 1;
+    }
     return r;
   }
 
+  Inputs inputs_;
   std::vector<Record> records_[2];
   std::vector<std::string> vocabulary_{""}, clips_{"memory"};
   nlohmann::json manifest_ = nlohmann::json::object();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/input_error.h"
+#include "core/figure/stick_pose.h"
 #include "core/image/bitmap_font.h"
 #include "core/skeleton/direction_vectors.h"
 
@@ -15,46 +16,14 @@ using image::Point;
 
 namespace {
 
-// Colour groups: torso and head, the character's left arm, its right arm.
-enum Group { kTorso = 0, kLeftArm = 1, kRightArm = 2 };
-
-Group bone_group(int bone) {
-  const int child = ted10::bones()[bone].child;
-  if (child >= ted10::kLeftShoulder && child <= ted10::kLeftWrist) return kLeftArm;
-  if (child >= ted10::kRightShoulder && child <= ted10::kRightWrist) return kRightArm;
-  return kTorso;
-}
-
-const LinearColor& group_color(int group) {
-  static const LinearColor colors[3] = {image::srgb8(0x33, 0x33, 0x33), image::srgb8(0x1f, 0x5f, 0xc4),
-                                        image::srgb8(0xd0, 0x3a, 0x2a)};
-  return colors[group];
-}
-
 const LinearColor kTextColor = image::srgb8(0x22, 0x22, 0x22);
 
-// Draws one pose into the three group masks (max-merged, so joints do not darken).
-void draw_pose(std::vector<CoverageMask>& masks, const StripLayout& layout, const PoseSequence& poses,
-               int frame, int row, int column) {
-  const JointPositions joints = joint_positions(poses, frame);
+// Draws one pose of a row into its cell.
+void draw_cell_pose(std::vector<CoverageMask>& masks, const StripLayout& layout, const PoseSequence& poses,
+                    int frame, int row, int column) {
   const float line_width = std::max(1.5f, 0.03f * layout.pixels_per_unit());
-  auto at = [&](int joint) { return layout.project(row, column, joints[joint].x(), joints[joint].y()); };
-  for (int b = 0; b < ted10::kBoneCount; ++b) {
-    const auto& bone = ted10::bones()[b];
-    CoverageMask& mask = masks[bone_group(b)];
-    image::stroke_segment(mask, at(bone.parent), at(bone.child), line_width);
-    image::fill_disc(mask, at(bone.child), 0.9f * line_width);
-  }
-  image::fill_disc(masks[kTorso], at(ted10::kSpine), 0.9f * line_width);
-}
-
-void composite_masks(image::RgbaImage& image, std::vector<CoverageMask>& masks, float alpha) {
-  for (int group = 0; group < 3; ++group) {
-    LinearColor color = group_color(group);
-    color.a = alpha;
-    image::composite(image, masks[group], color);
-    masks[group].clear();
-  }
+  draw_pose(masks, joint_positions(poses, frame),
+            [&](float x, float y) { return layout.project(row, column, x, y); }, line_width);
 }
 
 void draw_centred_text(CoverageMask& mask, const std::string& text, float centre_x, int top, int scale) {
@@ -72,7 +41,7 @@ StripLayout::StripLayout(const StripStyle& style, int rows, int frame_columns)
     : unit_(style.cell_height / 2.0f), frame_columns_(frame_columns) {
   constexpr int kMargin = 8;
   font_scale_ = std::max(1, static_cast<int>(std::lround(unit_ / 50.0f)));
-  cell_width_ = static_cast<int>(std::lround(2.2f * unit_));
+  cell_width_ = static_cast<int>(std::lround(2 * kPoseWindowHalfWidth * unit_));
   cell_height_ = style.cell_height;
   title_height_ = image::text_height(font_scale_) + 6;
   label_height_ = image::text_height(font_scale_) + 6;
@@ -91,7 +60,7 @@ image::Point StripLayout::cell_origin(int row, int column) const {
 
 image::Point StripLayout::project(int row, int column, float x_gltf, float y_gltf) const {
   const Point origin = cell_origin(row, column);
-  return {origin.x + 1.1f * unit_ + x_gltf * unit_, origin.y + 1.25f * unit_ - y_gltf * unit_};
+  return {origin.x + (kPoseWindowHalfWidth + x_gltf) * unit_, origin.y + (kPoseWindowAbove - y_gltf) * unit_};
 }
 
 int StripLayout::label_top(int row) const {
@@ -115,7 +84,7 @@ image::RgbaImage draw_stick_figure_strips(const std::vector<StripRow>& rows, con
   const std::vector<int> frames = range.frames();
   const StripLayout layout(style, static_cast<int>(rows.size()), static_cast<int>(frames.size()));
   image::RgbaImage figure(layout.width(), layout.height());
-  std::vector<CoverageMask> masks(3, CoverageMask(layout.width(), layout.height()));
+  std::vector<CoverageMask> masks = pose_masks(layout.width(), layout.height());
   CoverageMask text(layout.width(), layout.height());
   const int scale = layout.font_scale();
 
@@ -124,11 +93,11 @@ image::RgbaImage draw_stick_figure_strips(const std::vector<StripRow>& rows, con
     image::draw_text(text, rows[row].label, static_cast<int>(layout.cell_origin(row, 0).x) + 4,
                      layout.title_top(row), scale);
     for (int column = 0; column < static_cast<int>(frames.size()); ++column) {
-      draw_pose(masks, layout, poses, frames[column], row, column);
+      draw_cell_pose(masks, layout, poses, frames[column], row, column);
       draw_centred_text(text, std::to_string(frames[column]),
                         layout.cell_origin(row, column).x + layout.cell_width() / 2.0f, layout.label_top(row), scale);
     }
-    composite_masks(figure, masks, 1.0f);
+    composite_pose(figure, masks, 1.0f);
     if (style.stacked) {
       // Every pose of the range, not only the sampled ones. Each is faint enough that the
       // overlay reads as a density: where the poses agree it darkens, where they spread it fades.
@@ -137,8 +106,8 @@ image::RgbaImage draw_stick_figure_strips(const std::vector<StripRow>& rows, con
       const float alpha = std::clamp(3.0f / std::max(count, 1), 0.05f, 0.6f);
       const int column = static_cast<int>(frames.size());
       for (int f = range.begin; f < last; ++f) {
-        draw_pose(masks, layout, poses, f, row, column);
-        composite_masks(figure, masks, alpha);
+        draw_cell_pose(masks, layout, poses, f, row, column);
+        composite_pose(figure, masks, alpha);
       }
       draw_centred_text(text, std::to_string(range.begin) + "-" + std::to_string(last - 1),
                         layout.cell_origin(row, column).x + layout.cell_width() / 2.0f, layout.label_top(row), scale);

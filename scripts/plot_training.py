@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Draws the training curves of a `gesturegen train` run folder (RUN/log.jsonl) to a PNG:
 the pose-autoencoder loss, the generator's L1 and adversarial terms, the discriminator loss,
-the triplet loss, and the validation L1 of each epoch against the mean-pose baseline.
+the triplet loss, the validation L1 of each epoch against the mean-pose baseline, and the paper's
+metrics on the validation split each epoch (e_syn, FGD, e_div at each threshold).
 
     /usr/bin/python3 scripts/plot_training.py RUN [--out RUN/training.png]
 """
@@ -58,7 +59,7 @@ def main():
     records = read_log(log)
     out = args.out or args.run / "training.png"
 
-    fig, axes = plt.subplots(2, 2, figsize=(12, 7))
+    fig, axes = plt.subplots(2, 3, figsize=(17, 7))
     ax = axes[0][0]
     x, y = series(records, "pose-ae", "loss_pose_ae")
     ax.plot(x, y, alpha=0.3, color="C0")
@@ -88,6 +89,29 @@ def main():
     if baseline:
         ax.axhline(baseline[-1], color="grey", linestyle="--", label="always the mean pose")
     ax.set_xlabel("epoch of its stage"), ax.set_title("validation"), ax.legend()
+
+    validations = [r for r in records if r.get("stage") == "gan" and r.get("event") == "validation" and "e_syn" in r]
+    epochs = [r["epoch"] + 1 for r in validations]
+    ax = axes[0][2]
+    if validations:
+        ax.plot(epochs, [r["e_syn"] for r in validations], marker="o", color="C5", label="e_syn (lower is better)")
+        ax.set_ylabel("e_syn")
+        fgd = [(e, r["fgd"]) for e, r in zip(epochs, validations) if r.get("fgd") is not None]
+        if fgd:
+            twin = ax.twinx()
+            twin.plot(*zip(*fgd), marker="s", color="C6", label="FGD")
+            twin.set_ylabel("FGD"), twin.legend(loc="upper right")
+        ax.legend(loc="upper left")
+    ax.set_xlabel("GAN epoch"), ax.set_title("validation: synchronisation and FGD")
+
+    ax = axes[1][2]
+    for threshold in (validations[-1]["e_div"] if validations else {}):
+        ys = [(e, r["e_div"][threshold]) for e, r in zip(epochs, validations) if r["e_div"].get(threshold) is not None]
+        if ys:
+            ax.plot(*zip(*ys), marker="o", label=f"e_div at {threshold}°")
+    ax.set_xlabel("GAN epoch"), ax.set_title("validation: e_div (higher is more diverse)")
+    if validations:
+        ax.legend()
 
     fig.suptitle(f"gesturegen train: {args.run}")
     fig.tight_layout()

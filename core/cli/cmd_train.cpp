@@ -26,6 +26,7 @@ void add_train_command(CLI::App& app) {
     std::string config, data, out, stage = "all";
     bool resume = false;
     int threads = 0;
+    std::string init_audio_encoder;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -40,6 +41,9 @@ void add_train_command(CLI::App& app) {
   sub->add_option("--threads", options->threads, "CPU threads for libtorch (default: libtorch's choice)");
   sub->add_option("--stage", options->stage, "pose-ae, gan (needs a finished pose-ae in RUN) or all")
       ->check(CLI::IsMember({"pose-ae", "gan", "all"}));
+  sub->add_option("--init-audio-encoder", options->init_audio_encoder,
+                  "Start the audio encoder from pretrained weights (safetensors: a model.safetensors with the same\n"
+                  "backbone sizes, or the encoder's tensors alone); ignored by --resume");
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     const ModelConfig config = read_model_config(options->config);
@@ -48,6 +52,7 @@ void add_train_command(CLI::App& app) {
     train.run_dir = options->out;
     train.resume = options->resume;
     train.threads = options->threads;
+    train.init_audio_encoder = options->init_audio_encoder;
     train.stage = options->stage == "pose-ae" ? TrainingStage::PoseAutoencoder
                   : options->stage == "gan"   ? TrainingStage::Gan
                                               : TrainingStage::All;
@@ -57,6 +62,7 @@ void add_train_command(CLI::App& app) {
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     train.provenance = {{"config", options->config}, {"data", options->data}, {"started", stamp},
                         {"train_segments", data->size(Split::Train)}, {"gesturegen", GESTUREGEN_VERSION}};
+    if (!options->init_audio_encoder.empty()) train.provenance["init_audio_encoder"] = options->init_audio_encoder;
     g_stop_training = false;
     auto previous = std::signal(SIGINT, on_train_interrupt);
     train.should_stop = [] { return g_stop_training.load(); };

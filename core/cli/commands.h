@@ -18,9 +18,7 @@ void add_export_texture_command(CLI::App& app);
 void add_figure_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
-
-// Subcommands that later work fills in: they exist so that `--help` lists the whole tool, and
-// say plainly that they are not built yet (exit 3) instead of producing anything.
-void add_pending_commands(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace gesturegen::cli

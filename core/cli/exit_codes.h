@@ -7,7 +7,7 @@ namespace gesturegen::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;   // something went wrong that is not the input's fault
 constexpr int kExitBadInput = 2;  // an InputError: the message names the file, field, problem
-constexpr int kExitNotBuilt = 3;  // a subcommand whose implementation has not landed yet
+constexpr int kExitNotBuilt = 3;  // a subcommand this build lacks (the generator without libtorch)
 
 struct PendingCommand : std::runtime_error {
   PendingCommand(std::string name, const std::string& message)

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   cli::add_figure_command(app);
   cli::add_study_command(app);
   cli::add_demo_command(app);
-  cli::add_pending_commands(app);
+  cli::add_evaluate_command(app);
+  cli::add_bench_command(app);
 
   try {
     app.parse(argc, argv);

@@ -19,6 +19,7 @@ constexpr int kMels = 128;
 constexpr int kSegmentAudioSamples = 36267;  // raw 16 kHz samples per segment: ceil(34 / 15 s × 16,000)
 
 enum class Split { Train = 0, Val = 1, Test = 2 };
+const char* split_name(Split split);  // "train" | "val" | "test", as in the manifest
 
 // One segment, viewed in place. Poses are ted10 direction vectors in the dataset frame
 // (up −y), NOT mean-subtracted; times are frames at 15 fps.

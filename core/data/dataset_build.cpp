@@ -73,8 +73,6 @@ std::vector<Split> split_clips(int clips, double val, double test, uint64_t seed
   return split;
 }
 
-const char* split_name(Split split) { return split == Split::Train ? "train" : (split == Split::Val ? "val" : "test"); }
-
 }  // namespace
 
 nlohmann::json build_dataset(const DatasetBuildOptions& options) {

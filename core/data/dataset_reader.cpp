@@ -17,6 +17,8 @@
 
 namespace gesturegen {
 
+const char* split_name(Split split) { return split == Split::Train ? "train" : (split == Split::Val ? "val" : "test"); }
+
 namespace fs = std::filesystem;
 
 namespace {

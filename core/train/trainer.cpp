@@ -14,6 +14,8 @@
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
+#include "core/train/evaluation_network.h"
+#include "core/train/pretrained_start.h"
 #include "core/train/segment_batch.h"
 
 namespace gesturegen {
@@ -172,6 +174,15 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
     }
   }
   if (options.stage == TrainingStage::Gan && pos.stage == TrainingStage::PoseAutoencoder) pos.stage = TrainingStage::Gan;
+  if (!options.init_audio_encoder.empty() && !options.resume) {
+    // A resumed run already holds what the pretrained start gave it.
+    if (!network->generator())
+      throw InputError("arguments", "--init-audio-encoder", "applies to the memory-network generator's audio encoder only");
+    const int64_t copied = load_pretrained_part(*network->generator()->audio_encoder(), "generator.audio_encoder.",
+                                                options.init_audio_encoder);
+    if (options.progress)
+      *options.progress << "audio encoder: " << copied << " tensors from " << options.init_audio_encoder.string() << "\n";
+  }
   write_text_atomically(options.run_dir / "config.json", model_config_to_json(config).dump(2) + "\n");
   std::ofstream log(log_path, std::ios::app);
   auto log_line = [&](const nlohmann::json& j) { log << j.dump() << "\n"; log.flush(); };
@@ -298,6 +309,13 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
       } else {
         result.validation_l1 = validation_l1(network, data, val_split, t.batch_size);
         val["l1"] = result.validation_l1;
+        // The paper's numbers on the same split, so a run shows diversity and sync as it trains.
+        EvaluationOptions evaluation;
+        evaluation.splits = {val_split};
+        evaluation.batch_size = t.batch_size;
+        const nlohmann::json metrics = to_json(evaluate_network(network, data, "dataset", evaluation));
+        for (const char* key : {"fgd", "joint_mae"}) val[key] = metrics[key];
+        for (const char* key : {"e_syn", "e_absdiv", "e_div"}) val[key] = metrics["generated"][key];
       }
       check_finite(result.validation_l1, "the validation L1", std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch));
       log_line(val);

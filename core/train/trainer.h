@@ -38,6 +38,8 @@ struct TrainOptions {
   std::function<bool()> should_stop;           // polled after every batch (Ctrl-C, tests)
   nlohmann::json provenance = nlohmann::json::object();  // recorded in checkpoints
   int threads = 0;                             // > 0: torch intra-op threads
+  std::filesystem::path init_audio_encoder;    // non-empty: a fresh run's audio encoder starts
+                                               // from these weights (pretrained_start.h)
 };
 
 struct TrainResult {

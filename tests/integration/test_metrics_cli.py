@@ -87,8 +87,8 @@ class MetricsCli(unittest.TestCase):
         self.assertEqual(a["e_absdiv"], b["e_absdiv"])
 
 
-class PendingCommands(unittest.TestCase):
-    def test_every_planned_subcommand_is_listed_in_help(self):
+class CommandList(unittest.TestCase):
+    def test_every_subcommand_of_the_design_is_listed_in_help(self):
         out = run_cli("--help").stdout
         for name in ["corpus", "dataset", "train", "generate", "evaluate", "metrics", "retarget",
                      "export-bvh", "import-bvh", "rig", "study", "bench", "demo"]:

@@ -1,0 +1,31 @@
+#pragma once
+// `gesturegen bench`: how fast the generator runs on this machine (DESIGN §9: speed is measured
+// and reported, never asserted in a test). Torch-free header for the CLI.
+//   gemm            a square float GEMM's GFLOP/s: what this machine's BLAS can do
+//   segments_per_s  each backbone's preset (UNet, AST, Mixed; dynamic memory) generating
+//                   34-frame segments at batch 1 and 64, beside the generator's FLOPs per
+//                   segment and the GFLOP/s it achieves (flop_counter.h)
+//   lookup          the dictionary's k-NN read per query at 10 k, 199,384 (TED's training set)
+//                   and 1 M slots, batch 1 and 64 (the query encoder included)
+//   end_to_end      `gesturegen generate` on 60 s of speech in a child process: process start
+//                   to clip on disk, and the real-time factor (speech seconds per wall second)
+// Weights are the presets' initial ones (speed does not depend on trained values); the
+// end-to-end run uses the model a plain `generate` would (the bundled demo model).
+#include <filesystem>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+namespace gesturegen {
+
+struct BenchOptions {
+  std::filesystem::path executable;   // this gesturegen, for the end-to-end child process
+  std::filesystem::path model;        // end-to-end model (empty: default_model_path())
+  double min_seconds = 1.0;           // each measurement repeats until it took this long
+  bool quick = false;                 // smaller sizes (1 M lookup skipped): a smoke run
+  std::ostream* progress = nullptr;
+};
+
+nlohmann::json run_benchmarks(const BenchOptions& options);
+
+}  // namespace gesturegen

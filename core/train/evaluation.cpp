@@ -1,0 +1,151 @@
+#include "core/train/evaluation.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+#include "core/common/input_error.h"
+#include "core/data/clip.h"
+#include "core/metrics/frechet_distance.h"
+#include "core/skeleton/normalisation.h"
+#include "core/train/checkpoint.h"
+#include "core/train/evaluation_network.h"
+#include "core/train/segment_batch.h"
+
+namespace gesturegen {
+
+namespace {
+
+PoseSequence row_as_sequence(const torch::Tensor& segment) {
+  PoseSequence out(segment.size(0), segment.size(1));
+  const torch::Tensor contiguous = segment.contiguous();
+  std::memcpy(out.data(), contiguous.data_ptr<float>(), sizeof(float) * out.size());
+  return out;
+}
+
+torch::Tensor sequences_as_batch(const std::vector<PoseSequence>& sequences) {
+  auto batch = torch::empty({int64_t(sequences.size()), kSegmentFrames, ted10::kPoseDims});
+  for (size_t i = 0; i < sequences.size(); ++i)
+    std::memcpy(batch[int64_t(i)].data_ptr<float>(), sequences[i].data(), sizeof(float) * sequences[i].size());
+  return batch;
+}
+
+void append_rows(std::vector<float>& out, const torch::Tensor& latents) {
+  const torch::Tensor contiguous = latents.contiguous();
+  out.insert(out.end(), contiguous.data_ptr<float>(), contiguous.data_ptr<float>() + contiguous.numel());
+}
+
+Eigen::MatrixXd as_matrix(const std::vector<float>& values, int64_t cols) {
+  const int64_t rows = cols ? int64_t(values.size()) / cols : 0;
+  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), rows, cols)
+      .cast<double>();
+}
+
+Clip segment_clip(const PoseSequence& dir_vecs, const Dataset& data, Split split, int64_t index, const char* role,
+                  const nlohmann::json& model_provenance) {
+  const SegmentView view = data.segment(split, index);
+  Clip clip;
+  clip.dir_vecs = dir_vecs;
+  clip.provenance = {{"role", role},
+                     {"split", split_name(split)},
+                     {"segment", index},
+                     {"source_clip", data.clip_names().at(size_t(view.clip))},
+                     {"first_frame", view.first_frame}};
+  if (std::string(role) == "generated") clip.provenance["model"] = model_provenance;
+  return clip;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const EvaluationReport& report) {
+  nlohmann::json out;
+  out["segments"] = report.segments;
+  out["seconds"] = report.seconds;
+  out["segments_per_s"] = report.seconds > 0 ? double(report.segments) / report.seconds : 0.0;
+  out["generated"] = to_json(report.generated);
+  out["ground_truth"] = to_json(report.ground_truth);
+  out["fgd"] = report.fgd ? nlohmann::json(*report.fgd) : nlohmann::json(nullptr);
+  out["joint_mae"] = report.joint_mae;
+  return out;
+}
+
+EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, const std::filesystem::path& data_folder,
+                                  const EvaluationOptions& options, GestureNetwork* feature_network) {
+  int64_t total = 0;
+  std::string names;
+  for (Split split : options.splits) {
+    total += data.size(split);
+    names += (names.empty() ? "" : "+") + std::string(split_name(split));
+  }
+  if (total == 0)
+    throw InputError(data_folder.string(), "splits." + names, "has no segments to evaluate (see gesturegen dataset info)");
+  if (!options.save_clips.empty()) std::filesystem::create_directories(options.save_clips);
+
+  const auto start = std::chrono::steady_clock::now();
+  torch::NoGradGuard no_grad;
+  network->eval();
+  GestureNetwork& features = feature_network ? *feature_network : network;
+  features->eval();
+  const int64_t seed_frames = network->config().generator.seed_frames;
+  const int64_t latent_dims = features->config().pose_autoencoder.latent_dims;
+  const nlohmann::json model_provenance = {{"config", network->config().name}};
+
+  DiversityAccumulator generated_metrics(options.thresholds_deg), truth_metrics(options.thresholds_deg);
+  std::vector<float> generated_latents, truth_latents;
+  double abs_error_sum = 0;
+  int64_t abs_error_count = 0;
+  for (Split split : options.splits) {
+    for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t first) {
+      const torch::Tensor output = network->generate(batch.inputs).poses;
+      std::vector<PoseSequence> generated, truth;
+      for (int64_t i = 0; i < output.size(0); ++i) {
+        generated.push_back(add_mean_pose(row_as_sequence(output[i])));
+        truth.push_back(Eigen::Map<const PoseSequence>(data.segment(split, first + i).poses, kSegmentFrames, ted10::kPoseDims));
+        generated_metrics.add(generated.back(), truth.back());
+        truth_metrics.add(truth.back(), truth.back());
+        const auto after_seed = kSegmentFrames - seed_frames;
+        abs_error_sum += (generated.back().bottomRows(after_seed) - truth.back().bottomRows(after_seed)).cwiseAbs().sum();
+        abs_error_count += after_seed * ted10::kPoseDims;
+        if (!options.save_clips.empty()) {
+          char stem[48];
+          std::snprintf(stem, sizeof stem, "%s-%06lld", split_name(split), static_cast<long long>(first + i));
+          write_clip(options.save_clips / (std::string(stem) + ".generated.clip.json"),
+                     segment_clip(generated.back(), data, split, first + i, "generated", model_provenance));
+          write_clip(options.save_clips / (std::string(stem) + ".reference.clip.json"),
+                     segment_clip(truth.back(), data, split, first + i, "reference", model_provenance));
+        }
+      }
+      // FGD's features: the autoencoder sees what it was trained on, mean-subtracted poses.
+      auto encode = [&](const std::vector<PoseSequence>& poses) {
+        std::vector<PoseSequence> centred;
+        for (const auto& p : poses) centred.push_back(subtract_mean_pose(p));
+        return features->pose_autoencoder()->encode(sequences_as_batch(centred));
+      };
+      append_rows(generated_latents, encode(generated));
+      append_rows(truth_latents, encode(truth));
+    });
+  }
+
+  EvaluationReport report;
+  report.generated = generated_metrics.report();
+  report.ground_truth = truth_metrics.report();
+  report.segments = total;
+  report.joint_mae = abs_error_count ? abs_error_sum / double(abs_error_count) : 0.0;
+  if (total >= 2) report.fgd = frechet_distance(as_matrix(generated_latents, latent_dims), as_matrix(truth_latents, latent_dims));
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+EvaluationReport evaluate_model_file(const std::filesystem::path& model, const Dataset& data,
+                                     const std::filesystem::path& data_folder, const EvaluationOptions& options) {
+  if (!std::filesystem::exists(model))
+    throw InputError(model.string(), "", "model file does not exist (pass --model or train one with gesturegen train)");
+  LoadedCheckpoint loaded = load_checkpoint(model);
+  if (options.feature_model.empty()) return evaluate_network(loaded.network, data, data_folder, options);
+  if (!std::filesystem::exists(options.feature_model))
+    throw InputError(options.feature_model.string(), "", "feature model file does not exist");
+  LoadedCheckpoint features = load_checkpoint(options.feature_model);
+  return evaluate_network(loaded.network, data, data_folder, options, &features.network);
+}
+
+}  // namespace gesturegen

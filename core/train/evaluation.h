@@ -1,0 +1,55 @@
+#pragma once
+// The evaluation harness (DESIGN §6, paper §4.1 and Tables 2–3): a model generates every
+// segment of a dataset split with the segment's first l_seed ground-truth frames as its seed (as
+// in training and the paper), and the generated segments are scored against the ground truth:
+//   e_syn, e_absdiv, e_div   at each threshold, e_syn and e_absdiv averaged over segments and
+//                            e_div their ratio (diversity_metrics.h); the same metrics of the
+//                            ground truth against itself (e_syn = 0, its own e_absdiv);
+//   fgd                      Fréchet distance between the pose-feature latents (the pose
+//                            autoencoder's 32-d encoding) of generated and ground-truth segments;
+//   joint_mae                mean |ŷ − y| over the dir-vec components of the frames after the
+//                            seed (frames l_seed … 33);
+//   seconds, segments_per_s  wall time of generation and scoring for the split.
+// Scores are taken on what a user gets: the model's output with the mean pose added back and
+// every bone rescaled to unit length (add_mean_pose), exactly what --save-clips writes, so the
+// numbers can be recomputed from the saved clips.
+// This header is torch-free so the CLI can include it (evaluation_network.h takes a network).
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/data/dataset.h"
+#include "core/metrics/diversity_metrics.h"
+
+namespace gesturegen {
+
+struct EvaluationOptions {
+  std::vector<Split> splits = {Split::Test};         // several: their segments pooled ("all")
+  std::vector<double> thresholds_deg = {90.0, 120.0};
+  int64_t batch_size = 64;
+  std::filesystem::path save_clips;    // non-empty: one generated and one reference clip per segment
+  std::filesystem::path feature_model; // non-empty: FGD in THIS model's pose-AE latent (so systems
+                                       // compare in one space); empty: the evaluated model's own
+};
+
+struct EvaluationReport {
+  DiversityReport generated;     // generated against ground truth
+  DiversityReport ground_truth;  // ground truth against itself
+  std::optional<double> fgd;     // nullopt with fewer than 2 segments
+  double joint_mae = 0;
+  int64_t segments = 0;
+  double seconds = 0;
+};
+
+// {"segments", "seconds", "segments_per_s", "generated": {e_syn, e_absdiv, e_div},
+//  "ground_truth": {…}, "fgd", "joint_mae"}
+nlohmann::json to_json(const EvaluationReport& report);
+
+// Loads the model file (and the feature model) and evaluates it. Throws InputError for a
+// missing/bad model and for splits that hold no segment.
+EvaluationReport evaluate_model_file(const std::filesystem::path& model, const Dataset& data,
+                                     const std::filesystem::path& data_folder, const EvaluationOptions& options);
+
+}  // namespace gesturegen

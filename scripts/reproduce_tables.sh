@@ -2,6 +2,7 @@
 # The paper's Tables 2 and 3 on a dataset of yours, with one command:
 #
 #   scripts/reproduce_tables.sh DATASET [--scale small|paper] [--runs DIR] [--out docs/results.md]
+#                               [--systems NAME,NAME,...]
 #
 # Trains (or reuses, when RUNS/NAME/model.safetensors exists; an interrupted run resumes) the
 # ten systems of the two tables —
@@ -18,18 +19,21 @@
 #          and a fast machine. This build's libtorch is CPU-only, so "GPU" means building
 #          gesturegen against a CUDA libtorch yourself.
 # RUNS defaults to out/tables/<scale>; everything there can be deleted to start over.
+# --systems trains and evaluates only those (e.g. to spread the work over several sittings); the
+# page is written once every system of both tables has its report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { echo "usage: $0 DATASET [--scale small|paper] [--runs DIR] [--out FILE.md]" >&2; exit 2; }
+usage() { echo "usage: $0 DATASET [--scale small|paper] [--runs DIR] [--out FILE.md] [--systems A,B,...]" >&2; exit 2; }
 [[ $# -ge 1 ]] || usage
 dataset=$1; shift
-scale=small runs="" out=docs/results.md
+scale=small runs="" out=docs/results.md only=""
 while [[ $# -gt 0 ]]; do
   case $1 in
     --scale) scale=${2:?}; shift 2 ;;
     --runs) runs=${2:?}; shift 2 ;;
     --out) out=${2:?}; shift 2 ;;
+    --systems) only=${2:?}; shift 2 ;;
     *) usage ;;
   esac
 done
@@ -42,6 +46,15 @@ mkdir -p "$runs"
 
 systems=(seq2seq speech2gesture joint-embedding trimodal unet-dynamic unet-static ast-dynamic ast-static mixed-dynamic mixed-static)
 feature_system=unet-static
+selected=("${systems[@]}")
+if [[ -n $only ]]; then
+  IFS=, read -r -a selected <<< "$only"
+  for name in "${selected[@]}"; do
+    [[ " ${systems[*]} " == *" $name "* ]] || { echo "$0: --systems: '$name' is not one of: ${systems[*]}" >&2; exit 2; }
+  done
+  # FGD's feature space comes from one run, so it is trained first whatever was asked.
+  [[ " ${selected[*]} " == *" $feature_system "* ]] || selected=("$feature_system" "${selected[@]}")
+fi
 
 # The preset with the scale's schedule, written beside the run (the run records it too).
 scaled_config() {
@@ -78,10 +91,15 @@ train_system() {
   touch "$run/finished"
 }
 
-for name in "${systems[@]}"; do train_system "$name"; done
-for name in "${systems[@]}"; do
+for name in "${selected[@]}"; do train_system "$name"; done
+for name in "${selected[@]}"; do
   echo "== $name: evaluating on the test split"
   "$cli" evaluate --model "$runs/$name/model.safetensors" --data "$dataset" --split test \
     --feature-model "$runs/$feature_system/model.safetensors" --out "$runs/$name/report.json"
+done
+for name in "${systems[@]}"; do
+  if [[ ! -f $runs/$name/report.json ]]; then
+    echo "$0: $name has no report yet; the page is written when all ${#systems[@]} systems have one" >&2; exit 0
+  fi
 done
 /usr/bin/python3 scripts/results_tables.py --runs "$runs" --data "$dataset" --scale "$scale" --out "$out" "${systems[@]}"

@@ -156,6 +156,7 @@ nlohmann::json end_to_end(const BenchOptions& options) {
   const auto start = Clock::now();
   const pid_t child = fork();
   if (child == 0) {
+    dup2(STDERR_FILENO, STDOUT_FILENO);  // the child's report must not mix into `bench --json` on stdout
     execv(argv[0], argv.data());
     _exit(127);
   }

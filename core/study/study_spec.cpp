@@ -100,6 +100,12 @@ StudySpec parse_study_spec(const json& document, const std::string& source, cons
         throw InputError(source, "character", "must be \"default\" or a .glb/.gltf file");
     }
   }
+  if (document.contains("bonemap")) {
+    // "auto", a preset name, or a bone-map file (relative to the spec), as `retarget --bonemap`.
+    const std::string bone_map = string_field(document["bonemap"], source, "bonemap");
+    if (bone_map.empty()) throw InputError(source, "bonemap", "must be \"auto\", a preset name or a .json file");
+    spec.bone_map = fs::path(bone_map).extension() == ".json" ? resolve(base_dir, bone_map).string() : bone_map;
+  }
   if (document.contains("stickman")) {
     if (!document["stickman"].is_boolean()) throw InputError(source, "stickman", "must be true or false");
     spec.stickman = document["stickman"].get<bool>();
@@ -143,6 +149,8 @@ json study_spec_to_json(const StudySpec& spec) {
   json document = {{"format", "gesturegen-study"}, {"version", kStudyFormatVersion},
                    {"audio", fs::absolute(spec.audio).string()}, {"conditions", json::array()},
                    {"character", spec.character == "default" ? spec.character : fs::absolute(spec.character).string()},
+                   {"bonemap", fs::path(spec.bone_map).extension() == ".json" ? fs::absolute(spec.bone_map).string()
+                                                                               : spec.bone_map},
                    {"stickman", spec.stickman}, {"resolution", {spec.width, spec.height}},
                    {"engine", spec.engine}, {"seed", spec.seed}};
   if (spec.transcript) document["transcript"] = fs::absolute(*spec.transcript).string();

@@ -4,7 +4,7 @@
 // on reading, so the rest of the program sees absolute (or caller-relative) paths only.
 //   {"format": "gesturegen-study", "version": 1, "audio": WAV, "transcript": T?,
 //    "conditions": [{"name": N, "clip": CLIP, "label": L?, "e_div": E?}…],
-//    "character": "default" | PATH, "stickman": bool, "resolution": [W, H],
+//    "character": "default" | PATH, "bonemap": "auto" | PRESET | MAP.json, "stickman": bool, "resolution": [W, H],
 //    "engine": "BLENDER_WORKBENCH" | "BLENDER_EEVEE", "fps": F?, "seed": S?}
 #include <filesystem>
 #include <optional>
@@ -29,6 +29,7 @@ struct StudySpec {
   std::optional<std::filesystem::path> transcript; // resolved
   std::vector<StudyCondition> conditions;          // ≥ 2
   std::string character = "default";               // "default" or a resolved .glb/.gltf path
+  std::string bone_map = "auto";                   // for the character: "auto", a preset or a resolved .json
   bool stickman = false;
   int width = 640, height = 480;                   // pixels per condition video, both even
   std::string engine = "BLENDER_WORKBENCH";

@@ -40,6 +40,7 @@ TEST(StudySpec, ReadsDefaultsAndResolvesPathsAgainstTheSpecFolder) {
   EXPECT_EQ(spec.conditions[1].clip, "/abs/b.clip.json");
   EXPECT_EQ(spec.conditions[0].label, "a");
   EXPECT_EQ(spec.character, "default");
+  EXPECT_EQ(spec.bone_map, "auto");
   EXPECT_EQ(spec.engine, "BLENDER_WORKBENCH");
   EXPECT_EQ(spec.width, 640);
   EXPECT_FALSE(spec.fps);
@@ -48,6 +49,16 @@ TEST(StudySpec, ReadsDefaultsAndResolvesPathsAgainstTheSpecFolder) {
   const StudySpec again = parse_study_spec(study_spec_to_json(spec), "study.json", "/elsewhere");
   EXPECT_EQ(again.audio, spec.audio);
   EXPECT_EQ(again.conditions[1].clip, spec.conditions[1].clip);
+}
+
+TEST(StudySpec, ABoneMapFileIsResolvedAgainstTheSpecFolderAPresetIsKept) {
+  json d = minimal_spec();
+  d["bonemap"] = "rigs/hero.bonemap.json";
+  const StudySpec file = parse_study_spec(d, "s.study.json", "/base");
+  EXPECT_EQ(file.bone_map, "/base/rigs/hero.bonemap.json");
+  EXPECT_EQ(parse_study_spec(study_spec_to_json(file), "study.json", "/elsewhere").bone_map, file.bone_map);
+  d["bonemap"] = "mixamo";
+  EXPECT_EQ(parse_study_spec(d, "s.study.json", "/base").bone_map, "mixamo");
 }
 
 TEST(StudySpec, RejectsBadFieldsByName) {
@@ -69,6 +80,8 @@ TEST(StudySpec, RejectsBadFieldsByName) {
   d = minimal_spec(); d["seed"] = -3; expect_field_error(d, "seed");
   d = minimal_spec(); d["character"] = "hero.fbx"; expect_field_error(d, "character");
   d = minimal_spec(); d["stickman"] = "yes"; expect_field_error(d, "stickman");
+  d = minimal_spec(); d["bonemap"] = 3; expect_field_error(d, "bonemap");
+  d = minimal_spec(); d["bonemap"] = ""; expect_field_error(d, "bonemap");
 }
 
 TEST(StudyKey, HasEveryPairOnceAndIsDeterministicPerSeed) {

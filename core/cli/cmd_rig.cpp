@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "core/cli/commands.h"
+#include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "retarget/bone_map_choice.h"
 #include "retarget/default_rig.h"
@@ -44,6 +45,7 @@ void add_rig_command(CLI::App& app) {
   struct InspectOptions {
     std::filesystem::path rig;
     std::string bone_map = "auto";
+    std::filesystem::path bone_map_out;
   };
   auto inspect = std::make_shared<InspectOptions>();
   CLI::App* inspect_cmd = rig->add_subcommand(
@@ -51,6 +53,8 @@ void add_rig_command(CLI::App& app) {
   inspect_cmd->add_option("rig", inspect->rig, "Rig file (.glb, .gltf or .bvh)")->required();
   inspect_cmd->add_option("--bonemap", inspect->bone_map, "auto, a preset name or a bone-map JSON")
       ->default_val("auto");
+  inspect_cmd->add_option("--bonemap-out", inspect->bone_map_out,
+                          "Also write that bone map as JSON (a file to edit, or for scripts such as the study renderer)");
   inspect_cmd->callback([inspect] {
     const Rig rig = read_rig_file(inspect->rig);
     const auto positions = world_positions(rig);
@@ -64,6 +68,8 @@ void add_rig_command(CLI::App& app) {
     const BoneMap map = choose_bone_map(rig, inspect->rig.string(), inspect->bone_map);
     const RetargetSolver solver(rig, map, inspect->rig.string());  // checks it can hold a humanoid
     fmt::print("{}\n", bone_map_to_json(map).dump(2));
+    if (!inspect->bone_map_out.empty())
+      write_text_atomically(inspect->bone_map_out, bone_map_to_json(map).dump(2) + "\n");
   });
 }
 

@@ -2,6 +2,7 @@
 // The CLI parses and reports; the work is in core/study (spec, key, questionnaire, analysis,
 // chart) and scripts/render_study.py (Blender, ffmpeg).
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -12,6 +13,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/data/clip.h"
+#include "core/figure/stick_figure_overlay.h"
 #include "core/image/png_writer.h"
 #include "core/study/preference_analysis.h"
 #include "core/study/preference_chart.h"
@@ -147,6 +149,46 @@ void add_render(CLI::App& study_app) {
 }
 
 
+// The stick-figure overlay of one condition video: one RGBA PNG per video frame
+// (DIR/frame_00000.png …), which render_study.py composites into the video's corner.
+void add_stickman(CLI::App& study_app) {
+  struct Options {
+    std::string clip, out;
+    std::vector<int> size;
+    double fps = 0;
+    int frames = 0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = study_app.add_subcommand(
+      "stickman", "Write the stick-figure overlay of a clip for a video: one RGBA PNG per video frame "
+                  "(OUT/frame_00000.png …), the clip's pose at time frame/fps on a translucent panel");
+  sub->add_option("--clip", options->clip, "Clip file (.clip.json)")->required();
+  sub->add_option("--out", options->out, "Folder for the frames (created)")->required();
+  sub->add_option("--size", options->size, "Width and height of a frame in pixels")->expected(2)->required();
+  sub->add_option("--fps", options->fps, "The video's frame rate")->required();
+  sub->add_option("--frames", options->frames, "How many video frames")->required();
+  sub->callback([options] {
+    if (options->size[0] < 8 || options->size[1] < 8 || options->size[0] > 8192 || options->size[1] > 8192)
+      throw InputError("arguments", "--size", "width and height must be 8 to 8192 pixels");
+    if (!(options->fps > 0) || !std::isfinite(options->fps))
+      throw InputError("arguments", "--fps", "must be a positive number");
+    if (options->frames < 1) throw InputError("arguments", "--frames", "must be at least 1");
+    const Clip clip = read_clip(options->clip);
+    const PoseSequence poses = convert_frame(clip.dir_vecs, clip.frame, CoordinateFrame::Gltf);
+    figure::OverlayStyle style;
+    style.width = options->size[0];
+    style.height = options->size[1];
+    const fs::path out = options->out;
+    fs::create_directories(out);
+    for (int k = 0; k < options->frames; ++k) {
+      const PoseSequence pose = figure::pose_at_time(poses, clip.fps, k / options->fps);
+      image::write_png(out / fmt::format("frame_{:05d}.png", k), figure::draw_overlay_frame(pose, style));
+    }
+    fmt::print("wrote {} overlay frames ({}×{} px) → {}\n", options->frames, style.width, style.height,
+               out.string());
+  });
+}
+
 // A condition's name from its model file: "runs/trimodal/model.safetensors" → "trimodal".
 std::string condition_name(const fs::path& model) {
   std::string stem = model.stem().string();
@@ -222,6 +264,7 @@ void add_study_command(CLI::App& app) {
   add_plan(*sub);
   add_prepare(*sub);
   add_render(*sub);
+  add_stickman(*sub);
   add_questionnaire(*sub);
   add_analyze(*sub);
 }

@@ -5,6 +5,7 @@ made; fabricated answer files give known percentages and e_div agreement."""
 import json
 import pathlib
 import shutil
+import struct
 import subprocess
 import unittest
 
@@ -92,6 +93,46 @@ class StudyPrepare(unittest.TestCase):
         result = run_cli("study", "prepare", "--study", spec, "--out", folder / "o", check=False)
         self.assertEqual(result.returncode, 2)
         self.assertIn("nope.clip.json", result.stderr)
+
+
+class StudyStickman(unittest.TestCase):
+    """The overlay frames render_study.py composites into condition videos."""
+
+    def test_one_rgba_frame_per_video_frame_at_the_video_times_held_after_the_clip(self):
+        folder = scratch(self)
+        clip = write_clip_json(folder / "c.clip.json", wobbling_dir_vecs(10, seed=4, amplitude=0.8))  # 15 fps
+        out = folder / "frames"
+        run_cli("study", "stickman", "--clip", clip, "--out", out, "--size", 64, 50, "--fps", 30, "--frames", 25)
+        frames = sorted(out.iterdir())
+        self.assertEqual([f.name for f in frames], [f"frame_{k:05d}.png" for k in range(25)])
+        header = frames[0].read_bytes()[:26]
+        self.assertEqual(header[:8], b"\x89PNG\r\n\x1a\n")
+        width, height, depth, colour = struct.unpack(">IIBB", header[16:26])
+        self.assertEqual((width, height, depth, colour), (64, 50, 8, 6))  # 8-bit RGBA
+        data = [f.read_bytes() for f in frames]
+        # Video frame k is the clip at k / 30 s: even frames are clip frames, odd ones between.
+        self.assertNotEqual(data[0], data[2])
+        self.assertNotEqual(data[1], data[0])
+        self.assertNotEqual(data[1], data[2])
+        # The clip's last frame (9) is at 0.6 s = video frame 18; after it the pose is held.
+        self.assertNotEqual(data[16], data[18])
+        self.assertEqual(data[18], data[24])
+
+    def test_bad_arguments_exit_2_naming_the_argument(self):
+        folder = scratch(self)
+        clip = write_clip_json(folder / "c.clip.json", wobbling_dir_vecs(10, seed=4))
+        base = ["study", "stickman", "--clip", clip, "--out", folder / "f"]
+        for extra, named in ((["--size", 4, 50, "--fps", 15, "--frames", 3], "--size"),
+                             (["--size", 64, 50, "--fps", 0, "--frames", 3], "--fps"),
+                             (["--size", 64, 50, "--fps", 15, "--frames", 0], "--frames")):
+            result = run_cli(*base, *extra, check=False)
+            self.assertEqual(result.returncode, 2, result.stderr)
+            self.assertIn(named, result.stderr)
+        result = run_cli("study", "stickman", "--clip", folder / "nope.clip.json", "--out", folder / "f",
+                         "--size", 64, 50, "--fps", 15, "--frames", 3, check=False)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("nope.clip.json", result.stderr)
+        self.assertFalse((folder / "f").exists() and any((folder / "f").iterdir()))
 
 
 class StudyAnalyze(unittest.TestCase):

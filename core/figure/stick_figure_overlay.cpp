@@ -20,13 +20,12 @@ PoseSequence pose_at_time(const PoseSequence& poses, double clip_fps, double sec
 }
 
 float overlay_pixels_per_unit(const OverlayStyle& style) {
-  return std::min(style.width / (2.0f * kPoseWindowHalfWidth),
-                  style.height / (kPoseWindowAbove + kPoseWindowBelow));
+  return std::min(style.width / (2.0f * kOverlayHalfWidth), style.height / (kOverlayAbove + kOverlayBelow));
 }
 
 image::Point overlay_project(const OverlayStyle& style, float x_gltf, float y_gltf) {
   const float unit = overlay_pixels_per_unit(style);
-  const float centre = (kPoseWindowAbove - kPoseWindowBelow) / 2.0f;
+  const float centre = (kOverlayAbove - kOverlayBelow) / 2.0f;
   return {style.width / 2.0f + x_gltf * unit, style.height / 2.0f + (centre - y_gltf) * unit};
 }
 

@@ -11,10 +11,14 @@
 //
 // Image: a translucent white panel (alpha `background_alpha`) filling the whole image, the pose
 // opaque on it, front view as in the strips (the character's left arm, blue, on the image's
-// right). The pose window of stick_pose.h is scaled to fit and centred:
-//   u = min(width / (2·kPoseWindowHalfWidth), height / (kPoseWindowAbove + kPoseWindowBelow)),
+// right). An inset is small, so its window is tighter than the strips' (stick_pose.h): what the
+// ted10 mean bone lengths can reach, with a little margin — hands straight out sideways reach
+// |x| ≈ 0.89, raised 0.88 above the spine, hanging 0.5 below it, the head top ≈ 0.58:
+//   x ∈ [−kOverlayHalfWidth, kOverlayHalfWidth], y ∈ [−kOverlayBelow, kOverlayAbove],
+// scaled to fit and centred:
+//   u = min(width / (2·kOverlayHalfWidth), height / (kOverlayAbove + kOverlayBelow)),
 //   a glTF-frame point (x, y) is drawn at (width/2 + x·u, height/2 + (c − y)·u),
-//   c = (kPoseWindowAbove − kPoseWindowBelow) / 2, the window's vertical centre.
+//   c = (kOverlayAbove − kOverlayBelow) / 2 = 0.2, the window's vertical centre.
 // Linear light, premultiplied alpha (rgba_image.h).
 #include "core/image/rgba_image.h"
 #include "core/image/shapes.h"
@@ -22,11 +26,15 @@
 
 namespace gesturegen::figure {
 
+constexpr float kOverlayHalfWidth = 1.0f;
+constexpr float kOverlayAbove = 1.0f;
+constexpr float kOverlayBelow = 0.6f;
+
 // The pose (one row) of `poses`, sampled at `clip_fps`, at time `seconds`, as described above.
 PoseSequence pose_at_time(const PoseSequence& poses, double clip_fps, double seconds);
 
 struct OverlayStyle {
-  int width = 120, height = 110;  // pixels
+  int width = 125, height = 100;  // pixels (the window's 2 : 1.6 fits exactly)
   float background_alpha = 0.6f;
 };
 

@@ -51,25 +51,25 @@ TEST(StickFigureOverlay, PosesAreSampledAtVideoTimesAndHeldOutsideTheClip) {
 
 TEST(StickFigureOverlay, JointsAreOpaqueWhereTheProjectionPutsThemOnATranslucentPanel) {
   OverlayStyle style;
-  style.width = 220;
-  style.height = 200;  // u = min(220 / 2.2, 200 / 2) = 100
+  style.width = 200;
+  style.height = 160;  // u = min(200 / 2, 160 / 1.6) = 100
   style.background_alpha = 0.6f;
   const PoseSequence poses = two_frames();
   const image::RgbaImage overlay = draw_overlay_frame(pose_at_time(poses, 15.0, 0.0), style);
-  ASSERT_EQ(overlay.width, 220);
-  ASSERT_EQ(overlay.height, 200);
+  ASSERT_EQ(overlay.width, 200);
+  ASSERT_EQ(overlay.height, 160);
   EXPECT_FLOAT_EQ(overlay_pixels_per_unit(style), 100.0f);
   const auto joints = walk_bones(poses, 0);
   for (int j = 0; j < 10; ++j) {
-    // Documented: (w/2 + x·u, h/2 + (0.25 − y)·u).
-    const float px = 110.0f + joints[j].x() * 100.0f, py = 100.0f + (0.25f - joints[j].y()) * 100.0f;
+    // Documented: (w/2 + x·u, h/2 + (0.2 − y)·u).
+    const float px = 100.0f + joints[j].x() * 100.0f, py = 80.0f + (0.2f - joints[j].y()) * 100.0f;
     EXPECT_NEAR(overlay.at(int(px), int(py))[3], 1.0f, 1e-5f) << "joint " << j;
   }
   // Front view: the character's left wrist is right of its right wrist; the head above the spine.
   EXPECT_GT(joints[6].x(), joints[9].x());
   EXPECT_LT(overlay_project(style, joints[3].x(), joints[3].y()).y, overlay_project(style, 0, 0).y);
   // Corners: white at the panel's alpha (premultiplied: r = g = b = alpha).
-  for (const auto& [x, y] : {std::pair{1, 1}, std::pair{218, 1}, std::pair{1, 198}, std::pair{218, 198}}) {
+  for (const auto& [x, y] : {std::pair{1, 1}, std::pair{198, 1}, std::pair{1, 158}, std::pair{198, 158}}) {
     EXPECT_NEAR(overlay.at(x, y)[3], 0.6f, 1e-5f);
     EXPECT_NEAR(overlay.at(x, y)[0], 0.6f, 1e-5f);
   }
@@ -77,8 +77,8 @@ TEST(StickFigureOverlay, JointsAreOpaqueWhereTheProjectionPutsThemOnATranslucent
 
 TEST(StickFigureOverlay, AMovedArmChangesTheImageOnlyAroundThatArm) {
   OverlayStyle style;
-  style.width = 110;
-  style.height = 100;
+  style.width = 100;
+  style.height = 80;
   const PoseSequence poses = two_frames();
   const image::RgbaImage first = draw_overlay_frame(pose_at_time(poses, 15.0, 0.0), style);
   const image::RgbaImage second = draw_overlay_frame(pose_at_time(poses, 15.0, 1.0), style);

@@ -7,9 +7,11 @@
   1. `gesturegen study prepare`: DIR/study.json, DIR/key.json (pairs, left/right from the study
      seed — decided in C++, core/study/study_key.h, never here) and DIR/questionnaire/index.html.
   2. Per condition: `gesturegen retarget` puts the clip onto the character (our retargeting, not
-     Blender constraints) → DIR/work/NAME.glb; Blender imports it, a fixed orthographic camera
-     frames the upper body, the speech is the sound strip, and Blender's FFmpeg output writes
-     DIR/conditions/NAME.mp4 (H.264 + AAC) of the speech's length.
+     Blender constraints) → DIR/work/NAME.glb; Blender imports it at the study's frame rate, a
+     fixed orthographic camera frames the upper body (study_camera.py), the speech is the sound
+     strip, and Blender's FFmpeg output writes DIR/conditions/NAME.mp4 (H.264 + AAC) of the
+     speech's length; with "stickman": true the clip's stick figure is composited into its
+     top-left corner, frame by frame (study_overlay.py).
   3. Per pair: ffmpeg puts the key's left and right condition videos side by side (hstack),
      labelled "A" and "B", with the speech as the one audio track → DIR/pairs/pair_XX.mp4.
 Every video is written to a temporary name and renamed when complete; a re-run skips videos that
@@ -18,6 +20,7 @@ Progress goes to stdout, one line per video; `TIMING` lines give render seconds 
 The gesturegen CLI is found through $GESTUREGEN_CLI, else build/bin/gesturegen, else PATH.
 """
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -33,7 +36,10 @@ import bpy
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 # Shared with the add-on (the speech as a sound strip), not copied.
 sys.path.insert(0, str(SOURCE_DIR / "blender_addon" / "gesturegen_blender"))
+sys.path.insert(0, str(SOURCE_DIR / "scripts"))
 import speech_strip  # noqa: E402
+import study_camera  # noqa: E402
+import study_overlay  # noqa: E402
 
 DURATION_TOLERANCE_S = 0.12  # AAC priming/padding plus rounding the speech to whole frames
 
@@ -56,6 +62,12 @@ def run(command):
     if result.returncode != 0:
         raise RuntimeError(f"{' '.join(map(str, command))} failed ({result.returncode}):\n{result.stdout}{result.stderr}")
     return result.stdout
+
+
+def write_json_atomically(path, document):
+    temp = path.with_name(path.name + ".partial")
+    temp.write_text(json.dumps(document, indent=2) + "\n")
+    os.replace(temp, path)
 
 
 def speech_seconds(path):
@@ -91,6 +103,41 @@ def complete(path, width, height, seconds):
     return bool(info and info["codecs"] == ("h264", "aac") and info["width"] == width and info["height"] == height
                 and abs(info["video_s"] - seconds) <= DURATION_TOLERANCE_S
                 and abs(info["audio_s"] - seconds) <= DURATION_TOLERANCE_S)
+
+
+# Bumped whenever the look of a condition video changes (camera, lighting, overlay), so a re-run
+# renders videos of an older look again instead of skipping them.
+RENDER_LOOK = 2
+
+
+def file_sha256(path):
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def render_settings(study, condition, fps):
+    """What a condition video depends on besides its size and length: a re-run skips a video only
+    when these are unchanged (a changed clip, character, engine or overlay renders it again)."""
+    bone_map = study.get("bonemap", "auto")
+    return {"clip_sha256": file_sha256(condition["clip"]), "character_sha256": file_sha256(character_path(study)),
+            "bonemap": file_sha256(bone_map) if bone_map.endswith(".json") else bone_map,
+            "engine": study.get("engine", "BLENDER_WORKBENCH"), "stickman": bool(study.get("stickman")),
+            "fps": fps, "look": RENDER_LOOK}
+
+
+def settings_path(out_dir, name):
+    return out_dir / "work" / f"{name}.settings.json"
+
+
+def rendered_with(out_dir, name, settings):
+    path = settings_path(out_dir, name)
+    try:
+        return json.loads(path.read_text()) == settings
+    except (OSError, ValueError):
+        return False
 
 
 def character_path(study):
@@ -130,38 +177,6 @@ def import_character(glb_path, animation_name):
     return armature, [o for o in objects if o.type == "MESH"]
 
 
-def world_bounds(meshes):
-    """Bounds of the meshes' undeformed vertices (the rest pose), so the camera is the same for
-    every condition whatever the clip's first pose."""
-    from mathutils import Vector
-    points = [o.matrix_world @ v.co for o in meshes for v in o.data.vertices]
-    lo = Vector((min(p.x for p in points), min(p.y for p in points), min(p.z for p in points)))
-    hi = Vector((max(p.x for p in points), max(p.y for p in points), max(p.z for p in points)))
-    return lo, hi
-
-
-def add_upper_body_camera(scene, meshes, aspect):
-    """A fixed orthographic camera in front of the character (glTF +z forward is Blender −y),
-    framing from a little above the head down to 55 % of the body's height (about the hips)."""
-    lo, hi = world_bounds(meshes)
-    height = hi.z - lo.z
-    top, bottom = hi.z + 0.04 * height, hi.z - 0.55 * height
-    view_h = top - bottom
-    view_w = max(view_h * aspect, 0.9 * height)  # room for arms stretched sideways
-    view_h = view_w / aspect
-    centre_z = top - view_h / 2 if view_h > top - bottom else (top + bottom) / 2
-    camera_data = bpy.data.cameras.new("study camera")
-    camera_data.type = "ORTHO"
-    camera_data.ortho_scale = view_w if aspect >= 1 else view_h
-    camera_data.clip_end = 100.0
-    camera = bpy.data.objects.new("study camera", camera_data)
-    scene.collection.objects.link(camera)
-    camera.location = ((lo.x + hi.x) / 2, lo.y - 3.0 * height, centre_z)
-    camera.rotation_euler = (math.pi / 2, 0.0, 0.0)  # looks along +y, at the character's front
-    scene.camera = camera
-    return camera
-
-
 def add_lighting(scene, engine):
     world = bpy.data.worlds.new("study world")
     world.color = (0.55, 0.57, 0.6)  # a neutral grey backdrop (Workbench renders it as the background)
@@ -178,20 +193,38 @@ def add_lighting(scene, engine):
     scene.collection.objects.link(sun)
 
 
+def set_frame_rate(scene, fps):
+    # Blender wants fps as an integer over a base: 15 → 15/1, 29.97 → 30000/1001 style.
+    scene.render.fps = int(round(fps)) if abs(fps - round(fps)) < 1e-6 else int(round(fps * 1001 / 1000))
+    scene.render.fps_base = 1.0 if abs(fps - round(fps)) < 1e-6 else 1.001
+
+
+def retime_action(action, factor):
+    """Moves every key of the action from frame f to f × factor (handles too)."""
+    for curve in action.fcurves:
+        for point in curve.keyframe_points:
+            point.co.x *= factor
+            point.handle_left.x *= factor
+            point.handle_right.x *= factor
+        curve.update()
+
+
 def configure_output(scene, study, fps, frames, movie_stem):
     scene.render.engine = study.get("engine", "BLENDER_WORKBENCH")
     width, height = study["resolution"]
     scene.render.resolution_x, scene.render.resolution_y = width, height
     scene.render.resolution_percentage = 100
-    # Blender wants fps as an integer over a base: 15 → 15/1, 29.97 → 30000/1001 style.
-    scene.render.fps = int(round(fps)) if abs(fps - round(fps)) < 1e-6 else int(round(fps * 1001 / 1000))
-    scene.render.fps_base = 1.0 if abs(fps - round(fps)) < 1e-6 else 1.001
-    scene.frame_start, scene.frame_end = 1, frames
+    set_frame_rate(scene, fps)
+    # Video frame k is scene frame k, time k / fps: the animation's key at k / fps and the
+    # speech's sample at k / fps (the stick-figure overlay draws the clip at k / fps too).
+    scene.frame_start, scene.frame_end = 0, frames - 1
     settings = scene.render.image_settings
     settings.file_format = "FFMPEG"
     scene.render.ffmpeg.format = "MPEG4"
     scene.render.ffmpeg.codec = "H264"
-    scene.render.ffmpeg.constant_rate_factor = "HIGH"
+    # With the overlay, ffmpeg encodes the final video: Blender's is then lossless, so the
+    # character goes through one lossy encoding either way.
+    scene.render.ffmpeg.constant_rate_factor = "LOSSLESS" if study.get("stickman") else "HIGH"
     scene.render.ffmpeg.ffmpeg_preset = "GOOD"
     scene.render.ffmpeg.audio_codec = "AAC"
     scene.render.ffmpeg.audio_channels = "MONO"
@@ -201,6 +234,13 @@ def configure_output(scene, study, fps, frames, movie_stem):
     scene.render.filepath = str(movie_stem)
 
 
+def character_bone_map(cli, study, out_dir):
+    """The bone map the retargeting uses for the character (auto-detected), for the camera."""
+    path = out_dir / "work" / "character.bonemap.json"
+    run([cli, "rig", "inspect", character_path(study), "--bonemap", study.get("bonemap", "auto"), "--bonemap-out", path])
+    return json.loads(path.read_text())
+
+
 def render_condition(study, condition, out_dir, cli, seconds, fps):
     name = condition["name"]
     width, height = study["resolution"]
@@ -208,32 +248,46 @@ def render_condition(study, condition, out_dir, cli, seconds, fps):
     glb = out_dir / "work" / f"{name}.glb"
     glb.parent.mkdir(parents=True, exist_ok=True)
     run([cli, "retarget", "--clip", condition["clip"], "--rig", character_path(study), "--out", glb,
-         "--fps", fps, "--name", name])
+         "--bonemap", study.get("bonemap", "auto"), "--fps", fps, "--name", name])
+    bone_map = character_bone_map(cli, study, out_dir)
     frames = max(1, int(round(seconds * fps)))
     scene = empty_scene()
+    # The glTF importer keys at seconds × the scene's integer fps, from frame 0: set the study's
+    # rate first, then correct for a fractional rate's base (29.97 = 30 / 1.001).
+    set_frame_rate(scene, fps)
     armature, meshes = import_character(glb, name)
     scene = bpy.context.scene
-    add_upper_body_camera(scene, meshes, width / height)
+    if scene.render.fps_base != 1.0:
+        retime_action(armature.animation_data.action, 1.0 / scene.render.fps_base)
+    study_camera.add_upper_body_camera(scene, armature, meshes, bone_map, width / height)
     add_lighting(scene, study.get("engine", "BLENDER_WORKBENCH"))
-    speech_strip.place(scene, study["audio"], start_frame=1, fps=fps)
-    if study.get("stickman"):
-        log(f"{name}: the stick-figure overlay is not drawn yet (stickman: true is ignored)")
+    speech_strip.place(scene, study["audio"], start_frame=0, fps=fps)
     staging = out_dir / "work" / f"{name}.render"
     shutil.rmtree(staging, ignore_errors=True)
     staging.mkdir(parents=True)
     configure_output(scene, study, fps, frames, staging / "movie")
     started = time.time()
     bpy.ops.render.render(animation=True)
-    elapsed = time.time() - started
     movies = sorted(staging.glob("movie*.mp4"))
     if len(movies) != 1:
         raise RuntimeError(f"{name}: Blender wrote {[m.name for m in movies]} instead of one movie")
-    if not complete(movies[0], width, height, seconds):
-        raise RuntimeError(f"{name}: the rendered movie is incomplete: {probe(movies[0])}")
+    movie = movies[0]
+    overlay_started = time.time()
+    if study.get("stickman"):
+        box = study_overlay.overlay_box(width, height)
+        sequence = study_overlay.draw_frames(run, cli, condition["clip"], staging / "stickman", box, fps, frames)
+        movie = staging / "with_stickman.mp4"
+        study_overlay.composite(run, movies[0], sequence, box, fps, movie)
+    overlay_seconds = time.time() - overlay_started
+    elapsed = time.time() - started
+    if not complete(movie, width, height, seconds):
+        raise RuntimeError(f"{name}: the rendered movie is incomplete: {probe(movie)}")
     target.parent.mkdir(parents=True, exist_ok=True)
-    os.replace(movies[0], target)
+    os.replace(movie, target)
     shutil.rmtree(staging, ignore_errors=True)
-    log(f"TIMING condition {name}: {elapsed:.2f} s for {seconds:.2f} s of video at {width}x{height} "
+    overlay = (f" with the stick-figure overlay ({overlay_seconds:.2f} s of it)"
+               if study.get("stickman") else "")
+    log(f"TIMING condition {name}: {elapsed:.2f} s for {seconds:.2f} s of video at {width}x{height}{overlay} "
         f"({elapsed / seconds:.2f} s per video second, {study.get('engine')})")
 
 
@@ -286,21 +340,26 @@ def main(argv):
         fps = json.loads(pathlib.Path(study["conditions"][0]["clip"]).read_text()).get("fps", 15)
     total = len(study["conditions"]) + (0 if args.only_conditions else len(key["pairs"]))
     done = 0
+    rendered = set()  # conditions rendered in this run: their pair videos are made again
     for condition in study["conditions"]:
         done += 1
         target = out_dir / "conditions" / f"{condition['name']}.mp4"
-        if complete(target, width, height, seconds):
+        settings = render_settings(study, condition, fps)
+        if complete(target, width, height, seconds) and rendered_with(out_dir, condition["name"], settings):
             log(f"[{done}/{total}] conditions/{target.name}: complete, skipped")
             continue
         log(f"[{done}/{total}] conditions/{target.name}: rendering {int(round(seconds * fps))} frames")
+        settings_path(out_dir, condition["name"]).unlink(missing_ok=True)
         render_condition(study, condition, out_dir, cli, seconds, fps)
+        write_json_atomically(settings_path(out_dir, condition["name"]), settings)
+        rendered.add(condition["name"])
         log(f"[{done}/{total}] conditions/{target.name}: done")
     if args.only_conditions:
         return
     for pair in key["pairs"]:
         done += 1
         target = out_dir / pair["video"]
-        if complete(target, 2 * width, height, seconds):
+        if complete(target, 2 * width, height, seconds) and not {pair["left"], pair["right"]} & rendered:
             log(f"[{done}/{total}] {pair['video']}: complete, skipped")
             continue
         started = time.time()

@@ -1,7 +1,8 @@
 """Renders one retargeted glTF clip with its speech to an H.264 + AAC video, headlessly:
 
     blender -b --factory-startup --python-exit-code 1 --python scripts/render_clip.py -- \
-        --glb demo.glb --animation demo --audio demo.wav --out demo.mp4 [--resolution 640 480]
+        --glb demo.glb --animation demo --audio demo.wav --out demo.mp4 [--resolution 640 480] \
+        [--bonemap auto|PRESET|MAP.json]
 
 The scene (camera on the upper body, lighting, output settings, the sound strip) is the user
 study's (scripts/render_study.py), so a demo video looks like a study video."""
@@ -15,8 +16,7 @@ import time
 import bpy
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import render_study  # noqa: E402  (also puts the add-on's speech_strip on sys.path)
-import speech_strip  # noqa: E402
+import render_study  # noqa: E402
 
 
 def main(argv):
@@ -28,22 +28,20 @@ def main(argv):
     parser.add_argument("--fps", type=float, default=15.0)
     parser.add_argument("--resolution", type=int, nargs=2, default=[640, 480])
     parser.add_argument("--engine", default="BLENDER_WORKBENCH")
+    parser.add_argument("--bonemap", default="auto", help="how the camera finds the character's joints")
     args = parser.parse_args(argv)
 
     settings = {"resolution": args.resolution, "engine": args.engine}
     seconds = render_study.speech_seconds(args.audio)
     frames = max(1, int(round(seconds * args.fps)))
-    render_study.empty_scene()
-    _, meshes = render_study.import_character(args.glb, args.animation)
-    scene = bpy.context.scene
-    render_study.add_upper_body_camera(scene, meshes, args.resolution[0] / args.resolution[1])
-    render_study.add_lighting(scene, args.engine)
-    speech_strip.place(scene, args.audio, start_frame=1, fps=args.fps)
-
     out = pathlib.Path(args.out).resolve()
     staging = out.parent / f".{out.stem}.render"
     shutil.rmtree(staging, ignore_errors=True)
     staging.mkdir(parents=True)
+    bone_map = render_study.write_bone_map(render_study.gesturegen_cli(), args.glb, args.bonemap,
+                                           staging / "character.bonemap.json")
+    scene = render_study.build_scene(args.glb, args.animation, args.audio, args.fps, args.resolution,
+                                     args.engine, bone_map)
     render_study.configure_output(scene, settings, args.fps, frames, staging / "movie")
     started = time.time()
     bpy.ops.render.render(animation=True)

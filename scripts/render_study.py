@@ -234,11 +234,27 @@ def configure_output(scene, study, fps, frames, movie_stem):
     scene.render.filepath = str(movie_stem)
 
 
-def character_bone_map(cli, study, out_dir):
-    """The bone map the retargeting uses for the character (auto-detected), for the camera."""
-    path = out_dir / "work" / "character.bonemap.json"
-    run([cli, "rig", "inspect", character_path(study), "--bonemap", study.get("bonemap", "auto"), "--bonemap-out", path])
-    return json.loads(path.read_text())
+def write_bone_map(cli, rig, bone_map, path):
+    """The bone map the retargeting uses for the rig ("auto": detected by name), for the camera."""
+    run([cli, "rig", "inspect", rig, "--bonemap", bone_map, "--bonemap-out", path])
+    return json.loads(pathlib.Path(path).read_text())
+
+
+def build_scene(glb, animation, audio, fps, resolution, engine, bone_map):
+    """The scene of one video: the retargeted character playing `animation` at `fps` from frame 0,
+    the fixed upper-body camera, the lighting and the speech as a sound strip from frame 0."""
+    scene = empty_scene()
+    # The glTF importer keys at seconds × the scene's integer fps, from frame 0: set the video's
+    # rate first, then correct for a fractional rate's base (29.97 = 30 / 1.001).
+    set_frame_rate(scene, fps)
+    armature, meshes = import_character(glb, animation)
+    scene = bpy.context.scene
+    if scene.render.fps_base != 1.0:
+        retime_action(armature.animation_data.action, 1.0 / scene.render.fps_base)
+    study_camera.add_upper_body_camera(scene, armature, meshes, bone_map, resolution[0] / resolution[1])
+    add_lighting(scene, engine)
+    speech_strip.place(scene, audio, start_frame=0, fps=fps)
+    return scene
 
 
 def render_condition(study, condition, out_dir, cli, seconds, fps):
@@ -247,21 +263,13 @@ def render_condition(study, condition, out_dir, cli, seconds, fps):
     target = out_dir / "conditions" / f"{name}.mp4"
     glb = out_dir / "work" / f"{name}.glb"
     glb.parent.mkdir(parents=True, exist_ok=True)
+    bone_map_choice = study.get("bonemap", "auto")
     run([cli, "retarget", "--clip", condition["clip"], "--rig", character_path(study), "--out", glb,
-         "--bonemap", study.get("bonemap", "auto"), "--fps", fps, "--name", name])
-    bone_map = character_bone_map(cli, study, out_dir)
+         "--bonemap", bone_map_choice, "--fps", fps, "--name", name])
+    bone_map = write_bone_map(cli, character_path(study), bone_map_choice, out_dir / "work" / "character.bonemap.json")
     frames = max(1, int(round(seconds * fps)))
-    scene = empty_scene()
-    # The glTF importer keys at seconds × the scene's integer fps, from frame 0: set the study's
-    # rate first, then correct for a fractional rate's base (29.97 = 30 / 1.001).
-    set_frame_rate(scene, fps)
-    armature, meshes = import_character(glb, name)
-    scene = bpy.context.scene
-    if scene.render.fps_base != 1.0:
-        retime_action(armature.animation_data.action, 1.0 / scene.render.fps_base)
-    study_camera.add_upper_body_camera(scene, armature, meshes, bone_map, width / height)
-    add_lighting(scene, study.get("engine", "BLENDER_WORKBENCH"))
-    speech_strip.place(scene, study["audio"], start_frame=0, fps=fps)
+    scene = build_scene(glb, name, study["audio"], fps, study["resolution"],
+                        study.get("engine", "BLENDER_WORKBENCH"), bone_map)
     staging = out_dir / "work" / f"{name}.render"
     shutil.rmtree(staging, ignore_errors=True)
     staging.mkdir(parents=True)

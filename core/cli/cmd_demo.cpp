@@ -32,10 +32,12 @@ bool blender_available() { return std::system("command -v blender >/dev/null 2>&
 
 // Renders DIR/demo.glb with its speech through scripts/render_clip.py in headless Blender.
 void render_video(const fs::path& glb, const fs::path& wav, const fs::path& mp4) {
+  // The script asks this executable (GESTUREGEN_CLI) for the character's bone map, for its camera.
   const std::string command = fmt::format(
-      "blender -b --factory-startup --python-exit-code 1 --python '{}' -- --glb '{}' --animation demo "
-      "--audio '{}' --out '{}' > '{}' 2>&1",
-      source_path("scripts/render_clip.py").string(), glb.string(), wav.string(), mp4.string(),
+      "GESTUREGEN_CLI='{}' blender -b --factory-startup --python-exit-code 1 --python '{}' -- --glb '{}' "
+      "--animation demo --audio '{}' --out '{}' > '{}' 2>&1",
+      fs::canonical("/proc/self/exe").string(), source_path("scripts/render_clip.py").string(), glb.string(),
+      wav.string(), mp4.string(),
       (mp4.parent_path() / "render.log").string());
   if (std::system(command.c_str()) != 0)
     throw std::runtime_error("the Blender render failed; see " + (mp4.parent_path() / "render.log").string());

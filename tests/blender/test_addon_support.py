@@ -21,16 +21,10 @@ import wave
 import bpy
 import numpy as np
 
-SOURCE_DIR = pathlib.Path(os.environ.get("GESTUREGEN_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
-BUILD_DIR = pathlib.Path(os.environ.get("GESTUREGEN_BUILD_DIR", SOURCE_DIR / "build"))
+# Where the source, the build and the ted10 mean pose are: the integration tests' helpers, shared.
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "integration"))
+from gesturegen_testing import BUILD_DIR, MEAN_DIR_VEC, SOURCE_DIR  # noqa: E402,F401
 
-# DESIGN §4 mean_dir_vec, dataset frame, bone order of ted10.
-MEAN_DIR_VEC = np.array([
-    (0.0154009, -0.9690125, -0.0884354), (-0.0022264, -0.8655276, 0.4342174),
-    (-0.0035145, -0.8755367, -0.4121039), (-0.9236511, 0.3061306, -0.0012415),
-    (-0.5155854, 0.8129665, 0.0871897), (0.2348464, 0.1846561, 0.8091402),
-    (0.9271948, 0.2960011, -0.013189), (0.5233978, 0.8092403, 0.0725451),
-    (-0.2037076, 0.1924306, 0.8196916)], dtype=np.float64)
 # ted10 bones (parent joint, child joint) whose world direction the retargeting makes exact.
 EXACT_BONES = {0: ("spine", "neck"), 4: ("l_shoulder", "l_elbow"), 5: ("l_elbow", "l_wrist"),
                7: ("r_shoulder", "r_elbow"), 8: ("r_elbow", "r_wrist")}

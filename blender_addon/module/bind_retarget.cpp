@@ -35,6 +35,7 @@
 #include "retarget/bone_map_choice.h"
 #include "retarget/gltf_export.h"
 #include "retarget/retarget_solver.h"
+#include "retarget/rig_description.h"
 
 namespace gesturegen::python {
 
@@ -75,8 +76,8 @@ BoneMap bone_map_from_argument(const py::handle& argument, const Rig& rig, const
   throw InputError("bonemap", "", "must be 'auto', a preset name, a bone-map JSON path or a dict");
 }
 
-// Builds a Rig from the plain description above. Bones are reordered parents-first (Blender's
-// bone collection is usually, but not promisedly, in that order).
+// The plain description above → BoneRest list (rig_description.h checks and orders the bones).
+// Parents may be given by name or by index.
 Rig rig_from_description(const py::dict& description, std::string& source) {
   source = description.contains("name") ? py::str(description["name"]).cast<std::string>() : "armature";
   for (const char* key : {"names", "parents", "matrices"})
@@ -95,74 +96,26 @@ Rig rig_from_description(const py::dict& description, std::string& source) {
     throw InputError(source, "matrices", "must be a (" + std::to_string(n) + ", 4, 4) array of rest matrices");
 
   std::map<std::string, int> index_of;
+  for (size_t i = 0; i < n; ++i) index_of.emplace(names[i], static_cast<int>(i));
+  std::vector<BoneRest> bones(n);
+  const double* m = matrices.data();
   for (size_t i = 0; i < n; ++i) {
-    if (names[i].empty()) throw InputError(source, "names[" + std::to_string(i) + "]", "is empty");
-    if (!index_of.emplace(names[i], static_cast<int>(i)).second)
-      throw InputError(source, "names", "has the bone \"" + names[i] + "\" twice");
-  }
-  std::vector<int> parent(n, -1);
-  for (size_t i = 0; i < n; ++i) {
+    bones[i].name = names[i];
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) bones[i].rest_world(r, c) = m[i * 16 + size_t(r) * 4 + size_t(c)];
     const py::handle p = parents_list[i];
     if (p.is_none()) continue;
     if (py::isinstance<py::int_>(p)) {
-      const long k = p.cast<long>();
-      if (k < -1 || k >= static_cast<long>(n))
-        throw InputError(source, "parents[" + std::to_string(i) + "]", "is not a bone index");
-      parent[i] = static_cast<int>(k);
+      bones[i].parent = static_cast<int>(p.cast<long>());
       continue;
     }
     const auto name = py::str(p).cast<std::string>();
     const auto it = index_of.find(name);
     if (it == index_of.end())
       throw InputError(source, "parents[" + std::to_string(i) + "]", "names \"" + name + "\", which is not a bone");
-    parent[i] = it->second;
+    bones[i].parent = it->second;
   }
-  // Depth of every bone; a cycle never reaches a root.
-  std::vector<int> depth(n, -1);
-  for (size_t i = 0; i < n; ++i) {
-    int d = 0;
-    for (int j = static_cast<int>(i); parent[j] >= 0; j = parent[j])
-      if (++d > static_cast<int>(n)) throw InputError(source, "parents", "form a cycle through \"" + names[i] + "\"");
-    depth[i] = d;
-  }
-  std::vector<int> order(n);
-  for (size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
-  std::vector<int> new_index(n);
-  for (size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<int>(k);
-
-  const double* m = matrices.data();
-  std::vector<Eigen::Affine3f> rest_world(n);
-  for (size_t i = 0; i < n; ++i) {
-    Eigen::Matrix4d matrix;
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) matrix(r, c) = m[i * 16 + r * 4 + c];
-    const std::string field = "matrices[" + std::to_string(i) + "] (" + names[i] + ")";
-    if (!matrix.allFinite()) throw InputError(source, field, "has a non-finite number");
-    const Eigen::Matrix3d rotation = matrix.topLeftCorner<3, 3>();
-    // Bone rest matrices are rotations; anything else (scale, shear) would not survive as a
-    // quaternion, so say so instead of retargeting onto a distorted rig.
-    if ((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3 ||
-        rotation.determinant() < 0)
-      throw InputError(source, field, "is not a rotation plus translation (bone rest matrices have no scale)");
-    rest_world[i].setIdentity();
-    rest_world[i].linear() = rotation.cast<float>();
-    rest_world[i].translation() = matrix.topRightCorner<3, 1>().cast<float>();
-  }
-
-  Rig rig;
-  rig.joints.resize(n);
-  for (size_t k = 0; k < n; ++k) {
-    const int i = order[k];
-    RigJoint& joint = rig.joints[k];
-    joint.name = names[i];
-    joint.source_index = i;
-    joint.parent = parent[i] < 0 ? -1 : new_index[parent[i]];
-    const Eigen::Affine3f local = parent[i] < 0 ? rest_world[i] : rest_world[parent[i]].inverse() * rest_world[i];
-    joint.rest_translation = local.translation();
-    joint.rest_rotation = Eigen::Quaternionf(local.rotation()).normalized();
-  }
-  return rig;
+  return rig_from_rest_matrices(bones, source);
 }
 
 struct ClipInput {

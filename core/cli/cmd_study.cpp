@@ -201,10 +201,11 @@ std::string condition_name(const fs::path& model) {
 
 void add_plan(CLI::App& study_app) {
   struct Options {
-    std::string audio, transcript, out, engine = "BLENDER_WORKBENCH", character = "default";
+    std::string audio, transcript, out, engine = "BLENDER_WORKBENCH", character = "default", bonemap;
     std::vector<std::string> models, names;
     std::vector<int> resolution = {640, 480};
     std::uint64_t seed = 0;
+    bool stickman = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = study_app.add_subcommand(
@@ -219,6 +220,8 @@ void add_plan(CLI::App& study_app) {
   sub->add_option("--resolution", options->resolution, "Width and height of a condition video")->expected(2);
   sub->add_option("--engine", options->engine, "BLENDER_WORKBENCH or BLENDER_EEVEE");
   sub->add_option("--character", options->character, "\"default\" or a .glb/.gltf path");
+  sub->add_option("--bonemap", options->bonemap, "The character's bone map: auto, a preset name or a .json (default auto)");
+  sub->add_flag("--stickman", options->stickman, "Overlay each video with the stick figure of its clip");
   sub->callback([options] {
 #if defined(GESTUREGEN_HAVE_MODEL)
     if (!options->names.empty() && options->names.size() != options->models.size())
@@ -230,9 +233,12 @@ void add_plan(CLI::App& study_app) {
     fs::create_directories(clips);
     nlohmann::json spec = {{"format", "gesturegen-study"}, {"version", study::kStudyFormatVersion},
                            {"audio", fs::absolute(options->audio).string()}, {"conditions", nlohmann::json::array()},
-                           {"character", options->character}, {"stickman", false},
+                           {"character", options->character}, {"stickman", options->stickman},
                            {"resolution", options->resolution}, {"engine", options->engine}, {"seed", options->seed}};
     if (!options->transcript.empty()) spec["transcript"] = fs::absolute(options->transcript).string();
+    if (!options->bonemap.empty())  // a file is made absolute: the spec reads paths relative to itself
+      spec["bonemap"] = fs::path(options->bonemap).extension() == ".json" ? fs::absolute(options->bonemap).string()
+                                                                           : options->bonemap;
     for (std::size_t i = 0; i < options->models.size(); ++i) {
       const std::string name = options->names.empty() ? condition_name(options->models[i]) : options->names[i];
       ClipRequest request;

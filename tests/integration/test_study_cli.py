@@ -240,3 +240,31 @@ class QuestionnaireInChromium(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class StudyPlan(unittest.TestCase):
+    """`study plan` generates one clip per model for the speech and writes a spec the study
+    reader accepts, with the overlay and bone-map choices given on the command line."""
+
+    def test_plan_generates_each_condition_and_writes_a_valid_spec(self):
+        from test_generate_cli import DEMO_MODEL, has_generator
+        if not DEMO_MODEL.exists() or not has_generator():
+            self.skipTest("needs the generator and the bundled demo model")
+        folder = scratch(self)
+        speech = write_wav(folder / "speech.wav", seconds=2.5)
+        spec_path = folder / "plan.study.json"
+        run_cli("study", "plan", "--audio", speech, "--model", DEMO_MODEL, "--model", DEMO_MODEL,
+                "--name", "first", "--name", "second", "--out", spec_path, "--stickman", "--bonemap", "auto",
+                "--resolution", "320", "240", "--seed", "3")
+        spec = json.loads(spec_path.read_text())
+        self.assertTrue(spec["stickman"])
+        self.assertEqual(spec["bonemap"], "auto")
+        self.assertEqual(spec["resolution"], [320, 240])
+        self.assertEqual([c["name"] for c in spec["conditions"]], ["first", "second"])
+        clips = [json.loads((spec_path.parent / c["clip"]).read_text()) for c in spec["conditions"]]
+        # 2.5 s of speech at 15 fps; one model twice gives one clip twice (generation is deterministic).
+        self.assertEqual(len(clips[0]["dir_vecs"]), 38)
+        self.assertEqual(clips[0]["dir_vecs"], clips[1]["dir_vecs"])
+        # The study reader takes the spec as it is.
+        run_cli("study", "prepare", "--study", spec_path, "--out", folder / "study")
+        self.assertEqual(len(json.loads((folder / "study" / "key.json").read_text())["pairs"]), 1)

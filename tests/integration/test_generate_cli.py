@@ -14,7 +14,10 @@ DEMO_MODEL = SOURCE_DIR / "assets" / "models" / "demo.safetensors"
 
 
 def has_generator():
-    return "not built yet" not in run_cli("--help").stdout.split("generate", 1)[1].split("\n", 1)[0]
+    """False for a gesturegen built without libtorch, whose model commands exit 3 (not in this
+    build). Asked of `evaluate` with a missing dataset: with the generator that is bad input (2)."""
+    probe = run_cli("evaluate", "--data", "/nonexistent/gesturegen-probe", "--out", "/nonexistent/r.json", check=False)
+    return probe.returncode != 3
 
 
 @unittest.skipUnless(DEMO_MODEL.exists(), "no bundled demo model")

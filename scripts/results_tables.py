@@ -130,7 +130,8 @@ def main():
 
     training = ["| System | generator parameters | training wall time (s) |", "|---|---|---|"]
     for name in args.systems:
-        training.append(f"| {name} | {loaded[name]['parameters'] or 'n/a'} | {loaded[name]['train_seconds']:.0f} |")
+        parameters = loaded[name]["parameters"]
+        training.append(f"| {name} | {f'{parameters:,}' if parameters else 'n/a'} | {loaded[name]['train_seconds']:.0f} |")
     training_table = "\n".join(training)
     split_text = ", ".join(f"{k} {v.get('segments', '?')} segments" for k, v in splits.items())
     page = f"""# Results: the paper's Tables 2 and 3, measured here

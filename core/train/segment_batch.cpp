@@ -52,18 +52,23 @@ void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_
   }
 }
 
-double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
+double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size,
+                         const std::function<torch::Tensor(const SegmentBatch&)>& predict) {
   torch::NoGradGuard no_grad;
   network->eval();
   double sum = 0;
   int64_t count = 0;
   for_each_batch(data, split, batch_size, network->config().generator.seed_frames,
                  [&](const SegmentBatch& batch, int64_t) {
-                   auto out = network->generate(batch.inputs);
-                   sum += (out.poses - batch.poses).abs().sum().item<double>();
+                   sum += (predict(batch) - batch.poses).abs().sum().item<double>();
                    count += batch.poses.numel();
                  });
   return count ? sum / double(count) : -1;
+}
+
+double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
+  return mean_abs_error_on(network, data, split, batch_size,
+                           [&](const SegmentBatch& batch) { return network->generate(batch.inputs).poses; });
 }
 
 }  // namespace gesturegen

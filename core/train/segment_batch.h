@@ -24,6 +24,10 @@ SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vec
 void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_t seed_frames,
                     const std::function<void(const SegmentBatch&, int64_t)>& fn);
 
+// Mean |predict(batch) − batch.poses| over a split, in eval mode without gradients.
+double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size,
+                         const std::function<torch::Tensor(const SegmentBatch&)>& predict);
+
 // Mean L1 of the generator on a split (eval mode, seed = ground truth, memory read only).
 double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size);
 

@@ -106,17 +106,9 @@ double mean_pose_l1_on(const Dataset& data, Split split) {
 }
 
 double pose_ae_validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
-  torch::NoGradGuard no_grad;
-  network->eval();
-  double sum = 0;
-  int64_t count = 0;
-  for_each_batch(data, split, batch_size, network->config().generator.seed_frames,
-                 [&](const SegmentBatch& batch, int64_t) {
-                   auto rec = network->pose_autoencoder()->forward(batch.poses);
-                   sum += (rec - batch.poses).abs().sum().item<double>();
-                   count += batch.poses.numel();
-                 });
-  return count ? sum / double(count) : -1;
+  return mean_abs_error_on(network, data, split, batch_size, [&](const SegmentBatch& batch) {
+    return network->pose_autoencoder()->forward(batch.poses);
+  });
 }
 
 // The generator side of one "gan"-stage step: the prediction and the weighted terms of its loss

@@ -15,6 +15,7 @@
 #include "test_support/model_inputs.h"
 #include "test_support/test_paths.h"
 #include "unit/train/in_memory_dataset.h"
+#include "unit/train/resume_check.h"
 
 using namespace gesturegen;
 
@@ -30,13 +31,6 @@ std::vector<nlohmann::json> batch_lines(const std::filesystem::path& run_dir) {
     if (j.value("stage", "") == "gan" && !j.contains("event")) lines.push_back(j);
   }
   return lines;
-}
-
-void expect_same_tensors(GestureNetwork& a, GestureNetwork& b) {
-  auto pb = b->named_parameters();
-  for (const auto& item : a->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
-  auto bb = b->named_buffers();
-  for (const auto& item : a->named_buffers()) EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
 }
 
 }  // namespace
@@ -102,7 +96,7 @@ TEST(BaselineTraining, SaveThenLoadGivesIdenticalOutputsForEveryFamily) {
     EXPECT_EQ(loaded->config().family, family);
     loaded->eval();
     EXPECT_TRUE(torch::equal(loaded->generate(in).poses, before)) << to_string(family);
-    expect_same_tensors(net, loaded);
+    test::expect_same_tensors(net, loaded);
   }
 }
 
@@ -130,21 +124,8 @@ TEST(BaselineTraining, TrimodalResumeContinuesExactlyLikeAnUninterruptedRun) {
   c.training.gan_epochs = 4;
   c.training.batch_size = 4;
   c.training.adversarial_start_epoch = 1;
-  TrainOptions straight;
-  straight.run_dir = test::scratch_dir("baseline_resume_straight");
-  train_model(c, data, straight);
-  TrainOptions stopped;
-  stopped.run_dir = test::scratch_dir("baseline_resume_stopped");
-  int batches = 0;
-  stopped.should_stop = [&] { return ++batches == 5; };  // 2 AE batches, then GAN epoch 1 batch 0
-  ASSERT_TRUE(train_model(c, data, stopped).stopped_early);
-  TrainOptions resumed = stopped;
-  resumed.should_stop = nullptr;
-  resumed.resume = true;
-  ASSERT_FALSE(train_model(c, data, resumed).stopped_early);
-  auto a = load_checkpoint(straight.run_dir / "model.safetensors").network;
-  auto b = load_checkpoint(stopped.run_dir / "model.safetensors").network;
-  expect_same_tensors(a, b);
+  // Stops after 2 AE batches, then GAN epoch 1 batch 0.
+  test::expect_resume_matches_uninterrupted(c, data, "baseline_resume", 5);
 }
 
 TEST(BaselineTraining, EveryFamilyTrainsTheSamePoseAutoencoder) {

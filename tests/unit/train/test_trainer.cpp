@@ -12,6 +12,7 @@
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"
 #include "unit/train/in_memory_dataset.h"
+#include "unit/train/resume_check.h"
 
 using namespace gesturegen;
 
@@ -70,28 +71,8 @@ TEST(Trainer, ResumeContinuesExactlyLikeAnUninterruptedRun) {
   torch::set_num_threads(1);
   test::InMemoryDataset data(8);
   ModelConfig c = tiny(3, 4);
-  TrainOptions straight;
-  straight.run_dir = test::scratch_dir("trainer_straight");
-  train_model(c, data, straight);
-
-  TrainOptions stopped;
-  stopped.run_dir = test::scratch_dir("trainer_stopped");
-  int batches = 0;
-  stopped.should_stop = [&] { return ++batches == 9; };  // mid GAN epoch 2 (3 AE epochs × 2 batches, then 3)
-  ASSERT_TRUE(train_model(c, data, stopped).stopped_early);
-  TrainOptions resumed = stopped;
-  resumed.should_stop = nullptr;
-  resumed.resume = true;
-  ASSERT_FALSE(train_model(c, data, resumed).stopped_early);
-
-  auto a = load_checkpoint(straight.run_dir / "model.safetensors").network;
-  auto b = load_checkpoint(stopped.run_dir / "model.safetensors").network;
-  auto pb = b->named_parameters();
-  for (const auto& item : a->named_parameters())
-    EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
-  auto bb = b->named_buffers();
-  for (const auto& item : a->named_buffers())
-    EXPECT_TRUE(torch::equal(item.value(), bb[item.key()])) << item.key();
+  // Stops mid GAN epoch 2 (3 AE epochs × 2 batches, then 3).
+  test::expect_resume_matches_uninterrupted(c, data, "trainer_resume", 9);
 }
 
 TEST(Trainer, ResumeWithoutACheckpointIsRefused) {

@@ -7,24 +7,14 @@
 
 #include "core/generate/long_form_generation.h"
 #include "test_support/baseline_configs.h"
+#include "unit/generate/speechlike_signal.h"
 
 using namespace gesturegen;
-
-namespace {
-std::vector<float> speechlike(double seconds) {
-  std::vector<float> s(size_t(seconds * 16000));
-  for (size_t i = 0; i < s.size(); ++i) {
-    const double t = double(i) / 16000;
-    s[i] = float(0.3 * std::sin(2 * M_PI * 180 * t) * (0.5 + 0.5 * std::sin(2 * M_PI * 2.5 * t)));
-  }
-  return s;
-}
-}  // namespace
 
 TEST(BaselineGeneration, EveryFamilyGivesADeterministicClipOfUnitDirVecs) {
   const HashedTextFeaturiser featuriser;
   GenerationInput input;
-  input.samples = speechlike(5.1);  // 77 frames → 3 units (the last two seeded by the one before)
+  input.samples = test::speechlike(5.1);  // 77 frames → 3 units (the last two seeded by the one before)
   input.words = {{"hello", 0.2, 0.9}, {"world", 1.0, 1.6}, {"again", 3.1, 3.8}};
   for (ModelFamily family : test::kBaselineFamilies) {
     GestureNetwork net(test::tiny_baseline(family));

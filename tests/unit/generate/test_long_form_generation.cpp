@@ -7,20 +7,12 @@
 #include "core/common/input_error.h"
 #include "core/generate/long_form_generation.h"
 #include "test_support/test_paths.h"
+#include "unit/generate/speechlike_signal.h"
 
 using namespace gesturegen;
 
 namespace {
 ModelConfig tiny() { return read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json"); }
-
-std::vector<float> speechlike(double seconds) {
-  std::vector<float> s(size_t(seconds * 16000));
-  for (size_t i = 0; i < s.size(); ++i) {
-    const double t = double(i) / 16000;
-    s[i] = float(0.3 * std::sin(2 * M_PI * 180 * t) * (0.5 + 0.5 * std::sin(2 * M_PI * 2.5 * t)));
-  }
-  return s;
-}
 
 PoseSequence constant_unit(float value) {
   return PoseSequence::Constant(34, ted10::kPoseDims, value);
@@ -51,7 +43,7 @@ TEST(LongFormGeneration, AudioAloneGivesADeterministicValidClipOfTheRightLength)
   GestureNetwork net(tiny());
   const HashedTextFeaturiser featuriser;
   GenerationInput input;
-  input.samples = speechlike(7.3);   // 110 frames → 4 units
+  input.samples = test::speechlike(7.3);   // 110 frames → 4 units
   const PoseSequence a = generate_gestures(net, input, featuriser);
   const PoseSequence b = generate_gestures(net, input, featuriser);
   ASSERT_EQ(a.rows(), 110);
@@ -69,7 +61,7 @@ TEST(LongFormGeneration, AudioAloneGivesADeterministicValidClipOfTheRightLength)
 TEST(LongFormGeneration, ShortAudioGivesOnlyItsFrames) {
   GestureNetwork net(tiny());
   GenerationInput input;
-  input.samples = speechlike(0.5);
+  input.samples = test::speechlike(0.5);
   EXPECT_EQ(generate_gestures(net, input, HashedTextFeaturiser{}).rows(), 8);
 }
 

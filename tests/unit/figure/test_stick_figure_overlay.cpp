@@ -7,19 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "core/figure/stick_figure_overlay.h"
+#include "unit/figure/hand_walked_joints.h"
 
 namespace gesturegen::figure {
 namespace {
-
-// Joint positions walked by hand from DESIGN §4's bone table, not through joint_positions().
-std::array<Eigen::Vector3f, 10> walk_bones(const PoseSequence& poses, int frame) {
-  const int parent[9] = {0, 1, 2, 1, 4, 5, 1, 7, 8};
-  const float length[9] = {0.26f, 0.18f, 0.14f, 0.22f, 0.36f, 0.33f, 0.22f, 0.36f, 0.33f};
-  std::array<Eigen::Vector3f, 10> joints;
-  joints[0] = Eigen::Vector3f::Zero();
-  for (int b = 0; b < 9; ++b) joints[b + 1] = joints[parent[b]] + length[b] * bone_vector(poses, frame, b).normalized();
-  return joints;
-}
 
 // The mean pose in the glTF frame ((x, y, z) of the dataset frame → (−x, −y, z)), then a second
 // frame whose left forearm points straight up.

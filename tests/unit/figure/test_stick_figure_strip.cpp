@@ -8,6 +8,7 @@
 
 #include "core/common/input_error.h"
 #include "core/figure/stick_figure_strip.h"
+#include "unit/figure/hand_walked_joints.h"
 #include "core/image/exr_writer.h"
 #include "test_support/test_paths.h"
 
@@ -23,16 +24,6 @@ PoseSequence mean_pose_gltf(int frames) {
       bone_vector(poses, f, b) = Eigen::Vector3f(-v.x(), -v.y(), v.z()).normalized();
     }
   return poses;
-}
-
-// Joint positions walked by hand from DESIGN §4's bone table, not through joint_positions().
-std::array<Eigen::Vector3f, 10> walk_bones(const PoseSequence& poses, int frame) {
-  const int parent[9] = {0, 1, 2, 1, 4, 5, 1, 7, 8};
-  const float length[9] = {0.26f, 0.18f, 0.14f, 0.22f, 0.36f, 0.33f, 0.22f, 0.36f, 0.33f};
-  std::array<Eigen::Vector3f, 10> joints;
-  joints[0] = Eigen::Vector3f::Zero();
-  for (int b = 0; b < 9; ++b) joints[b + 1] = joints[parent[b]] + length[b] * bone_vector(poses, frame, b).normalized();
-  return joints;
 }
 
 TEST(FrameRange, ParsesSlicesAndRejectsNonsense) {

@@ -66,6 +66,7 @@ nlohmann::json to_json(const EvaluationReport& report) {
   out["ground_truth"] = to_json(report.ground_truth);
   out["fgd"] = report.fgd ? nlohmann::json(*report.fgd) : nlohmann::json(nullptr);
   out["joint_mae"] = report.joint_mae;
+  out["l1"] = report.l1;
   return out;
 }
 
@@ -92,11 +93,13 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
 
   DiversityAccumulator generated_metrics(options.thresholds_deg), truth_metrics(options.thresholds_deg);
   std::vector<float> generated_latents, truth_latents;
-  double abs_error_sum = 0;
-  int64_t abs_error_count = 0;
+  double abs_error_sum = 0, model_space_error_sum = 0;
+  int64_t abs_error_count = 0, model_space_error_count = 0;
   for (Split split : options.splits) {
     for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t first) {
       const torch::Tensor output = network->generate(batch.inputs).poses;
+      model_space_error_sum += (output - batch.poses).abs().sum().item<double>();
+      model_space_error_count += batch.poses.numel();
       std::vector<PoseSequence> generated, truth;
       for (int64_t i = 0; i < output.size(0); ++i) {
         generated.push_back(add_mean_pose(row_as_sequence(output[i])));
@@ -131,6 +134,7 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   report.ground_truth = truth_metrics.report();
   report.segments = total;
   report.joint_mae = abs_error_count ? abs_error_sum / double(abs_error_count) : 0.0;
+  report.l1 = model_space_error_count ? model_space_error_sum / double(model_space_error_count) : 0.0;
   if (total >= 2) report.fgd = frechet_distance(as_matrix(generated_latents, latent_dims), as_matrix(truth_latents, latent_dims));
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

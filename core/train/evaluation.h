@@ -9,6 +9,9 @@
 //                            autoencoder's 32-d encoding) of generated and ground-truth segments;
 //   joint_mae                mean |ŷ − y| over the dir-vec components of the frames after the
 //                            seed (frames l_seed … 33);
+//   l1                       the training loss's L1: mean |output − y| in the model's own
+//                            mean-subtracted space, before add_mean_pose (the trainer's
+//                            validation L1 is this number);
 //   seconds, segments_per_s  wall time of generation and scoring for the split.
 // Scores are taken on what a user gets: the model's output with the mean pose added back and
 // every bone rescaled to unit length (add_mean_pose), exactly what --save-clips writes, so the
@@ -39,12 +42,13 @@ struct EvaluationReport {
   DiversityReport ground_truth;  // ground truth against itself
   std::optional<double> fgd;     // nullopt with fewer than 2 segments
   double joint_mae = 0;
+  double l1 = 0;
   int64_t segments = 0;
   double seconds = 0;
 };
 
 // {"segments", "seconds", "segments_per_s", "generated": {e_syn, e_absdiv, e_div},
-//  "ground_truth": {…}, "fgd", "joint_mae"}
+//  "ground_truth": {…}, "fgd", "joint_mae", "l1"}
 nlohmann::json to_json(const EvaluationReport& report);
 
 // Loads the model file (and the feature model) and evaluates it. Throws InputError for a

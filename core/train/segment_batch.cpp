@@ -66,9 +66,4 @@ double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split spl
   return count ? sum / double(count) : -1;
 }
 
-double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size) {
-  return mean_abs_error_on(network, data, split, batch_size,
-                           [&](const SegmentBatch& batch) { return network->generate(batch.inputs).poses; });
-}
-
 }  // namespace gesturegen

@@ -28,7 +28,4 @@ void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_
 double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size,
                          const std::function<torch::Tensor(const SegmentBatch&)>& predict);
 
-// Mean L1 of the generator on a split (eval mode, seed = ground truth, memory read only).
-double validation_l1(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size);
-
 }  // namespace gesturegen

@@ -336,14 +336,14 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
         result.validation_l1 = pose_ae_validation_l1(network, data, val_split, t.batch_size);
         val["pose_ae_l1"] = result.validation_l1;
       } else {
-        result.validation_l1 = validation_l1(network, data, val_split, t.batch_size);
-        val["l1"] = result.validation_l1;
-        // The paper's numbers on the same split, so a run shows diversity and sync as it trains.
+        // One pass over the split gives the L1 and the paper's numbers, so a run shows
+        // diversity and sync as it trains.
         EvaluationOptions evaluation;
         evaluation.splits = {val_split};
         evaluation.batch_size = t.batch_size;
         const nlohmann::json metrics = to_json(evaluate_network(network, data, "dataset", evaluation));
-        for (const char* key : {"fgd", "joint_mae"}) val[key] = metrics[key];
+        result.validation_l1 = metrics["l1"].get<double>();
+        for (const char* key : {"l1", "fgd", "joint_mae"}) val[key] = metrics[key];
         for (const char* key : {"e_syn", "e_absdiv", "e_div"}) val[key] = metrics["generated"][key];
       }
       check_finite(result.validation_l1, "the validation L1", std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch));

@@ -15,6 +15,7 @@
 #include "test_support/model_inputs.h"
 #include "test_support/test_paths.h"
 #include "unit/train/in_memory_dataset.h"
+#include "unit/train/generator_l1.h"
 #include "unit/train/resume_check.h"
 
 using namespace gesturegen;
@@ -52,12 +53,12 @@ TEST(BaselineTraining, EveryFamilyLowersItsLossAndItsL1) {
     TrainOptions options;
     options.run_dir = test::scratch_dir("baseline_training_" + to_string(family));
     GestureNetwork untrained(c);
-    const double before = validation_l1(untrained, data, Split::Train, 8);
+    const double before = test::generator_l1(untrained, data, Split::Train);
     const TrainResult result = train_model(c, data, options);
     ASSERT_FALSE(result.stopped_early);
     LoadedCheckpoint loaded = load_checkpoint(result.model);
     EXPECT_EQ(loaded.network->config().family, family);
-    const double after = validation_l1(loaded.network, data, Split::Train, 8);
+    const double after = test::generator_l1(loaded.network, data, Split::Train);
     const auto lines = batch_lines(options.run_dir);
     ASSERT_EQ(lines.size(), 40u);
     std::cout << to_string(family) << ": train L1 " << before << " → " << after << ", loss_g " << lines.front()["loss_g"]

@@ -12,6 +12,7 @@
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"
 #include "unit/train/in_memory_dataset.h"
+#include "unit/train/generator_l1.h"
 #include "unit/train/resume_check.h"
 
 using namespace gesturegen;
@@ -42,7 +43,7 @@ TEST(Trainer, TinyModelOverfitsAHandfulOfSegments) {
   // Validation here is the val split: same generator, unseen segments; training L1 on the
   // train split itself must be far lower still.
   LoadedCheckpoint loaded = load_checkpoint(result.model);
-  const double train_l1 = validation_l1(loaded.network, data, Split::Train, 8);
+  const double train_l1 = test::generator_l1(loaded.network, data, Split::Train);
   double mean_pose_l1_train = 0;  // the mean pose is zero in the model's mean-subtracted space
   {
     std::vector<int64_t> all(8);

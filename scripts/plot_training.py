@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Draws the training curves of a `gesturegen train` run folder (RUN/log.jsonl) to a PNG:
 the pose-autoencoder loss, the generator's L1 and adversarial terms, the discriminator loss,
-the triplet loss, the validation L1 of each epoch against the mean-pose baseline, and the paper's
-metrics on the validation split each epoch (e_syn, FGD, e_div at each threshold).
+the triplet loss, the validation L1 of each epoch against the mean-pose baseline, the paper's
+metrics on the validation split each epoch (e_syn, FGD, e_div at each threshold), the quality
+measures (semantic error against the mean pose's, jitter ratio) and what the dictionary's reads
+and writes did each epoch (shares of lookups answered by never-written slots or by the segment's
+own clip, merges against new slots, triplet terms that fired).
 
     /usr/bin/python3 scripts/plot_training.py RUN [--out RUN/training.png]
 """
@@ -59,7 +62,7 @@ def main():
     records = read_log(log)
     out = args.out or args.run / "training.png"
 
-    fig, axes = plt.subplots(2, 3, figsize=(17, 7))
+    fig, axes = plt.subplots(3, 3, figsize=(17, 10.5))
     ax = axes[0][0]
     x, y = series(records, "pose-ae", "loss_pose_ae")
     ax.plot(x, y, alpha=0.3, color="C0")
@@ -112,6 +115,48 @@ def main():
     ax.set_xlabel("GAN epoch"), ax.set_title("validation: e_div (higher is more diverse)")
     if validations:
         ax.legend()
+
+    ax = axes[2][0]
+    semantic = [(e, r["semantic"]) for e, r in zip(epochs, validations) if r.get("semantic")]
+    if semantic:
+        ax.plot([e for e, _ in semantic], [s["error_deg"] for _, s in semantic], marker="o", color="C1",
+                label="semantic error (°)")
+        ax.plot([e for e, _ in semantic], [s["mean_pose_error_deg"] for _, s in semantic], linestyle="--",
+                color="grey", label="mean pose held still (°)")
+        ax.legend(loc="upper left")
+    ax.set_ylabel("degrees")
+    jitter = [(e, r["jitter_ratio"]) for e, r in zip(epochs, validations) if r.get("jitter_ratio") is not None]
+    if jitter:
+        twin = ax.twinx()
+        twin.plot(*zip(*jitter), marker="s", color="C3", label="jitter ratio")
+        twin.axhline(1.0, color="C3", linestyle=":", linewidth=0.8)
+        twin.set_ylabel("jitter ratio (e_absdiv 90°, generated / truth)"), twin.legend(loc="upper right")
+    ax.set_xlabel("GAN epoch"), ax.set_title("validation: meaning and smoothness")
+
+    retrieval = [(e, r["retrieval"]) for e, r in zip(epochs, validations) if r.get("retrieval")]
+    ax = axes[2][1]
+    if retrieval:
+        xs = [e for e, _ in retrieval]
+        for key, label in (("answered_unwritten", "answered by never-written slots"),
+                           ("answered_own_clip", "answered by the segment's own clip"),
+                           ("triplet_candidates", "triplet: positive and negative among k"),
+                           ("triplet_fired", "triplet terms that fired")):
+            ax.plot(xs, [r[key] for _, r in retrieval], marker="o", label=label)
+        ax.set_ylim(-0.02, 1.02), ax.legend(fontsize=8)
+    ax.set_xlabel("GAN epoch"), ax.set_ylabel("share of lookups"), ax.set_title("dictionary reads")
+
+    ax = axes[2][2]
+    if retrieval:
+        xs = [e for e, _ in retrieval]
+        for key, label in (("merges", "merged into a slot (eq. 9)"), ("own_refreshes", "… its own slot refreshed"),
+                           ("new_slots", "new slot (eq. 10)")):
+            ax.plot(xs, [r[key] for _, r in retrieval], marker="o", label=label)
+        twin = ax.twinx()
+        twin.plot(xs, [r["written_slots"] / max(r["memory_size"], 1) for _, r in retrieval], color="k",
+                  linestyle="--", label="slots written / memory size")
+        twin.set_ylim(-0.02, 1.02), twin.legend(loc="lower right", fontsize=8)
+        ax.set_ylim(-0.02, 1.02), ax.legend(loc="upper right", fontsize=8)
+    ax.set_xlabel("GAN epoch"), ax.set_ylabel("share of updates"), ax.set_title("dictionary writes")
 
     fig.suptitle(f"gesturegen train: {args.run}")
     fig.tight_layout()

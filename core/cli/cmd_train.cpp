@@ -26,7 +26,7 @@ void add_train_command(CLI::App& app) {
     std::string config, data, out, stage = "all";
     bool resume = false;
     int threads = 0;
-    std::string init_audio_encoder;
+    std::string init_audio_encoder, init_pose_autoencoder;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -44,6 +44,9 @@ void add_train_command(CLI::App& app) {
   sub->add_option("--init-audio-encoder", options->init_audio_encoder,
                   "Start the audio encoder from pretrained weights (safetensors: a model.safetensors with the same\n"
                   "backbone sizes, or the encoder's tensors alone); ignored by --resume");
+  sub->add_option("--init-pose-autoencoder", options->init_pose_autoencoder,
+                  "Take the pose autoencoder from this model file (one trained on the same data: the autoencoder is\n"
+                  "the same network for every system) and skip the pose-ae stage; ignored by --resume");
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     const ModelConfig config = read_model_config(options->config);
@@ -53,6 +56,7 @@ void add_train_command(CLI::App& app) {
     train.resume = options->resume;
     train.threads = options->threads;
     train.init_audio_encoder = options->init_audio_encoder;
+    train.init_pose_autoencoder = options->init_pose_autoencoder;
     train.stage = options->stage == "pose-ae" ? TrainingStage::PoseAutoencoder
                   : options->stage == "gan"   ? TrainingStage::Gan
                                               : TrainingStage::All;
@@ -63,6 +67,7 @@ void add_train_command(CLI::App& app) {
     train.provenance = {{"config", options->config}, {"data", options->data}, {"started", stamp},
                         {"train_segments", data->size(Split::Train)}, {"gesturegen", GESTUREGEN_VERSION}};
     if (!options->init_audio_encoder.empty()) train.provenance["init_audio_encoder"] = options->init_audio_encoder;
+    if (!options->init_pose_autoencoder.empty()) train.provenance["init_pose_autoencoder"] = options->init_pose_autoencoder;
     g_stop_training = false;
     auto previous = std::signal(SIGINT, on_train_interrupt);
     train.should_stop = [] { return g_stop_training.load(); };

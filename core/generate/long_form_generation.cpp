@@ -42,6 +42,12 @@ PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames) {
   return out;
 }
 
+const TextFeaturiser& text_featuriser_for(const GestureNetwork&) {
+  // Every model reads the hashed features today (the datasets store them).
+  static const HashedTextFeaturiser hashed;
+  return hashed;
+}
+
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input, const TextFeaturiser& featuriser) {
   if (input.samples.empty()) throw InputError("audio", "", "is empty: there is no speech to gesture to");
   const int frames = generated_frame_count(input.samples.size());
@@ -138,7 +144,7 @@ GeneratedClip generate_clip(const ClipRequest& request) {
     result.speech = spoken.audio;
   }
   LoadedCheckpoint loaded = load_checkpoint(model_path);
-  const HashedTextFeaturiser featuriser;
+  const TextFeaturiser& featuriser = text_featuriser_for(loaded.network);
   Clip& clip = result.clip;
   clip.fps = 15.0;
   clip.frame = CoordinateFrame::Dataset;

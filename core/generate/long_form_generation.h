@@ -32,6 +32,10 @@ struct GenerationInput {
 // Frames generated for `sample_count` samples at 16 kHz: ceil(duration · 15), at least 1.
 int generated_frame_count(size_t sample_count);
 
+// The text featuriser whose features `network` reads (its dictionary's queries): the one place
+// generation and long-form evaluation get it from.
+const TextFeaturiser& text_featuriser_for(const GestureNetwork& network);
+
 // Throws InputError("audio", …) for empty audio.
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input,
                                const TextFeaturiser& featuriser);

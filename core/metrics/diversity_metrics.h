@@ -18,6 +18,10 @@
 
 namespace gesturegen {
 
+// The jitter ratio (docs/results.md) is e_absdiv at this threshold of generated motion over
+// the ground truth's: sharp reversals of bone velocity beyond what the data has are jitter.
+constexpr double kJitterThresholdDeg = 90.0;
+
 // Fraction of velocity-direction changes sharper than threshold_deg, averaged over bones.
 // Needs at least 3 frames (throws InputError otherwise).
 double absolute_diversity(const PoseSequence& dir_vecs, double threshold_deg);

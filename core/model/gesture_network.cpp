@@ -1,10 +1,15 @@
 #include "core/model/gesture_network.h"
 
+#include "core/model/retrieval_alignment.h"
+
 #include "core/text/text_featuriser.h"
 
 namespace gesturegen {
 
 GestureNetworkImpl::GestureNetworkImpl(const ModelConfig& config) : config_(config) {
+  // A memory not yet sized from a dataset (the trainer sizes it) gets the default slot count,
+  // recorded in config_ so a checkpoint of this network says how many slots it holds.
+  if (config_.dictionary.memory_size == kMemorySizedFromDataset) config_.dictionary.memory_size = kUnsizedMemorySlots;
   // Weight initialisation is drawn from the training seed, so one config gives one start.
   torch::manual_seed(config.training.seed);
   pose_autoencoder_ = register_module("pose_autoencoder", PoseAutoencoder(config.pose_autoencoder));
@@ -16,8 +21,10 @@ GestureNetworkImpl::GestureNetworkImpl(const ModelConfig& config) : config_(conf
     return;
   }
   if (config.dictionary.enabled)
-    dictionary_ = register_module("dictionary", DictionaryNetwork(config.dictionary, kTextFeatureDims, latent));
-  generator_ = register_module("generator", PoseGenerator(config.generator, config.dictionary.enabled ? latent : 0));
+    dictionary_ = register_module("dictionary", DictionaryNetwork(config_.dictionary, kTextFeatureDims, latent));
+  const bool retrieved = config.dictionary.enabled && config.generator.retrieved_motion;
+  generator_ = register_module("generator", PoseGenerator(config.generator, config.dictionary.enabled ? latent : 0,
+                                                          retrieved ? PoseGeneratorImpl::kRetrievedDims : 0));
   discriminator_ = register_module("discriminator", Discriminator(config.discriminator));
 }
 
@@ -35,12 +42,26 @@ GeneratedSegments GestureNetworkImpl::generate(const SegmentInputs& inputs) {
     out.poses = baseline_->forward(inputs);
     return out;
   }
-  torch::Tensor value;
+  torch::Tensor value, retrieved;
   if (dictionary_) {
-    out.lookup = dictionary_->lookup(inputs.text_feature);
-    value = out.lookup->value;
+    out.lookup = dictionary_->lookup(inputs.text_feature, inputs.reader_clip);
+    const bool overridden = inputs.value_override.defined();
+    value = overridden ? inputs.value_override : out.lookup->value;
+    if (config_.generator.retrieved_motion) {
+      // The retrieved value's motion, moved to where its words are spoken here.
+      torch::Tensor motion;
+      {
+        torch::NoGradGuard no_grad;
+        motion = pose_autoencoder_->decode(value);
+      }
+      const torch::Tensor words = overridden ? (inputs.value_words_override.defined() ? inputs.value_words_override
+                                                                                       : torch::zeros_like(out.lookup->words))
+                                             : out.lookup->words;
+      const AlignedMotion aligned = align_by_words(motion, inputs.word_tokens, words);
+      retrieved = torch::cat({aligned.motion, aligned.matched.unsqueeze(2)}, 2);
+    }
   }
-  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, value);
+  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, value, retrieved);
   return out;
 }
 

@@ -64,6 +64,17 @@ class ObjectReader {
       target.push_back(c.get<int64_t>());
     }
   }
+  // A slot count, or "dataset" (kMemorySizedFromDataset: one slot per training segment).
+  void memory_size(const std::string& key, int64_t& target) {
+    if (object_.contains(key) && object_.at(key).is_string()) {
+      known_.insert(key);
+      if (object_.at(key).get<std::string>() != "dataset")
+        throw InputError(source_, field(key), "must be a number of slots or \"dataset\", got " + object_.at(key).dump());
+      target = kMemorySizedFromDataset;
+      return;
+    }
+    number(key, target, 1, 1e8);
+  }
   // Calls read(ObjectReader&) on the sub-object when present.
   template <typename F>
   void object(const std::string& key, F&& read) {
@@ -96,6 +107,8 @@ const std::vector<std::pair<std::string, AudioBackbone>> kBackbones = {
 const std::vector<std::pair<std::string, ModelFamily>> kFamilies = {
     {"memory-gan", ModelFamily::MemoryGan}, {"seq2seq", ModelFamily::Seq2Seq},
     {"joint-embedding", ModelFamily::JointEmbedding}, {"trimodal", ModelFamily::Trimodal}};
+const std::vector<std::pair<std::string, DiscriminatorInput>> kDiscriminatorInputs = {
+    {"velocity", DiscriminatorInput::Velocity}, {"motion", DiscriminatorInput::Motion}};
 const std::vector<std::pair<std::string, AdversarialLoss>> kAdversarialLosses = {
     {"log", AdversarialLoss::Log}, {"lsgan", AdversarialLoss::LSGAN}};
 
@@ -191,14 +204,16 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
   r.object("dictionary", [&](ObjectReader& s) {
     auto& d = c.dictionary;
     s.boolean("enabled", d.enabled);
-    s.number("memory_size", d.memory_size, 1, 1e8);
+    s.memory_size("memory_size", d.memory_size);
     s.number("key_dims", d.key_dims, 1, 4096);
     s.number("top_k", d.top_k, 1, 4096);
     s.number("delta", d.delta, 0.0, 1e6);
+    s.number("triplet_delta", d.triplet_delta, 0.0, 1e6);
+    s.number("temperature", d.temperature, 1e-3, 1e3);
     s.number("triplet_margin", d.triplet_margin, 0.0, 2.0);
     s.number("seed", d.seed, 0, 1.8e19);
     s.number("lookup_chunk", d.lookup_chunk, 1, 1e9);
-    if (d.top_k > d.memory_size)
+    if (d.memory_size != kMemorySizedFromDataset && d.top_k > d.memory_size)
       throw InputError(source, s.field("top_k"), "must not exceed memory_size (" + std::to_string(d.memory_size) + ")");
   });
   r.object("generator", [&](ObjectReader& s) {
@@ -209,12 +224,17 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.number("seed_feature_dims", g.seed_feature_dims, 1, 4096);
     s.number("decoder_channels", g.decoder_channels, 1, 4096);
     s.number("decoder_layers", g.decoder_layers, 1, 16);
+    s.boolean("retrieved_motion", g.retrieved_motion);
+    s.number("output_smoothing", g.output_smoothing, 0.0, 16.0);
     s.object("unet", [&](ObjectReader& u) { read_unet(u, g.unet); });
     s.object("ast", [&](ObjectReader& u) { read_transformer(u, g.ast); });
     s.object("mixed_unet", [&](ObjectReader& u) { read_unet(u, g.mixed_unet); });
     s.object("mixed_transformer", [&](ObjectReader& u) { read_transformer(u, g.mixed_transformer); });
   });
-  r.object("discriminator", [&](ObjectReader& s) { s.number("channels", c.discriminator.channels, 1, 4096); });
+  r.object("discriminator", [&](ObjectReader& s) {
+    s.number("channels", c.discriminator.channels, 1, 4096);
+    s.choice("input", c.discriminator.input, kDiscriminatorInputs);
+  });
   r.object("baseline", [&](ObjectReader& s) { read_baseline(s, c.baseline); });
   r.object("training", [&](ObjectReader& s) {
     auto& t = c.training;
@@ -230,6 +250,9 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.number("adversarial_weight", t.adversarial_weight, 0.0, 1e6);
     s.number("velocity_weight", t.velocity_weight, 0.0, 1e6);
     s.number("triplet_weight", t.triplet_weight, 0.0, 1e6);
+    s.number("motion_velocity_weight", t.motion_velocity_weight, 0.0, 1e6);
+    s.number("motion_acceleration_weight", t.motion_acceleration_weight, 0.0, 1e6);
+    s.number("motion_direction_weight", t.motion_direction_weight, 0.0, 1e6);
     s.choice("adversarial_loss", t.adversarial_loss, kAdversarialLosses);
     s.number("adversarial_start_epoch", t.adversarial_start_epoch, 0, 1e6);
     s.number("no_seed_probability", t.no_seed_probability, 0.0, 1.0);
@@ -254,17 +277,22 @@ nlohmann::json architecture_json(const ModelConfig& c) {
       {"family", to_string(c.family)},
       {"baseline", baseline_sizes_json(c.baseline)},
       {"pose_autoencoder", {{"latent_dims", c.pose_autoencoder.latent_dims}, {"hidden", c.pose_autoencoder.hidden}}},
-      {"dictionary", {{"enabled", c.dictionary.enabled}, {"memory_size", c.dictionary.memory_size},
+      {"dictionary", {{"enabled", c.dictionary.enabled},
+                      {"memory_size", c.dictionary.memory_size == kMemorySizedFromDataset
+                                          ? nlohmann::json("dataset") : nlohmann::json(c.dictionary.memory_size)},
                       {"key_dims", c.dictionary.key_dims}, {"top_k", c.dictionary.top_k},
-                      {"delta", c.dictionary.delta}, {"triplet_margin", c.dictionary.triplet_margin},
+                      {"delta", c.dictionary.delta}, {"triplet_delta", c.dictionary.triplet_delta},
+                      {"temperature", c.dictionary.temperature}, {"triplet_margin", c.dictionary.triplet_margin},
                       {"seed", c.dictionary.seed}, {"lookup_chunk", c.dictionary.lookup_chunk}}},
       {"generator", {{"backbone", to_string(g.backbone)}, {"audio_feature_dims", g.audio_feature_dims},
                      {"seed_frames", g.seed_frames}, {"seed_feature_dims", g.seed_feature_dims},
                      {"decoder_channels", g.decoder_channels}, {"decoder_layers", g.decoder_layers},
+                     {"retrieved_motion", g.retrieved_motion}, {"output_smoothing", g.output_smoothing},
                      {"unet", unet_json(g.unet)}, {"ast", transformer_json(g.ast)},
                      {"mixed_unet", unet_json(g.mixed_unet)},
                      {"mixed_transformer", transformer_json(g.mixed_transformer)}}},
-      {"discriminator", {{"channels", c.discriminator.channels}}},
+      {"discriminator", {{"channels", c.discriminator.channels},
+                         {"input", c.discriminator.input == DiscriminatorInput::Motion ? "motion" : "velocity"}}},
   };
 }
 
@@ -282,7 +310,9 @@ nlohmann::json model_config_to_json(const ModelConfig& c) {
                    {"discriminator_learning_rate", t.discriminator_learning_rate},
                    {"beta1", t.beta1}, {"beta2", t.beta2}, {"l1_weight", t.l1_weight},
                    {"adversarial_weight", t.adversarial_weight}, {"velocity_weight", t.velocity_weight},
-                   {"triplet_weight", t.triplet_weight},
+                   {"triplet_weight", t.triplet_weight}, {"motion_velocity_weight", t.motion_velocity_weight},
+                   {"motion_acceleration_weight", t.motion_acceleration_weight},
+                   {"motion_direction_weight", t.motion_direction_weight},
                    {"adversarial_loss", t.adversarial_loss == AdversarialLoss::Log ? "log" : "lsgan"},
                    {"adversarial_start_epoch", t.adversarial_start_epoch},
                    {"no_seed_probability", t.no_seed_probability}, {"seed", t.seed}};

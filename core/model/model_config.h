@@ -23,12 +23,21 @@ enum class AdversarialLoss { Log, LSGAN };
 // The others are the TED baselines, core/model/baseline.h.
 enum class ModelFamily { MemoryGan, Seq2Seq, JointEmbedding, Trimodal };
 
+// memory_size: the number of slots, or kMemorySizedFromDataset ("dataset" in the JSON): one slot
+// per training segment, so every training pair can be saved (paper §4.3). The trainer resolves
+// it before building the network and records the number in the run's config and checkpoint; a
+// network built from an unresolved config (bench, tests) gets kUnsizedMemorySlots.
+constexpr int64_t kMemorySizedFromDataset = 0;
+constexpr int64_t kUnsizedMemorySlots = 8192;
+
 struct DictionaryConfig {
   bool enabled = true;           // false: the Speech2Gesture ablation (no memory at all)
-  int64_t memory_size = 8192;    // m slots
+  int64_t memory_size = 8192;    // m slots (kMemorySizedFromDataset: one per training segment)
   int64_t key_dims = 128;        // d: keys and queries live on S^{d-1}
   int64_t top_k = 16;            // k nearest neighbours (cosine)
-  double delta = 0.8;            // KL threshold δ_n: 0.8 dynamic, 0 static
+  double delta = 0.8;            // KL threshold δ_n of the update: 0.8 dynamic, 0 static
+  double triplet_delta = 0.8;    // KL threshold that labels the triplet loss's neighbours
+  double temperature = 0.1;      // τ: the KL compares softmax(normalise(latent) / τ)
   double triplet_margin = 0.3;   // α
   uint64_t seed = 1;             // RNG for the random-oldest-slot choice and initial memory
   int64_t lookup_chunk = 65536;  // slots scored per matmul block (bounds memory at 1 M slots)
@@ -60,14 +69,26 @@ struct GeneratorConfig {
   int64_t seed_feature_dims = 64;        // P
   int64_t decoder_channels = 256;
   int64_t decoder_layers = 3;
+  // With a dictionary: the decoder also sees, per frame, the retrieved value decoded by the pose
+  // autoencoder and moved in time to where its words are spoken (retrieval_alignment.h), with a
+  // flag for the frames whose word matched (docs/model.md). false: the paper's decoder input only.
+  bool retrieved_motion = false;
+  // > 0: the decoder's output passes through a fixed Gaussian of this σ (frames) along time, inside
+  // the network (trained through). 0: none.
+  double output_smoothing = 0.0;
   UNetConfig unet;
   TransformerConfig ast;                 // the AST backbone
   UNetConfig mixed_unet{256, 1, {128, 256}};  // the "further simplified" UNet of Mixed
   TransformerConfig mixed_transformer{512, 4, 8, 1536, 0.1};  // AST at its bottleneck
 };
 
+enum class DiscriminatorInput { Velocity, Motion };
+
 struct DiscriminatorConfig {
   int64_t channels = 128;
+  // velocity: frame differences only (the TED reference); motion: poses, velocities and
+  // accelerations, so jitter that real motion never has is in plain sight of D.
+  DiscriminatorInput input = DiscriminatorInput::Velocity;
 };
 
 // Sizes and loss weights of the baseline families (ignored by memory-gan). Defaults are the TED
@@ -112,6 +133,15 @@ struct TrainingConfig {
   double adversarial_weight = 10.0;      // γ_adv
   double velocity_weight = 1.0;          // pose AE: L1 + this × velocity L1
   double triplet_weight = 1.0;
+  // The generator's smoothness terms (docs/model.md "Smooth motion"), added to L_G:
+  //   motion_velocity_weight     · mean |Δŷ − Δy|     (frame-to-frame velocity, L1)
+  //   motion_acceleration_weight · mean |Δ²ŷ − Δ²y|   (second differences, L1)
+  double motion_velocity_weight = 0.0;
+  double motion_acceleration_weight = 0.0;
+  //   motion_direction_weight    · mean relu(−cos(Δŷ_t, Δŷ_{t−1})) over bones and the frames where
+  //                                the data's velocity keeps its direction (cos ≥ 0): the jitter
+  //                                ratio counts reversals of any size, which the L1 terms cannot see
+  double motion_direction_weight = 0.0;
   AdversarialLoss adversarial_loss = AdversarialLoss::Log;
   int64_t adversarial_start_epoch = 0;   // GAN epochs before this train on L1 (+ triplet) only
   double no_seed_probability = 0.1;      // share of training samples shown without a seed

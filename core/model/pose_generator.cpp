@@ -1,5 +1,7 @@
 #include "core/model/pose_generator.h"
 
+#include <cmath>
+
 #include "core/data/dataset.h"
 #include "core/skeleton/ted10.h"
 
@@ -8,13 +10,19 @@ namespace gesturegen {
 namespace nn = torch::nn;
 namespace F = torch::nn::functional;
 
-PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims)
-    : seed_frames_(config.seed_frames), value_dims_(value_dims) {
+PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims, int64_t retrieved_dims)
+    : seed_frames_(config.seed_frames), value_dims_(value_dims), retrieved_dims_(retrieved_dims) {
+  if (config.output_smoothing > 0) {
+    const int64_t radius = int64_t(std::ceil(3.0 * config.output_smoothing));
+    auto t = torch::arange(-radius, radius + 1, torch::kFloat32);
+    auto taps = torch::exp(-0.5 * (t / config.output_smoothing).pow(2));
+    smoothing_ = (taps / taps.sum()).view({1, 1, -1}).repeat({ted10::kPoseDims, 1, 1});
+  }
   audio_encoder_ = register_module("audio_encoder", make_audio_encoder(config));
   seed_encoder_ = register_module(
       "seed_encoder", nn::Linear(config.seed_frames * ted10::kPoseDims + 1, config.seed_feature_dims));
   decoder_ = register_module("decoder", nn::Sequential());
-  int64_t channels = value_dims + config.audio_feature_dims + config.seed_feature_dims;
+  int64_t channels = value_dims + retrieved_dims + config.audio_feature_dims + config.seed_feature_dims;
   for (int64_t i = 0; i < config.decoder_layers; ++i) {
     decoder_->push_back(nn::Conv1d(nn::Conv1dOptions(channels, config.decoder_channels, 3).padding(1)));
     decoder_->push_back(nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.2)));
@@ -24,7 +32,8 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
 }
 
 torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const torch::Tensor& seed,
-                                         const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value) {
+                                         const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
+                                         const torch::Tensor& retrieved) {
   const int64_t batch = log_mel.size(0);
   auto audio = audio_encoder_->forward(log_mel);                         // B × 34 × F
   auto mask = seed_mask.reshape({batch, 1}).to(seed.dtype());
@@ -32,10 +41,18 @@ torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const tor
   auto seed_features = F::leaky_relu(seed_encoder_->forward(seed_in), F::LeakyReLUFuncOptions().negative_slope(0.2));
   std::vector<torch::Tensor> parts;
   if (value_dims_ > 0) parts.push_back(dictionary_value.unsqueeze(1).expand({batch, kSegmentFrames, value_dims_}));
+  if (retrieved_dims_ > 0) parts.push_back(retrieved);
   parts.push_back(audio);
   parts.push_back(seed_features.unsqueeze(1).expand({batch, kSegmentFrames, seed_features.size(1)}));
   auto features = torch::cat(parts, 2).transpose(1, 2);                  // B × C × 34
-  return decoder_->forward(features).transpose(1, 2);                    // B × 34 × 27
+  auto out = decoder_->forward(features);                                // B × 27 × 34
+  if (smoothing_.defined()) {
+    // Replicate the end frames so the filter does not pull the segment's ends towards zero.
+    const int64_t radius = smoothing_.size(2) / 2;
+    out = F::conv1d(F::pad(out, F::PadFuncOptions({radius, radius}).mode(torch::kReplicate)), smoothing_.to(out.dtype()),
+                    F::Conv1dFuncOptions().groups(ted10::kPoseDims));
+  }
+  return out.transpose(1, 2);                                            // B × 34 × 27
 }
 
 }  // namespace gesturegen

@@ -6,8 +6,12 @@
 //                               and a mask (B: 1 = a seed is given, 0 = none, seed zeros)
 //   V_{n1}                      B × latent (the dictionary's output); absent when the config
 //                               has no dictionary (the Speech2Gesture ablation)
-// V and P are broadcast over the 34 frames and concatenated with U per frame; the decoder is a
-// 1-D conv stack that outputs B × 34 × 27 mean-subtracted dir-vecs (add_mean_pose undoes it).
+//   R                           B × 34 × 28 with generator.retrieved_motion: per frame the
+//                               retrieved motion moved to where its words are spoken (27) and
+//                               the matched-word flag (1), retrieval_alignment.h
+// V and P are broadcast over the 34 frames and concatenated with U (and R) per frame; the decoder
+// is a 1-D conv stack that outputs B × 34 × 27 mean-subtracted dir-vecs (add_mean_pose undoes
+// it), optionally through a fixed Gaussian along time (generator.output_smoothing).
 #include <torch/torch.h>
 
 #include "core/model/audio_encoder.h"
@@ -17,16 +21,21 @@ namespace gesturegen {
 
 class PoseGeneratorImpl : public torch::nn::Module {
  public:
-  PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */);
+  // retrieved_dims: 0, or 28 with generator.retrieved_motion and a dictionary.
+  PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */,
+                    int64_t retrieved_dims = 0);
   torch::Tensor forward(const torch::Tensor& log_mel, const torch::Tensor& seed, const torch::Tensor& seed_mask,
-                        const torch::Tensor& dictionary_value /* undefined without a dictionary */);
+                        const torch::Tensor& dictionary_value /* undefined without a dictionary */,
+                        const torch::Tensor& retrieved = {} /* B × 34 × retrieved_dims */);
+  static constexpr int64_t kRetrievedDims = 28;  // aligned motion (27) + matched flag (1)
 
   std::shared_ptr<AudioEncoderImpl> audio_encoder() { return audio_encoder_; }
   torch::nn::Linear& seed_encoder() { return seed_encoder_; }
   torch::nn::Sequential& decoder() { return decoder_; }
 
  private:
-  int64_t seed_frames_, value_dims_;
+  int64_t seed_frames_, value_dims_, retrieved_dims_;
+  torch::Tensor smoothing_;  // the Gaussian taps (buffer-free: rebuilt from the config), or undefined
   std::shared_ptr<AudioEncoderImpl> audio_encoder_;
   torch::nn::Linear seed_encoder_{nullptr};
   torch::nn::Sequential decoder_{nullptr};

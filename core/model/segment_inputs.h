@@ -15,6 +15,14 @@ struct SegmentInputs {
   torch::Tensor speaker;       // B int64, the dataset's speaker index; −1 = unknown (generation)
   torch::Tensor seed;          // B × l_seed × 27, mean-subtracted dir-vecs (zeros without a seed)
   torch::Tensor seed_mask;     // B float: 1 = seed given, 0 = none
+  // The dictionary's read (memory GAN only; both may stay undefined):
+  torch::Tensor reader_clip;   // B int64: slots written by this dataset clip rank last (the
+                               // trainer's reads, so no segment retrieves its own clip's motion);
+                               // −1 or undefined: no slot is excluded (evaluation, generation)
+  torch::Tensor value_override;  // B × latent: given to the generator INSTEAD of the retrieved
+                                 // V_{n1} (evaluate --memory shuffled|zeroed)
+  torch::Tensor value_words_override;  // B × 34 int64: the words that come with value_override
+                                       // (undefined: none, so no frame matches)
 };
 
 }  // namespace gesturegen

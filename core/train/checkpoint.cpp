@@ -80,6 +80,13 @@ CheckpointExtras fill(const std::filesystem::path& path, CheckedFile& checked, G
   torch::NoGradGuard no_grad;
   for (auto& [name, target] : targets) {
     auto it = checked.file.tensors.find(name);
+    if (it == checked.file.tensors.end() &&
+        (name == "dictionary.slot_segment" || name == "dictionary.slot_clip" || name == "dictionary.slot_words")) {
+      // A model file from before slots recorded their writer: every slot was written, by an
+      // unknown segment and clip with unknown words, so every slot may answer a read, as it did.
+      target.fill_(name == "dictionary.slot_clip" ? kUnknownWriter : name == "dictionary.slot_words" ? 0 : int64_t(-1));
+      continue;
+    }
     if (it == checked.file.tensors.end())
       throw InputError(source, "header." + name, "is missing (the file holds another architecture or is incomplete)");
     const auto& stored = it->second;

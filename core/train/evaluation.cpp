@@ -3,8 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <numeric>
+#include <random>
 
 #include "core/common/input_error.h"
+#include "core/common/json_file.h"
 #include "core/data/clip.h"
 #include "core/metrics/frechet_distance.h"
 #include "core/skeleton/normalisation.h"
@@ -55,7 +59,71 @@ Clip segment_clip(const PoseSequence& dir_vecs, const Dataset& data, Split split
   return clip;
 }
 
+// The hold windows of each source clip of a dataset, read from FOLDER/NAME.clip.json's
+// provenance on first use; clips without a file or without "gestures" have none.
+class ClipWindows {
+ public:
+  ClipWindows(const Dataset& data, std::filesystem::path folder) : data_(data), folder_(std::move(folder)) {}
+  const std::vector<HoldWindow>& of(int32_t clip) {
+    auto it = cache_.find(clip);
+    if (it != cache_.end()) return it->second;
+    std::vector<HoldWindow> windows;
+    const auto path = folder_ / (data_.clip_names().at(size_t(clip)) + ".clip.json");
+    if (!folder_.empty() && std::filesystem::exists(path)) {
+      const nlohmann::json document = read_json_file(path);
+      const int frames = document.contains("dir_vecs") && document["dir_vecs"].is_array()
+                             ? int(document["dir_vecs"].size()) : 0;
+      windows = hold_windows(document.value("provenance", nlohmann::json::object()), frames,
+                             document.value("fps", 15.0), path.string());
+    }
+    return cache_.emplace(clip, std::move(windows)).first->second;
+  }
+
+ private:
+  const Dataset& data_;
+  std::filesystem::path folder_;
+  std::map<int32_t, std::vector<HoldWindow>> cache_;
+};
+
+std::filesystem::path provenance_folder_of(const Dataset& data, const EvaluationOptions& options) {
+  if (!options.provenance_folder.empty()) return options.provenance_folder;
+  const auto& manifest = data.manifest();
+  if (manifest.contains("source") && manifest["source"].is_object() && manifest["source"].contains("folder") &&
+      manifest["source"]["folder"].is_string())
+    return manifest["source"]["folder"].get<std::string>();
+  return {};
+}
+
+// Shuffled readout: segment i gets the value retrieved for segment order[i], never one of its
+// own clip (where the split has another clip to take it from). Seeded, so reruns agree.
+std::vector<int64_t> cross_clip_permutation(const std::vector<int32_t>& clips) {
+  const int64_t n = int64_t(clips.size());
+  std::vector<int64_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(12345);
+  std::shuffle(order.begin(), order.end(), rng);
+  for (int64_t i = 0; i < n; ++i) {
+    if (clips[size_t(order[i])] != clips[size_t(i)]) continue;
+    for (int tries = 0; tries < 64; ++tries) {
+      const int64_t j = int64_t(rng() % uint64_t(n));
+      if (clips[size_t(order[j])] != clips[size_t(i)] && clips[size_t(order[i])] != clips[size_t(j)]) {
+        std::swap(order[i], order[j]);
+        break;
+      }
+    }
+  }
+  return order;
+}
+
 }  // namespace
+
+const char* memory_readout_name(MemoryReadout readout) {
+  switch (readout) {
+    case MemoryReadout::Shuffled: return "shuffled";
+    case MemoryReadout::Zeroed: return "zeroed";
+    default: return "normal";
+  }
+}
 
 nlohmann::json to_json(const EvaluationReport& report) {
   nlohmann::json out;
@@ -67,6 +135,9 @@ nlohmann::json to_json(const EvaluationReport& report) {
   out["fgd"] = report.fgd ? nlohmann::json(*report.fgd) : nlohmann::json(nullptr);
   out["joint_mae"] = report.joint_mae;
   out["l1"] = report.l1;
+  out["jitter_ratio"] = report.jitter_ratio ? nlohmann::json(*report.jitter_ratio) : nlohmann::json(nullptr);
+  out["memory"] = memory_readout_name(report.memory);
+  if (report.semantic) out["semantic"] = to_json(*report.semantic);
   return out;
 }
 
@@ -91,13 +162,56 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   const int64_t latent_dims = features->config().pose_autoencoder.latent_dims;
   const nlohmann::json model_provenance = {{"config", network->config().name}};
 
+  // The memory readout: the values every segment retrieves, permuted across clips or zeroed.
+  if (options.memory != MemoryReadout::Normal && !network->dictionary())
+    throw InputError("arguments", "--memory", std::string("is ") + memory_readout_name(options.memory) +
+                                                  " but the model has no dictionary (" + network->config().name + ")");
+  // split → the N × latent values (and N × 34 words) given to the generator instead of its own reads
+  std::map<Split, std::pair<torch::Tensor, torch::Tensor>> readout;
+  if (options.memory != MemoryReadout::Normal) {
+    for (Split split : options.splits) {
+      std::vector<torch::Tensor> values, words;
+      std::vector<int32_t> clips;
+      for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t) {
+        const DictionaryLookup read = network->dictionary()->lookup(batch.inputs.text_feature);
+        values.push_back(read.value);
+        words.push_back(read.words);
+        for (int64_t i = 0; i < batch.clip.size(0); ++i) clips.push_back(int32_t(batch.clip[i].item<int64_t>()));
+      });
+      torch::Tensor all = torch::cat(values), all_words = torch::cat(words);
+      if (options.memory == MemoryReadout::Zeroed) {
+        // A zero value that matches no word.
+        readout[split] = {torch::zeros_like(all), torch::zeros_like(all_words)};
+      } else {
+        const auto order = torch::tensor(cross_clip_permutation(clips), torch::kInt64);
+        readout[split] = {all.index_select(0, order), all_words.index_select(0, order)};
+      }
+    }
+  }
+
+  // Semantic error: windows from the clips' provenance, against the corpus's mean pose.
+  ClipWindows clip_windows(data, provenance_folder_of(data, options));
+  std::vector<PoseSequence> truth_segments;
+  for (Split split : options.splits)
+    for (int64_t i = 0; i < data.size(split); ++i)
+      truth_segments.push_back(Eigen::Map<const PoseSequence>(data.segment(split, i).poses, kSegmentFrames, ted10::kPoseDims));
+  std::vector<const PoseSequence*> truth_pointers;
+  for (const auto& t : truth_segments) truth_pointers.push_back(&t);
+  SemanticErrorAccumulator semantic(mean_pose_of(truth_pointers));
+
   DiversityAccumulator generated_metrics(options.thresholds_deg), truth_metrics(options.thresholds_deg);
+  double generated_jitter = 0, truth_jitter = 0;
   std::vector<float> generated_latents, truth_latents;
   double abs_error_sum = 0, model_space_error_sum = 0;
   int64_t abs_error_count = 0, model_space_error_count = 0;
   for (Split split : options.splits) {
     for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t first) {
-      const torch::Tensor output = network->generate(batch.inputs).poses;
+      SegmentInputs inputs = batch.inputs;
+      if (readout.count(split)) {
+        inputs.value_override = readout[split].first.narrow(0, first, batch.poses.size(0));
+        inputs.value_words_override = readout[split].second.narrow(0, first, batch.poses.size(0));
+      }
+      const torch::Tensor output = network->generate(inputs).poses;
       model_space_error_sum += (output - batch.poses).abs().sum().item<double>();
       model_space_error_count += batch.poses.numel();
       std::vector<PoseSequence> generated, truth;
@@ -106,6 +220,10 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
         truth.push_back(Eigen::Map<const PoseSequence>(data.segment(split, first + i).poses, kSegmentFrames, ted10::kPoseDims));
         generated_metrics.add(generated.back(), truth.back());
         truth_metrics.add(truth.back(), truth.back());
+        generated_jitter += absolute_diversity(generated.back(), kJitterThresholdDeg);
+        truth_jitter += absolute_diversity(truth.back(), kJitterThresholdDeg);
+        const SegmentView view = data.segment(split, first + i);
+        semantic.add(generated.back(), truth.back(), clip_windows.of(view.clip), view.first_frame, int(seed_frames));
         const auto after_seed = kSegmentFrames - seed_frames;
         abs_error_sum += (generated.back().bottomRows(after_seed) - truth.back().bottomRows(after_seed)).cwiseAbs().sum();
         abs_error_count += after_seed * ted10::kPoseDims;
@@ -135,6 +253,9 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   report.segments = total;
   report.joint_mae = abs_error_count ? abs_error_sum / double(abs_error_count) : 0.0;
   report.l1 = model_space_error_count ? model_space_error_sum / double(model_space_error_count) : 0.0;
+  if (truth_jitter > 0) report.jitter_ratio = generated_jitter / truth_jitter;
+  if (!semantic.empty()) report.semantic = semantic.report();
+  report.memory = options.memory;
   if (total >= 2) report.fgd = frechet_distance(as_matrix(generated_latents, latent_dims), as_matrix(truth_latents, latent_dims));
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

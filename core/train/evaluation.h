@@ -12,6 +12,18 @@
 //   l1                       the training loss's L1: mean |output − y| in the model's own
 //                            mean-subtracted space, before add_mean_pose (the trainer's
 //                            validation L1 is this number);
+//   jitter_ratio             e_absdiv at 90° of the generated segments over the ground truth's
+//                            (1 = as many sharp reversals of bone velocity as the data has);
+//   semantic                 the semantic error (semantic_error.h) over the lexicon gestures'
+//                            hold windows inside each segment's frames after the seed, with the
+//                            same error of the corpus's mean pose held still and their ratio —
+//                            when the dataset's clips carry gesture provenance (the source
+//                            folder's NAME.clip.json "gestures", e.g. the synthetic corpus);
+//   memory                   how the dictionary's answers reached the generator: "normal",
+//                            "shuffled" (each segment gets the value — and the words — retrieved
+//                            for a segment of another clip: a seeded permutation over the whole
+//                            split) or "zeroed" (a zero latent whose words match nothing) — if
+//                            the numbers do not move, the generator does not use the memory;
 //   seconds, segments_per_s  wall time of generation and scoring for the split.
 // Scores are taken on what a user gets: the model's output with the mean pose added back and
 // every bone rescaled to unit length (add_mean_pose), exactly what --save-clips writes, so the
@@ -25,8 +37,12 @@
 
 #include "core/data/dataset.h"
 #include "core/metrics/diversity_metrics.h"
+#include "core/metrics/semantic_error.h"
 
 namespace gesturegen {
+
+enum class MemoryReadout { Normal, Shuffled, Zeroed };
+const char* memory_readout_name(MemoryReadout readout);  // "normal", "shuffled", "zeroed"
 
 struct EvaluationOptions {
   std::vector<Split> splits = {Split::Test};         // several: their segments pooled ("all")
@@ -35,6 +51,9 @@ struct EvaluationOptions {
   std::filesystem::path save_clips;    // non-empty: one generated and one reference clip per segment
   std::filesystem::path feature_model; // non-empty: FGD in THIS model's pose-AE latent (so systems
                                        // compare in one space); empty: the evaluated model's own
+  MemoryReadout memory = MemoryReadout::Normal;
+  std::filesystem::path provenance_folder;  // where NAME.clip.json (gesture provenance) lives;
+                                            // empty: the dataset manifest's source folder
 };
 
 struct EvaluationReport {
@@ -43,12 +62,16 @@ struct EvaluationReport {
   std::optional<double> fgd;     // nullopt with fewer than 2 segments
   double joint_mae = 0;
   double l1 = 0;
+  std::optional<double> jitter_ratio;               // nullopt when the ground truth has no reversal
+  std::optional<SemanticErrorReport> semantic;      // nullopt without gesture provenance
+  MemoryReadout memory = MemoryReadout::Normal;
   int64_t segments = 0;
   double seconds = 0;
 };
 
 // {"segments", "seconds", "segments_per_s", "generated": {e_syn, e_absdiv, e_div},
-//  "ground_truth": {…}, "fgd", "joint_mae", "l1"}
+//  "ground_truth": {…}, "fgd", "joint_mae", "l1", "jitter_ratio", "memory",
+//  "semantic": {error_deg, mean_pose_error_deg, ratio, windows, frames, classes} (when known)}
 nlohmann::json to_json(const EvaluationReport& report);
 
 // Loads the model file (and the feature model) and evaluates it. Throws InputError for a

@@ -23,6 +23,9 @@ SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vec
   in.speaker = torch::empty({b}, torch::kInt64);
   auto tokens = in.word_tokens.accessor<int64_t, 2>();
   auto speakers = in.speaker.accessor<int64_t, 1>();
+  batch.segment = torch::tensor(indices, torch::kInt64);
+  batch.clip = torch::empty({b}, torch::kInt64);
+  auto clips = batch.clip.accessor<int64_t, 1>();
   for (int64_t i = 0; i < b; ++i) {
     const SegmentView view = data.segment(split, indices[i]);
     const PoseSequence poses = subtract_mean_pose(
@@ -36,6 +39,7 @@ SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vec
       tokens[i][f] = id > 0 && size_t(id) < vocabulary.size() ? word_token(vocabulary[size_t(id)]) : 0;
     }
     speakers[i] = view.speaker;
+    clips[i] = view.clip;
   }
   in.seed = batch.poses.narrow(1, 0, seed_frames);
   in.seed_mask = torch::ones({b});

@@ -14,6 +14,8 @@ namespace gesturegen {
 // `seed_frames` ground-truth frames with mask 1, as in training and the paper's evaluation.
 struct SegmentBatch {
   torch::Tensor poses;   // B × 34 × 27, mean-subtracted dir-vecs, dataset frame (the target)
+  torch::Tensor segment; // B int64: each segment's index in its split
+  torch::Tensor clip;    // B int64: each segment's source clip (Dataset::clip_names index)
   SegmentInputs inputs;
 };
 SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices,

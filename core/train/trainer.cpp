@@ -16,6 +16,7 @@
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
 #include "core/train/evaluation_network.h"
+#include "core/train/motion_losses.h"
 #include "core/train/pretrained_start.h"
 #include "core/train/segment_batch.h"
 
@@ -121,7 +122,8 @@ struct GeneratorStep {
   torch::Tensor target_value;  // the pose encoder's latent of the target (memory GAN only)
 };
 
-GeneratorStep generator_step(GestureNetwork& network, const SegmentBatch& batch, const TrainingConfig& t) {
+GeneratorStep generator_step(GestureNetwork& network, SegmentBatch& batch, const TrainingConfig& t,
+                             RetrievalStats& retrieval) {
   GeneratorStep g;
   if (const auto& baseline = network->baseline()) {
     BaselineTrainingStep step = baseline->training_step(batch.inputs, batch.poses);
@@ -133,11 +135,25 @@ GeneratorStep generator_step(GestureNetwork& network, const SegmentBatch& batch,
     torch::NoGradGuard no_grad;
     g.target_value = network->pose_autoencoder()->encode(batch.poses);
   }
+  // A training read ranks the slots its own clip wrote last (dictionary_network.h): no
+  // segment retrieves its own motion, nor a neighbouring segment's of the same clip.
+  batch.inputs.reader_clip = batch.clip;
   auto out = network->generate(batch.inputs);
   g.poses = out.poses;
   g.lookup = out.lookup;
   g.losses.push_back({"l1", torch::l1_loss(out.poses, batch.poses), t.l1_weight});
-  if (out.lookup) g.losses.push_back({"triplet", network->dictionary()->triplet_loss(*out.lookup, g.target_value), t.triplet_weight});
+  // Smoothness (motion_losses.h): the generated velocities and accelerations follow the data's.
+  if (t.motion_velocity_weight > 0)
+    g.losses.push_back({"velocity", velocity_l1(out.poses, batch.poses), t.motion_velocity_weight});
+  if (t.motion_acceleration_weight > 0)
+    g.losses.push_back({"acceleration", acceleration_l1(out.poses, batch.poses), t.motion_acceleration_weight});
+  if (t.motion_direction_weight > 0)
+    g.losses.push_back({"direction", velocity_reversal_loss(out.poses, batch.poses), t.motion_direction_weight});
+  if (out.lookup) {
+    retrieval.add_lookup(*out.lookup);
+    g.losses.push_back({"triplet", network->dictionary()->triplet_loss(*out.lookup, g.target_value, &retrieval),
+                        t.triplet_weight});
+  }
   return g;
 }
 
@@ -163,7 +179,36 @@ struct Position {
 
 }  // namespace
 
-TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options) {
+namespace {
+// The per-epoch summary of the dictionary's reads and writes (log.jsonl "retrieval").
+nlohmann::json retrieval_json(const RetrievalStats& r, DictionaryNetworkImpl& dictionary) {
+  auto share = [](int64_t part, int64_t whole) { return whole > 0 ? double(part) / double(whole) : 0.0; };
+  return {{"lookups", r.lookups},
+          {"answered_unwritten", share(r.answered_unwritten, r.lookups)},
+          {"answered_own_clip", share(r.answered_own_clip, r.lookups)},
+          {"updates", r.updates},
+          {"merges", share(r.merges, r.updates)},
+          {"own_refreshes", share(r.own_refreshes, r.updates)},
+          {"new_slots", share(r.new_slots, r.updates)},
+          {"triplet_candidates", share(r.triplet_candidates, r.lookups)},
+          {"triplet_fired", share(r.triplet_fired, r.lookups)},
+          {"written_slots", dictionary.written_slots()},
+          {"memory_size", dictionary.keys().size(0)}};
+}
+
+}  // namespace
+
+ModelConfig sized_for(const ModelConfig& config, const Dataset& data) {
+  ModelConfig sized = config;
+  if (sized.dictionary.enabled && sized.dictionary.memory_size == kMemorySizedFromDataset)
+    sized.dictionary.memory_size = std::max<int64_t>(data.size(Split::Train), sized.dictionary.top_k);
+  return sized;
+}
+
+TrainResult train_model(const ModelConfig& requested_config, const Dataset& data, const TrainOptions& options) {
+  // "memory_size": "dataset" becomes one slot per training segment, recorded in config.json and
+  // in every checkpoint, so the file loads with the right shapes.
+  const ModelConfig config = sized_for(requested_config, data);
   const auto& t = config.training;
   const int64_t train_size = data.size(Split::Train);
   if (train_size == 0) throw InputError("dataset", "train split", "has no segments to train on");
@@ -210,6 +255,18 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
     }
   }
   if (options.stage == TrainingStage::Gan && pos.stage == TrainingStage::PoseAutoencoder) pos.stage = TrainingStage::Gan;
+  if (!options.init_pose_autoencoder.empty() && !options.resume) {
+    // The pose autoencoder is the same network for every system trained on the same data
+    // (same config section, data and seed give the same weights): take it from a finished run.
+    if (options.stage == TrainingStage::PoseAutoencoder)
+      throw InputError("arguments", "--init-pose-autoencoder", "skips the pose-ae stage; it cannot be combined with --stage pose-ae");
+    const int64_t copied = load_pretrained_part(*network->pose_autoencoder(), "pose_autoencoder.", options.init_pose_autoencoder);
+    pos.pose_ae_done = true;
+    pos.stage = TrainingStage::Gan, pos.epoch = 0, pos.batch = 0;
+    if (options.progress)
+      *options.progress << "pose autoencoder: " << copied << " tensors from " << options.init_pose_autoencoder.string()
+                        << " (pose-ae stage skipped)\n";
+  }
   if (!options.init_audio_encoder.empty() && !options.resume) {
     // A resumed run already holds what the pretrained start gave it.
     if (!network->generator())
@@ -251,8 +308,13 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
   const auto start_time = Clock::now();
   int64_t batches_done_here = 0;
 
+  RetrievalStats retrieval;  // this epoch's reads and writes (a resumed epoch counts from its resume point)
   auto run_stage = [&](TrainingStage stage, int64_t epochs) -> bool {  // false: stopped
+    // The GAN stage draws its randomness (seed masks, dropout) from its own seed, so a run
+    // that took its pose autoencoder from another run trains exactly like one that made it.
+    if (stage == TrainingStage::Gan && pos.epoch == 0 && pos.batch == 0) torch::manual_seed(t.seed + 1);
     for (; pos.epoch < epochs; ++pos.epoch, pos.batch = 0) {
+      retrieval = RetrievalStats{};
       const auto order = epoch_order(train_size, t.seed, stage, pos.epoch);
       for (; pos.batch < batches_per_epoch; ++pos.batch, ++pos.step) {
         std::vector<int64_t> idx(order.begin() + pos.batch * batch_size, order.begin() + (pos.batch + 1) * batch_size);
@@ -273,7 +335,7 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
           network->train();
           network->pose_autoencoder()->eval();
           batch.inputs.seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
-          GeneratorStep g = generator_step(network, batch, t);
+          GeneratorStep g = generator_step(network, batch, t, retrieval);
           // One discriminator step for every family that has one (the memory GAN, Trimodal).
           const bool adversarial = network->discriminator() && pos.epoch >= t.adversarial_start_epoch &&
                                    t.adversarial_weight > 0;
@@ -299,7 +361,9 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
           g_opt.step();
           // The memory changes only now, after the generator read it for this step.
           if (g.lookup) {
-            auto updates = dictionary->update(g.lookup->query, g.target_value);
+            auto updates = dictionary->update(g.lookup->query, g.target_value,
+                                              {batch.segment, batch.clip, batch.inputs.word_tokens});
+            retrieval.add_updates(updates);
             int64_t positives = 0;
             for (const auto& u : updates) positives += u.positive;
             line["dictionary_positive"] = positives;
@@ -345,6 +409,9 @@ TrainResult train_model(const ModelConfig& config, const Dataset& data, const Tr
         result.validation_l1 = metrics["l1"].get<double>();
         for (const char* key : {"l1", "fgd", "joint_mae"}) val[key] = metrics[key];
         for (const char* key : {"e_syn", "e_absdiv", "e_div"}) val[key] = metrics["generated"][key];
+        for (const char* key : {"jitter_ratio", "semantic"})
+          if (metrics.contains(key)) val[key] = metrics[key];
+        if (dictionary) val["retrieval"] = retrieval_json(retrieval, *dictionary);
       }
       check_finite(result.validation_l1, "the validation L1", std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch));
       log_line(val);

@@ -6,7 +6,11 @@
 //              2. ŷ = G(mel, seed = first 4 ground-truth frames, V_{n1}),
 //              3. discriminator step on y vs ŷ (log loss or LSGAN),
 //              4. generator step on 100·L1 + 10·L_adv + triplet (query encoder only),
-//              5. the dictionary is UPDATED with (q, Y) — after the generator read it.
+//              5. the dictionary is UPDATED with (q, Y) and who wrote them (segment, clip)
+//                 — after the generator read it.
+//            The read of step 1 ranks the slots written by the batch's own clips last, so a
+//            segment never retrieves its own (or an overlapping segment's) motion in any epoch.
+//            Each epoch's validation line carries "retrieval": what the reads and writes did.
 //            Adam β = (0.5, 0.999) for G and D. Adversarial terms start at
 //            training.adversarial_start_epoch.
 //            A baseline family (config.family, core/model/baseline.h) trains its module here on
@@ -42,6 +46,9 @@ struct TrainOptions {
   std::function<bool()> should_stop;           // polled after every batch (Ctrl-C, tests)
   nlohmann::json provenance = nlohmann::json::object();  // recorded in checkpoints
   int threads = 0;                             // > 0: torch intra-op threads
+  std::filesystem::path init_pose_autoencoder; // non-empty: a fresh run copies its pose autoencoder
+                                               // from this model file (pose_autoencoder.* tensors)
+                                               // and skips the pose-ae stage
   std::filesystem::path init_audio_encoder;    // non-empty: a fresh run's audio encoder starts
                                                // from these weights (pretrained_start.h)
 };
@@ -62,5 +69,9 @@ struct TrainResult {
 // baseline.speaker_count or segments of another audio length; std::runtime_error when a loss becomes NaN/Inf (the last
 // good checkpoint is kept).
 TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options);
+
+// The config as train_model builds it: "memory_size": "dataset" (kMemorySizedFromDataset)
+// becomes one slot per training segment (at least top_k), so every training pair has a slot.
+ModelConfig sized_for(const ModelConfig& config, const Dataset& data);
 
 }  // namespace gesturegen

@@ -1,7 +1,10 @@
 """`gesturegen evaluate` as a user runs it, on a small synthetic dataset with the bundled demo
-model: the report's numbers equal the paper's metrics recomputed here (numpy, straight from the
-equations) from the clips it saved; the ground truth scores e_syn = 0 against itself; an empty
-split and a bad split name are refused. `gesturegen bench --quick` reports every measurement."""
+model: the report's numbers (the paper's metrics, the jitter ratio, the semantic error from the
+corpus's gesture provenance) equal their recomputation here (numpy, straight from the
+definitions) from the clips it saved; the ground truth scores e_syn = 0 against itself; the
+memory readouts change what the generator makes; the long-form corpus evaluation scores exactly
+what `gesturegen generate` makes; an empty split and a bad split name are refused.
+`gesturegen bench --quick` reports every measurement."""
 import json
 import pathlib
 import tempfile
@@ -14,9 +17,10 @@ from test_generate_cli import DEMO_MODEL, has_generator
 
 
 def setUpModule():
-    global DATA_DIR, EMPTY_TEST_DIR, _tmp
+    global CORPUS_DIR, DATA_DIR, EMPTY_TEST_DIR, _tmp
     _tmp = tempfile.TemporaryDirectory(prefix="gesturegen-eval-")
     root = pathlib.Path(_tmp.name)
+    CORPUS_DIR = root / "corpus"
     run_cli("corpus", "synth", "--out", root / "corpus", "--clips", "6", "--seed", "5", "--speakers", "2")
     DATA_DIR = root / "data"
     run_cli("dataset", "build", "--source", root / "corpus", "--out", DATA_DIR, "--val", "0.2", "--test", "0.35")
@@ -30,6 +34,50 @@ def tearDownModule():
 
 def read_dir_vecs(path):
     return np.asarray(json.loads(path.read_text())["dir_vecs"], dtype=np.float64)
+
+
+ARM_BONES = [4, 5, 7, 8]
+MIRROR = [0, 1, 2, 6, 7, 8, 3, 4, 5]
+
+
+def arm_angles(a, b):
+    """Mean angle in degrees of the four arm bones, frame by frame (a, b: frames × 9 × 3)."""
+    a, b = a[:, ARM_BONES], b[:, ARM_BONES]
+    cos = np.sum(a * b, axis=2) / (np.linalg.norm(a, axis=2) * np.linalg.norm(b, axis=2))
+    return np.degrees(np.arccos(np.clip(cos, -1, 1))).mean(axis=1)
+
+
+def mirrored(poses):
+    return poses[:, MIRROR] * np.array([-1.0, 1.0, 1.0])
+
+
+def hold_windows(clip_path):
+    """(class, one-handed, first frame, last frame) of each lexicon gesture's hold."""
+    gestures = json.loads(clip_path.read_text())["provenance"]["gestures"]
+    return [(g["gesture"], g["arms"] != "both", int(np.ceil(g["stroke_end"] * 15 - 1e-9)),
+             int(np.floor(g["hold_end"] * 15 + 1e-9))) for g in gestures if g["gesture"] != "beat"]
+
+
+def reference_semantic(items, still):
+    """items: (generated, truth, windows, offset, first scored) → (error, still error), the mean over
+    windows; a one-handed window takes the better of the truth and its mirror image."""
+    errors, still_errors = [], []
+    for generated, truth, windows, offset, first_scored in items:
+        for _, one_handed, first, last in windows:
+            a, b = max(first, offset + first_scored), min(last, offset + len(truth) - 1)
+            if a > b:
+                continue
+            g, t = generated[a - offset:b - offset + 1], truth[a - offset:b - offset + 1]
+            s = np.repeat(still[None], len(t), axis=0)
+            readings = [t, mirrored(t)] if one_handed else [t]
+            errors.append(min(arm_angles(g, r).mean() for r in readings))
+            still_errors.append(min(arm_angles(s, r).mean() for r in readings))
+    return np.mean(errors), np.mean(still_errors)
+
+
+def mean_pose(sequences):
+    total = np.sum([s.sum(axis=0) for s in sequences], axis=0)
+    return total / np.linalg.norm(total, axis=1, keepdims=True)
 
 
 @unittest.skipUnless(DEMO_MODEL.exists(), "no bundled demo model")
@@ -70,6 +118,73 @@ class Evaluate(unittest.TestCase):
         self.assertIsNone(report["ground_truth"]["e_div"]["90"])
         self.assertGreater(report["fgd"], 0.0)
         self.assertGreater(report["segments_per_s"], 0.0)
+
+    def test_semantic_error_and_jitter_ratio_equal_their_recomputation_from_the_saved_clips(self):
+        report_path, clips = self.dir / "report.json", self.dir / "clips"
+        run_cli("evaluate", "--data", DATA_DIR, "--split", "all", "--out", report_path, "--save-clips", clips)
+        report = json.loads(report_path.read_text())
+        items, truths, jitter = [], [], {"g": [], "t": []}
+        for path in sorted(clips.glob("*.generated.clip.json")):
+            provenance = json.loads(path.read_text())["provenance"]
+            g = read_dir_vecs(path)
+            r = read_dir_vecs(path.with_name(path.name.replace(".generated.", ".reference.")))
+            windows = hold_windows(CORPUS_DIR / f"{provenance['source_clip']}.clip.json")
+            items.append((g, r, windows, provenance["first_frame"], 4))
+            truths.append(r)
+            jitter["g"].append(reference_metrics(g, r)[1][90])
+            jitter["t"].append(reference_metrics(r, r)[1][90])
+        error, still = reference_semantic(items, mean_pose(truths))
+        semantic = report["semantic"]
+        self.assertGreater(semantic["windows"], 3)
+        self.assertAlmostEqual(semantic["error_deg"], error, places=3)
+        self.assertAlmostEqual(semantic["mean_pose_error_deg"], still, places=3)
+        self.assertAlmostEqual(semantic["ratio"], error / still, places=4)
+        self.assertEqual(sum(c["windows"] for c in semantic["classes"].values()), semantic["windows"])
+        self.assertAlmostEqual(report["jitter_ratio"], np.sum(jitter["g"]) / np.sum(jitter["t"]), places=5)
+        self.assertEqual(report["memory"], "normal")
+
+    def test_shuffled_and_zeroed_memory_change_what_the_generator_makes(self):
+        outputs = {}
+        for mode in ("normal", "shuffled", "zeroed"):
+            out, clips = self.dir / f"{mode}.json", self.dir / mode
+            run_cli("evaluate", "--data", DATA_DIR, "--split", "all", "--memory", mode, "--out", out, "--save-clips", clips)
+            self.assertEqual(json.loads(out.read_text())["memory"], mode)
+            outputs[mode] = np.stack([read_dir_vecs(p) for p in sorted(clips.glob("*.generated.clip.json"))])
+        self.assertFalse(np.allclose(outputs["normal"], outputs["zeroed"]))
+        self.assertFalse(np.allclose(outputs["normal"], outputs["shuffled"]))
+        r = run_cli("evaluate", "--data", DATA_DIR, "--memory", "scrambled", "--out", self.dir / "bad.json", check=False)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--memory", r.stderr)
+
+    def test_long_form_corpus_evaluation_is_what_generate_makes_scored_whole(self):
+        report_path, clips = self.dir / "long.json", self.dir / "long"
+        run_cli("evaluate", "--corpus", CORPUS_DIR, "--out", report_path, "--save-clips", clips, "--max-clips", "3")
+        report = json.loads(report_path.read_text())
+        self.assertEqual(report["mode"], "long-form")
+        self.assertEqual(report["clips"], 3)
+        names = sorted(p.name[:-len(".clip.json")] for p in CORPUS_DIR.glob("*.clip.json"))[:3]
+        items, truths, jitter = [], [], {"g": [], "t": []}
+        for name in names:
+            g = read_dir_vecs(clips / f"{name}.generated.clip.json")
+            # The same clip as a user gets it from gesturegen generate.
+            made = self.dir / f"{name}.user.clip.json"
+            run_cli("generate", "--audio", CORPUS_DIR / f"{name}.wav", "--transcript", CORPUS_DIR / f"{name}.json",
+                    "--out", made)
+            user = read_dir_vecs(made)
+            t = read_dir_vecs(CORPUS_DIR / f"{name}.clip.json")
+            n = min(len(user), len(t))
+            self.assertEqual(len(g), n)
+            np.testing.assert_allclose(g, user[:n], atol=1e-5)
+            items.append((g, t[:n], hold_windows(CORPUS_DIR / f"{name}.clip.json"), 0, 0))
+            truths.append(t[:n])
+            jitter["g"].append(reference_metrics(g, t[:n])[1][90])
+            jitter["t"].append(reference_metrics(t[:n], t[:n])[1][90])
+        error, still = reference_semantic(items, mean_pose(truths))
+        self.assertAlmostEqual(report["semantic"]["error_deg"], error, places=3)
+        self.assertAlmostEqual(report["semantic"]["mean_pose_error_deg"], still, places=3)
+        self.assertAlmostEqual(report["jitter_ratio"], np.mean(jitter["g"]) / np.mean(jitter["t"]), places=5)
+        r = run_cli("evaluate", "--data", DATA_DIR, "--corpus", CORPUS_DIR, "--out", self.dir / "x.json", check=False)
+        self.assertEqual(r.returncode, 2, r.stderr)
 
     def test_fgd_of_a_model_measured_in_its_own_feature_space_is_the_default(self):
         a, b = self.dir / "a.json", self.dir / "b.json"

@@ -1,6 +1,8 @@
 #pragma once
 // A Dataset held in memory for model tests: a handful of segments whose poses follow their
 // audio (the arm swings with the spectrogram's loudness), so a model can learn them.
+// Segment i of a split comes from clip i (clip_names "memory-i"): no two segments share a clip,
+// so the dictionary's own-clip rule excludes exactly the reader's own entry.
 // With Inputs::full (the baselines' tests) the raw audio is a full 36,267-sample window whose
 // 200 Hz tone follows the same loudness, the words say how loud each frame is ("soft", "loud"
 // while the envelope is up, pads otherwise), and segments cycle through `speakers` speakers.
@@ -33,13 +35,14 @@ class InMemoryDataset : public Dataset {
     if (inputs_.full) vocabulary_ = {"", "soft", "loud"};
     for (int split = 0; split < 2; ++split)
       for (int s = 0; s < count; ++s) records_[split].push_back(make(rng, u));
+    for (int s = 0; s < count; ++s) clips_.push_back("memory-" + std::to_string(s));
   }
 
   int64_t size(Split split) const override { return split == Split::Test ? 0 : int64_t(records_[int(split)].size()); }
   SegmentView segment(Split split, int64_t index) const override {
     const Record& r = records_[int(split)].at(index);
     return {r.poses.data(), r.log_mel.data(), r.text.data(), r.words.data(), r.audio.data(),
-            int32_t(index % inputs_.speakers), 0, int32_t(index * 10)};
+            int32_t(index % inputs_.speakers), int32_t(index), int32_t(index * 10)};
   }
   int audio_samples() const override { return inputs_.full ? kSegmentAudioSamples : 4; }
   const std::vector<std::string>& vocabulary() const override { return vocabulary_; }
@@ -83,7 +86,7 @@ class InMemoryDataset : public Dataset {
 
   Inputs inputs_;
   std::vector<Record> records_[2];
-  std::vector<std::string> vocabulary_{""}, clips_{"memory"};
+  std::vector<std::string> vocabulary_{""}, clips_;
   nlohmann::json manifest_ = nlohmann::json::object();
 };
 

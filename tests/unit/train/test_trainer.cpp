@@ -124,3 +124,67 @@ TEST(Trainer, NonFiniteLossStopsWithAMessageNamingWhere) {
   }
   EXPECT_FALSE(std::filesystem::exists(options.run_dir / "model.safetensors"));
 }
+
+namespace {
+std::vector<nlohmann::json> validation_lines(const std::filesystem::path& run) {
+  std::ifstream log(run / "log.jsonl");
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(log, line);) {
+    auto j = nlohmann::json::parse(line);
+    if (j.value("event", "") == "validation" && j.value("stage", "") == "gan") lines.push_back(j);
+  }
+  return lines;
+}
+}  // namespace
+
+TEST(Trainer, StaticMemorySizedFromTheDataHoldsEveryPairAndNoReadSeesItsOwnClip) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  ModelConfig c = tiny(1, 3);
+  c.dictionary.memory_size = kMemorySizedFromDataset;
+  c.dictionary.delta = 0.0;
+  TrainOptions options;
+  options.run_dir = test::scratch_dir("trainer_static_memory");
+  const TrainResult result = train_model(c, data, options);
+  // The size is recorded, so the model file loads with an 8-slot memory.
+  const auto config = read_model_config(options.run_dir / "config.json");
+  EXPECT_EQ(config.dictionary.memory_size, 8);
+  LoadedCheckpoint loaded = load_checkpoint(result.model);
+  EXPECT_EQ(loaded.network->dictionary()->keys().size(0), 8);
+  EXPECT_EQ(loaded.network->dictionary()->written_slots(), 8);
+  auto segments = std::get<0>(torch::sort(loaded.network->dictionary()->slot_segment()));
+  EXPECT_TRUE(torch::equal(segments, torch::arange(8, torch::kInt64))) << "every training pair has its slot";
+  const auto lines = validation_lines(options.run_dir);
+  ASSERT_EQ(lines.size(), 3u);
+  for (size_t e = 0; e < lines.size(); ++e) {
+    const auto& r = lines[e]["retrieval"];
+    EXPECT_EQ(r["answered_own_clip"].get<double>(), 0.0) << "epoch " << e;
+    EXPECT_EQ(r["lookups"].get<int64_t>(), 8);
+    EXPECT_EQ(r["written_slots"].get<int64_t>(), 8);
+    if (e == 0) {
+      EXPECT_EQ(r["new_slots"].get<double>(), 1.0);   // the first epoch writes every pair
+      EXPECT_GT(r["answered_unwritten"].get<double>(), 0.0);
+    } else {
+      EXPECT_EQ(r["own_refreshes"].get<double>(), 1.0);   // later epochs refresh their own slots
+      EXPECT_EQ(r["answered_unwritten"].get<double>(), 0.0);
+    }
+    EXPECT_TRUE(lines[e].contains("jitter_ratio"));
+  }
+}
+
+TEST(Trainer, ACopiedPoseAutoencoderTrainsTheGanStageLikeTheRunThatMadeIt) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  const ModelConfig c = tiny(3, 2);
+  TrainOptions full;
+  full.run_dir = test::scratch_dir("trainer_ae_full");
+  const TrainResult made = train_model(c, data, full);
+  TrainOptions reuse;
+  reuse.run_dir = test::scratch_dir("trainer_ae_reuse");
+  reuse.init_pose_autoencoder = made.model;
+  const TrainResult reused = train_model(c, data, reuse);
+  EXPECT_EQ(reused.segments_trained, made.segments_trained - 3 * 8) << "the pose-ae stage was skipped";
+  auto a = load_checkpoint(made.model).network;
+  auto b = load_checkpoint(reused.model).network;
+  test::expect_same_tensors(a, b);
+}

@@ -6,7 +6,8 @@ add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES})
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR)
+  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG PkgConfig::UTF8PROC Threads::Threads ZLIB::ZLIB
+          OpenEXR::OpenEXR)
 target_compile_definitions(gesture_core PUBLIC
   GESTUREGEN_VERSION="${PROJECT_VERSION}"
   GESTUREGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,9 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev >/dev/null 2>&1 \
+if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev libutf8proc-dev >/dev/null 2>&1 \
    || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]]; then
   scripts/setup.sh
+elif [[ ! -f tools/models/minilm/SOURCE ]]; then
+  scripts/setup_minilm.sh   # the MiniLM weights alone (a checkout made before they were part of set-up)
 fi
 
 jobs=${GESTUREGEN_JOBS:-$(nproc)}

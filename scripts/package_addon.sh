@@ -4,6 +4,8 @@
 #   gesturegen_blender/gesturegen*.so          the compiled module from BUILD_DIR/python
 #   gesturegen_blender/assets/rigs/default.glb the default character, when it has been made
 #   gesturegen_blender/assets/models/demo*     the demo model, when it exists
+#   gesturegen_blender/assets/models/minilm/   the MiniLM text encoder in float16 (45 MB), when
+#                                              scripts/setup.sh installed it (docs/text_features.md)
 # usage: scripts/package_addon.sh [BUILD_DIR (default build)] [OUT_ZIP (default dist/gesturegen_blender.zip)]
 # The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and links the
 # system's shared libraries (libsndfile, libsamplerate, libespeak-ng, libtorch when built with the
@@ -43,6 +45,17 @@ if [ "${#demo[@]}" -gt 0 ]; then
   cp -r "${demo[@]}" "$addon/assets/models/"
 else
   echo "package_addon: no assets/models/demo* (demo model); packaging without it" >&2
+fi
+
+# The MiniLM weights: the module looks for them in assets/models/minilm beside itself. float16
+# halves the zip; its embeddings stay within a cosine of 0.999 of the reference (unit test
+# MiniLmReference.Float16EmbeddingsMatchWithinCosine0_999).
+if [ -f "$repo/tools/models/minilm/minilm-f16.safetensors" ]; then
+  mkdir -p "$addon/assets/models/minilm"
+  cp "$repo/tools/models/minilm/minilm-f16.safetensors" "$addon/assets/models/minilm/"
+else
+  echo "package_addon: no tools/models/minilm/minilm-f16.safetensors (scripts/setup.sh); packaging without MiniLM:" \
+       "models that need it will refuse to run" >&2
 fi
 
 mkdir -p "$(dirname "$out")"

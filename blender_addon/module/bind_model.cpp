@@ -8,6 +8,7 @@
 // provenance. With text, the built-in voice speaks it and its WAV is written to wav_path (a
 // temporary file when None); clip["audio"] is that path. Exactly one of audio / text.
 #if defined(GESTUREGEN_HAVE_MODEL)
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -19,6 +20,7 @@
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen::python {
 
@@ -37,6 +39,11 @@ std::filesystem::path temporary_wav() {
 }  // namespace
 
 void bind_model(py::module_& m) {
+  // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
+  // module; look there too (text_featuriser_choice.h).
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<void*>(&temporary_wav), &self) && self.dli_fname)
+    add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" / "minilm");
   py::class_<Model>(m, "Model", "A gesture model file; generate() runs it on speech.")
       .def_property_readonly("path", [](const Model& model) { return model.path.string(); })
       .def(

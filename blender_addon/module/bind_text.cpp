@@ -9,6 +9,9 @@
 #include "core/text/frame_alignment.h"
 #include "core/text/text_featuriser.h"
 #include "core/text/transcript_io.h"
+#if defined(GESTUREGEN_HAVE_MODEL)
+#include "core/train/text_featuriser_choice.h"
+#endif
 
 namespace gesturegen::python {
 
@@ -101,13 +104,28 @@ void bind_text(py::module_& m) {
       "(silence). Returns a list of frame_count strings.");
   m.def(
       "text_feature",
-      [](const py::object& words) {
-        const TextFeature feature = HashedTextFeaturiser().featurise(frame_words_from_python(words));
+      [](const py::object& words, const std::string& featuriser) {
+        const std::vector<std::string> frames = frame_words_from_python(words);
+        TextFeature feature{};
+        if (featuriser == "hashed") {
+          feature = HashedTextFeaturiser().featurise(frames);
+        } else if (featuriser == "minilm") {
+#if defined(GESTUREGEN_HAVE_MODEL)
+          py::gil_scoped_release release;
+          feature = text_featuriser_for(TextFeatures::MiniLM, "text_feature")->featurise(frames);
+#else
+          throw InputError("text_feature", "featuriser", "\"minilm\" needs a gesturegen built with libtorch");
+#endif
+        } else {
+          throw InputError("text_feature", "featuriser", "must be \"hashed\" or \"minilm\", got \"" + featuriser + "\"");
+        }
         return to_numpy(std::vector<float>(feature.begin(), feature.end()));
       },
-      py::arg("words"),
-      "The default hashed text feature of a segment: words one per frame ('' or None for silence) → float32 "
-      "(384,), unit length (all zeros when every frame is silent). Deterministic across machines.");
+      py::arg("words"), py::arg("featuriser") = "hashed",
+      "The text feature of a segment: words one per frame ('' or None for silence) → float32 (384,), unit "
+      "length (all zeros when every frame is silent). featuriser='hashed' (words and bigrams hashed; "
+      "deterministic across machines) or 'minilm' (the all-MiniLM-L6-v2 sentence embedding of the segment's "
+      "words; raises InputError when its weights are not installed: scripts/setup.sh).");
 }
 
 }  // namespace gesturegen::python

@@ -16,7 +16,9 @@
 #include "core/data/dataset.h"
 #include "core/generate/clip_generation.h"
 #include "core/model/gesture_network.h"
+#include "core/data/synthetic_sentences.h"
 #include "core/text/text_featuriser.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -121,6 +123,50 @@ nlohmann::json lookup_speed(const BenchOptions& options) {
   return out;
 }
 
+// The words of `count` 34-frame units as a 2 s stretch of speech has them: one generated
+// sentence of the synthetic corpus (5–9 words) per unit, each word held for 4 frames, pads after.
+std::vector<std::vector<std::string>> unit_words(int count) {
+  SyntheticRandom random(17);
+  std::vector<std::vector<std::string>> units;
+  for (int u = 0; u < count; ++u) {
+    std::vector<std::string> frames;
+    for (const SyntheticWord& word : generate_sentence(random).words)
+      for (int f = 0; f < 4 && int(frames.size()) < kSegmentFrames; ++f) frames.push_back(word.text);
+    frames.resize(kSegmentFrames, "");
+    units.push_back(frames);
+  }
+  return units;
+}
+
+// Text featurisation per 2 s unit, hashed and MiniLM, one unit at a time and 64 at once (a
+// long clip's units are featurised together), beside the UNet generator's own time per unit.
+nlohmann::json text_feature_speed(const BenchOptions& options, const nlohmann::json& report) {
+  nlohmann::json out;
+  const auto batch = unit_words(64);
+  const std::vector<std::vector<std::string>> one = {batch.front()};
+  auto measure = [&](const TextFeaturiser& featuriser) {
+    nlohmann::json entry;
+    entry["ms_per_unit"]["1"] = seconds_per_call([&] { (void)featuriser.featurise_all(one); }, options.min_seconds) * 1e3;
+    entry["ms_per_unit"]["64"] =
+        seconds_per_call([&] { (void)featuriser.featurise_all(batch); }, options.min_seconds) * 1e3 / double(batch.size());
+    say(options, std::string("text features ") + featuriser.name() + ": " + entry["ms_per_unit"]["1"].dump() +
+                     " ms per unit (one at a time), " + entry["ms_per_unit"]["64"].dump() + " (64 units at once)");
+    return entry;
+  };
+  out["hashed"] = measure(HashedTextFeaturiser());
+  if (const auto weights = find_minilm_weights()) {
+    torch::NoGradGuard no_grad;
+    out["minilm"] = measure(*text_featuriser_for(TextFeatures::MiniLM, "bench"));
+    out["minilm"]["weights"] = weights->string();
+  } else {
+    out["minilm"] = nullptr;
+    say(options, "text features minilm: no MiniLM weights (scripts/setup.sh fetches them); not measured");
+  }
+  const auto& unet = report["segments_per_s"]["unet"];
+  out["unet_generator_ms_per_unit"] = {{"1", 1e3 / unet["1"].get<double>()}, {"64", 1e3 / unet["64"].get<double>()}};
+  return out;
+}
+
 // 60 s of a speech-like test signal: a voiced buzz (110–180 Hz pitch, harmonics) switched on
 // and off at syllable and phrase rates, so the model sees words and pauses.
 MonoAudio speech_like_signal(double seconds) {
@@ -181,6 +227,7 @@ nlohmann::json run_benchmarks(const BenchOptions& options) {
   report["gemm"] = gemm(options);
   generator_speed(options, report);
   report["lookup"] = lookup_speed(options);
+  report["text_features"] = text_feature_speed(options, report);
   report["end_to_end"] = end_to_end(options);
   return report;
 }

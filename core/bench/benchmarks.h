@@ -7,6 +7,9 @@
 //                   segment and the GFLOP/s it achieves (flop_counter.h)
 //   lookup          the dictionary's k-NN read per query at 10 k, 199,384 (TED's training set)
 //                   and 1 M slots, batch 1 and 64 (the query encoder included)
+//   text_features   featurising a 2 s unit's words, hashed and MiniLM (when its weights are
+//                   installed), one unit at a time and 64 at once, ms per unit, beside the UNet
+//                   generator's ms per unit
 //   end_to_end      `gesturegen generate` on 60 s of speech in a child process: process start
 //                   to clip on disk, and the real-time factor (speech seconds per wall second)
 // Weights are the presets' initial ones (speed does not depend on trained values); the

@@ -24,7 +24,8 @@ void add_bench_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "bench",
       "Benchmarks: GEMM GFLOP/s, segments/s of each backbone at batch 1 and 64 with the generator's GFLOP/s,\n"
-      "dictionary lookup per query at 10 k / 199,384 / 1 M slots, and end-to-end generate on 60 s of speech");
+      "dictionary lookup per query at 10 k / 199,384 / 1 M slots, text featurisation per 2 s unit (hashed, MiniLM),\n"
+      "and end-to-end generate on 60 s of speech");
   sub->add_flag("--json", options->json, "Print one JSON object (progress goes to stderr)");
   sub->add_option("--out", options->out, "Also write the JSON report to this file");
   sub->add_option("--model", options->model, "Model for the end-to-end run (default: the bundled demo model)");

@@ -22,6 +22,10 @@ void add_corpus_command(CLI::App& app) {
   synth->add_option("--clips", options->clips, "Number of clips (default 100)");
   synth->add_option("--seed", options->seed, "Random seed (default 1)");
   synth->add_option("--speakers", options->speakers, "Number of speakers, each with its own voice and style (default 4)");
+  synth->add_flag("--synonyms", options->synonyms,
+                  "Replace every gesture-carrying word by a synonym the corpus never uses (\"gigantic\" for "
+                  "\"big\"): the same sentences and gestures as without it, a held-out test of what a text "
+                  "featuriser generalises (docs/synthetic_corpus.md)");
   synth->callback([options, out] {
     options->out = *out;
     const auto start = std::chrono::steady_clock::now();

@@ -56,13 +56,14 @@ std::string clip_name(int index) {
 
 }  // namespace
 
-SyntheticClip synthesise_clip(uint64_t seed, int index, const SpeakerStyle& speaker) {
+SyntheticClip synthesise_clip(uint64_t seed, int index, const SpeakerStyle& speaker, bool synonyms) {
   SyntheticRandom random = SyntheticRandom::stream(seed, 2, static_cast<uint64_t>(index));
   std::vector<SyntheticWord> generated;
   std::string text;
   const int sentences = 2 + random.below(3);
   for (int s = 0; s < sentences; ++s) {
-    const SyntheticSentence sentence = generate_sentence(random);
+    // The same random draws either way, so a synonym corpus says the same sentences in other words.
+    const SyntheticSentence sentence = synonyms ? with_synonyms(generate_sentence(random)) : generate_sentence(random);
     generated.insert(generated.end(), sentence.words.begin(), sentence.words.end());
     text += (s ? " " : "") + sentence.text();
   }
@@ -98,6 +99,7 @@ SyntheticClip synthesise_clip(uint64_t seed, int index, const SpeakerStyle& spea
   for (const GestureWord& w : words) classes.push_back(word_class_name(w.word.word_class));
   clip.provenance = {{"source", "synthetic"}, {"seed", seed},      {"clip", index},       {"speaker", speaker.id},
                      {"text", text},          {"word_classes", classes}, {"gestures", phrases}};
+  if (synonyms) clip.provenance["words"] = "synonyms";
   return result;
 }
 
@@ -114,7 +116,7 @@ void write_synthetic_corpus(const CorpusOptions& options) {
   nlohmann::json clip_list = nlohmann::json::array();
   for (int i = 0; i < options.clips; ++i) {
     const SpeakerStyle& speaker = speakers[i % options.speakers];
-    const SyntheticClip clip = synthesise_clip(options.seed, i, speaker);
+    const SyntheticClip clip = synthesise_clip(options.seed, i, speaker, options.synonyms);
     write_wav(options.out / (clip.name + ".wav"), clip.audio);
     write_transcript_json(options.out / (clip.name + ".json"), clip.transcript);
     write_clip(options.out / (clip.name + ".clip.json"), clip.clip);
@@ -122,7 +124,8 @@ void write_synthetic_corpus(const CorpusOptions& options) {
     if (options.progress) options.progress(i + 1, options.clips);
   }
   const nlohmann::json corpus = {{"format", kSyntheticCorpusFormat}, {"version", 1},
-                                 {"seed", options.seed},             {"clips", clip_list},
+                                 {"seed", options.seed},             {"words", options.synonyms ? "synonyms" : "original"},
+                                 {"clips", clip_list},
                                  {"speakers", speaker_list}};
   write_text_atomically(options.out / "corpus.json", corpus.dump(1) + "\n");
 }

@@ -94,7 +94,60 @@ void add_slot(const std::string& slot, SyntheticRandom& random, SyntheticSentenc
   sentence.words.push_back({lower, it == literals.end() ? WordClass::Function : it->second, 0});
 }
 
+// Chosen so that each keeps its class's meaning, is one plain word the voice says as written,
+// and is none of the corpus's own words (a unit test checks the last).
+const std::map<std::string, std::string> kSynonyms = {
+    // self, addressee
+    {"i", "myself"}, {"me", "myself"}, {"my", "mine"}, {"we", "ourselves"}, {"our", "ours"},
+    {"you", "yourself"}, {"your", "yours"},
+    // deixis
+    {"this", "these"}, {"that", "yon"}, {"here", "hither"}, {"there", "yonder"}, {"those", "thither"},
+    // size
+    {"big", "gigantic"}, {"huge", "immense"}, {"enormous", "colossal"}, {"wide", "broad"}, {"massive", "vast"},
+    {"everything", "all"}, {"whole", "entire"},
+    {"small", "miniature"}, {"tiny", "minuscule"}, {"little", "wee"}, {"narrow", "slender"}, {"slight", "faint"},
+    // negation
+    {"no", "nope"}, {"not", "hardly"}, {"never", "nevermore"}, {"nothing", "nil"},
+    // enumeration
+    {"first", "firstly"}, {"second", "secondly"}, {"third", "thirdly"}, {"fourth", "fourthly"},
+    {"then", "afterwards"}, {"next", "subsequently"}, {"finally", "lastly"},
+    // emphasis
+    {"really", "genuinely"}, {"very", "extremely"}, {"absolutely", "utterly"}, {"truly", "sincerely"},
+    {"totally", "completely"},
+    // question
+    {"what", "which"}, {"why", "wherefore"}, {"how", "howsoever"}, {"where", "whereabouts"}, {"when", "whenever"},
+};
+
+bool gesturing(WordClass c) { return c != WordClass::Function && c != WordClass::Content; }
+
 }  // namespace
+
+const std::map<std::string, std::string>& gesture_word_synonyms() { return kSynonyms; }
+
+SyntheticSentence with_synonyms(SyntheticSentence sentence) {
+  for (SyntheticWord& word : sentence.words) {
+    if (!gesturing(word.word_class)) continue;
+    const auto it = kSynonyms.find(word.text);
+    if (it != kSynonyms.end()) word.text = it->second;
+  }
+  return sentence;
+}
+
+std::set<std::string> corpus_vocabulary() {
+  std::set<std::string> words;
+  for (const auto* list : {&kNouns, &kVerbs, &kAdjectives, &kBig, &kSmall, &kDeixis, &kEmphasis, &kQuestion, &kOrdinals})
+    words.insert(list->begin(), list->end());
+  for (const auto& [word, word_class] : literal_classes()) words.insert(word);
+  for (const std::string& t : kTemplates) {
+    std::istringstream slots(t);
+    for (std::string slot; slots >> slot;) {
+      if (slot.size() <= 2 && std::isupper(static_cast<unsigned char>(slot[0])) && slot != "I") continue;  // a slot
+      for (char& c : slot) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      words.insert(slot);
+    }
+  }
+  return words;
+}
 
 const char* word_class_name(WordClass word_class) {
   static const char* names[kWordClassCount] = {"function", "content", "self", "addressee", "deixis", "size_big",

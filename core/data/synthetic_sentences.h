@@ -1,6 +1,8 @@
 #pragma once
 // The synthetic corpus's sentences: our own vocabulary and templates (no outside text), every
 // word tagged with the word class that decides its gesture (docs/synthetic_corpus.md).
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,5 +40,16 @@ struct SyntheticSentence {
 };
 
 SyntheticSentence generate_sentence(SyntheticRandom& random);
+
+// The held-out synonym words (docs/synthetic_corpus.md, "Synonyms"): every word of a gesturing
+// class (self … question) → one word of like meaning that the corpus itself never says
+// ("big" → "gigantic", "absolutely" → "utterly", "I" → "myself"). Content and function words
+// have none.
+const std::map<std::string, std::string>& gesture_word_synonyms();
+// The sentence with each gesturing word replaced by its synonym; classes and ordinals stay, so
+// the gestures it gets are the same.
+SyntheticSentence with_synonyms(SyntheticSentence sentence);
+// Every word a sentence of the original corpus can hold (the lists and the templates' words).
+std::set<std::string> corpus_vocabulary();
 
 }  // namespace gesturegen

@@ -10,6 +10,7 @@
 #include "core/skeleton/normalisation.h"
 #include "core/text/frame_alignment.h"
 #include "core/text/word_token.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -42,6 +43,13 @@ PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames) {
   return out;
 }
 
+const TextFeaturiser& text_featuriser_for(const GestureNetwork& network) {
+  const ModelConfig& config = network->config();
+  // The featurisers are shared and kept for the whole process (text_featuriser_choice.h).
+  return *text_featuriser_for(reads_text_features(config) ? config.text_features : TextFeatures::Hashed,
+                              "model " + config.name);
+}
+
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input, const TextFeaturiser& featuriser) {
   if (input.samples.empty()) throw InputError("audio", "", "is empty: there is no speech to gesture to");
   const int frames = generated_frame_count(input.samples.size());
@@ -55,9 +63,23 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   const LogMelSpectrogram clip_mel = log_mel(samples);
   const std::vector<std::string> words = words_per_frame(input.words, covered_frames);
 
+  // Every unit's text feature in one batch: they do not depend on the seeds chained below.
+  const ModelConfig& config = network->config();
+  std::vector<std::vector<std::string>> unit_words(static_cast<size_t>(units));
+  for (int u = 0; u < units; ++u)
+    unit_words[size_t(u)].assign(words.begin() + u * kGenerationStride, words.begin() + u * kGenerationStride + kSegmentFrames);
+  std::vector<TextFeature> text_features(static_cast<size_t>(units), TextFeature{});
+  if (reads_text_features(config)) {
+    if (to_string(config.text_features) != featuriser.name())
+      throw InputError("model", "text_features",
+                       "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
+                           featuriser.name() + "\" features");
+    text_features = featuriser.featurise_all(unit_words);
+  }
+
   torch::NoGradGuard no_grad;
   network->eval();
-  const int64_t seed_frames = network->config().generator.seed_frames;
+  const int64_t seed_frames = config.generator.seed_frames;
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
   for (int u = 0; u < units; ++u) {
@@ -65,11 +87,10 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
     const LogMelSpectrogram mel = log_mel_frames_for_segment(clip_mel, first, covered_frames, kSegmentFrames, 15.0);
     SegmentInputs in;
     in.log_mel = torch::from_blob(const_cast<float*>(mel.values.data()), {1, kMels, kSegmentMelFrames}).clone();
-    std::vector<std::string> unit_words(words.begin() + first, words.begin() + first + kSegmentFrames);
-    const TextFeature text = featuriser.featurise(unit_words);
-    in.text_feature = torch::from_blob(const_cast<float*>(text.data()), {1, kTextFeatureDims}).clone();
+    const std::vector<std::string>& frame_words = unit_words[size_t(u)];
+    in.text_feature = torch::from_blob(text_features[size_t(u)].data(), {1, kTextFeatureDims}).clone();
     in.word_tokens = torch::empty({1, kSegmentFrames}, torch::kInt64);
-    for (int f = 0; f < kSegmentFrames; ++f) in.word_tokens[0][f] = word_token(unit_words[size_t(f)]);
+    for (int f = 0; f < kSegmentFrames; ++f) in.word_tokens[0][f] = word_token(frame_words[size_t(f)]);
     // The same window of raw speech the dataset builder stores with a segment.
     const size_t audio_start = size_t(std::llround(first * double(kModelSampleRate) / 15.0));
     in.audio = torch::from_blob(samples.data() + audio_start, {1, int64_t(kSegmentAudioSamples)}).clone();
@@ -98,6 +119,7 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
 #include "core/generate/clip_generation.h"
 #include "core/text/transcript_io.h"
 #include "core/train/checkpoint.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -138,16 +160,20 @@ GeneratedClip generate_clip(const ClipRequest& request) {
     result.speech = spoken.audio;
   }
   LoadedCheckpoint loaded = load_checkpoint(model_path);
-  const HashedTextFeaturiser featuriser;
+  const ModelConfig& model_config = loaded.network->config();
+  // A model that reads no text feature needs no featuriser's weights.
+  const auto featuriser = text_featuriser_for(
+      reads_text_features(model_config) ? model_config.text_features : TextFeatures::Hashed, model_path.string());
   Clip& clip = result.clip;
   clip.fps = 15.0;
   clip.frame = CoordinateFrame::Dataset;
-  clip.dir_vecs = generate_gestures(loaded.network, input, featuriser);
+  clip.dir_vecs = generate_gestures(loaded.network, input, *featuriser);
   if (!input.words.empty()) clip.transcript = input.words;
   const ModelConfig& config = loaded.network->config();
   clip.provenance = {{"model", model_path.string()},
                      {"config", config.name},
                      {"family", to_string(config.family)},
+                     {"text_features", to_string(config.text_features)},
                      {"memory_mode", !config.dictionary.enabled ? "none"
                                      : config.dictionary.delta == 0 ? "static" : "dynamic"},
                      {"seed", config.training.seed},

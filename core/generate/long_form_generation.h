@@ -32,7 +32,14 @@ struct GenerationInput {
 // Frames generated for `sample_count` samples at 16 kHz: ceil(duration · 15), at least 1.
 int generated_frame_count(size_t sample_count);
 
-// Throws InputError("audio", …) for empty audio.
+// The text featuriser whose features `network` reads (its dictionary's queries): the one place
+// generation and long-form evaluation get it from. The config's "text_features"
+// (core/train/text_featuriser_choice.h); hashed for a network that reads none. Throws InputError
+// naming the config for a MiniLM model without MiniLM weights. Lives as long as the process.
+const TextFeaturiser& text_featuriser_for(const GestureNetwork& network);
+
+// Throws InputError("audio", …) for empty audio, and for a featuriser that is not the one the
+// network was trained with (naming both).
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input,
                                const TextFeaturiser& featuriser);
 

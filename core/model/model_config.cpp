@@ -96,6 +96,8 @@ const std::vector<std::pair<std::string, AudioBackbone>> kBackbones = {
 const std::vector<std::pair<std::string, ModelFamily>> kFamilies = {
     {"memory-gan", ModelFamily::MemoryGan}, {"seq2seq", ModelFamily::Seq2Seq},
     {"joint-embedding", ModelFamily::JointEmbedding}, {"trimodal", ModelFamily::Trimodal}};
+const std::vector<std::pair<std::string, TextFeatures>> kTextFeatures = {
+    {"hashed", TextFeatures::Hashed}, {"minilm", TextFeatures::MiniLM}};
 const std::vector<std::pair<std::string, AdversarialLoss>> kAdversarialLosses = {
     {"log", AdversarialLoss::Log}, {"lsgan", AdversarialLoss::LSGAN}};
 
@@ -171,6 +173,16 @@ std::string to_string(ModelFamily family) {
   return "?";
 }
 
+std::string to_string(TextFeatures features) {
+  for (const auto& [name, f] : kTextFeatures)
+    if (f == features) return name;
+  return "?";
+}
+
+bool reads_text_features(const ModelConfig& config) {
+  return config.family == ModelFamily::MemoryGan && config.dictionary.enabled;
+}
+
 ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source) {
   ModelConfig c;
   ObjectReader r(document, source, "");
@@ -184,6 +196,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
   r.text("name", c.name);
   r.text("description", c.description);
   r.choice("family", c.family, kFamilies);
+  r.choice("text_features", c.text_features, kTextFeatures);
   r.object("pose_autoencoder", [&](ObjectReader& s) {
     s.number("latent_dims", c.pose_autoencoder.latent_dims, 1, 1024);
     s.number("hidden", c.pose_autoencoder.hidden, 1, 8192);
@@ -252,6 +265,7 @@ nlohmann::json architecture_json(const ModelConfig& c) {
   // decides what a checkpoint must match; its loss weights are training settings.
   return {
       {"family", to_string(c.family)},
+      {"text_features", to_string(c.text_features)},
       {"baseline", baseline_sizes_json(c.baseline)},
       {"pose_autoencoder", {{"latent_dims", c.pose_autoencoder.latent_dims}, {"hidden", c.pose_autoencoder.hidden}}},
       {"dictionary", {{"enabled", c.dictionary.enabled}, {"memory_size", c.dictionary.memory_size},

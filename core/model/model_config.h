@@ -22,6 +22,10 @@ enum class AdversarialLoss { Log, LSGAN };
 // memory-gan: dictionary network + pose generation GAN (or, without dictionary, Speech2Gesture).
 // The others are the TED baselines, core/model/baseline.h.
 enum class ModelFamily { MemoryGan, Seq2Seq, JointEmbedding, Trimodal };
+// Which text featuriser makes the 384-d feature X the dictionary's query encoder reads
+// (core/text/text_featuriser.h; docs/text_features.md). A config without the field means
+// Hashed: every model trained before the field existed used it.
+enum class TextFeatures { Hashed, MiniLM };
 
 struct DictionaryConfig {
   bool enabled = true;           // false: the Speech2Gesture ablation (no memory at all)
@@ -123,6 +127,7 @@ struct ModelConfig {
   std::string name = "unet-dynamic";
   std::string description;  // free text for people
   ModelFamily family = ModelFamily::MemoryGan;
+  TextFeatures text_features = TextFeatures::Hashed;
   PoseAutoencoderConfig pose_autoencoder;
   DictionaryConfig dictionary;
   GeneratorConfig generator;
@@ -140,9 +145,15 @@ nlohmann::json model_config_to_json(const ModelConfig& config);
 
 std::string to_string(AudioBackbone backbone);
 std::string to_string(ModelFamily family);  // "memory-gan", "seq2seq", "joint-embedding", "trimodal"
+std::string to_string(TextFeatures features);  // "hashed", "minilm"
 
-// The part of the config that fixes tensor shapes (everything but training): two configs with
-// equal architecture_json load each other's weights.
+// Whether the network reads the text feature at all: only the memory-network generator with its
+// dictionary does (Speech2Gesture and the baselines do not), so only then does the featuriser
+// matter.
+bool reads_text_features(const ModelConfig& config);
+
+// The part of the config that fixes tensor shapes and what they mean (everything but training,
+// text_features included): two configs with equal architecture_json load each other's weights.
 nlohmann::json architecture_json(const ModelConfig& config);
 
 }  // namespace gesturegen

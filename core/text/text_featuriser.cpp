@@ -16,6 +16,13 @@ constexpr char kBigramSeparator = static_cast<char>(0xFF);
 
 }  // namespace
 
+std::vector<TextFeature> TextFeaturiser::featurise_all(const std::vector<std::vector<std::string>>& segments) const {
+  std::vector<TextFeature> features;
+  features.reserve(segments.size());
+  for (const auto& words : segments) features.push_back(featurise(words));
+  return features;
+}
+
 HashedTextFeaturiser::Bucket HashedTextFeaturiser::bucket_of(std::string_view key) {
   const uint64_t h = fnv1a_64(key);
   const uint64_t folded = (h >> 32) ^ (h & 0xFFFFFFFFull);

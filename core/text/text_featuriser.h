@@ -1,8 +1,13 @@
 #pragma once
 // Text features X ∈ R^384 for a segment's words (the dictionary network's query input).
-// The default featuriser hashes words and word bigrams into 384 signed buckets and
-// L2-normalises: deterministic, needs no download; the same words give the same vector and
-// segments sharing words give nearby vectors (cosine grows with the shared words).
+// Two featurisers fill this one interface, picked by the model config's "text_features"
+// (model_config.h; core/train/text_featuriser_choice.h makes them):
+//   "minilm"  the paper's sentence encoder, all-MiniLM-L6-v2 run in libtorch
+//             (core/model/minilm_text_featuriser.h): words of like meaning give nearby vectors;
+//   "hashed"  below: words and word bigrams hashed into 384 signed buckets and L2-normalised;
+//             deterministic, needs no download; the same words give the same vector and
+//             segments sharing words give nearby vectors (cosine grows with the shared words),
+//             but "big" and "gigantic" are as far apart as any two words.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -19,6 +24,10 @@ class TextFeaturiser {
   virtual ~TextFeaturiser() = default;
   // words: one per frame (pads are kPadToken and ignored). An all-pad segment gives zeros.
   virtual TextFeature featurise(const std::vector<std::string>& words) const = 0;
+  // Many segments at once, in order (a featuriser that runs a network batches them).
+  virtual std::vector<TextFeature> featurise_all(const std::vector<std::vector<std::string>>& segments) const;
+  // The config's name of this featuriser: "hashed" or "minilm".
+  virtual const char* name() const = 0;
 };
 
 // The exact rule (changing any step changes every feature, so trained models depend on it):
@@ -40,6 +49,7 @@ class TextFeaturiser {
 class HashedTextFeaturiser : public TextFeaturiser {
  public:
   TextFeature featurise(const std::vector<std::string>& words) const override;
+  const char* name() const override { return "hashed"; }
 
   struct Bucket {
     int index;   // 0 … kTextFeatureDims − 1

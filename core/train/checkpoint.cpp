@@ -134,6 +134,11 @@ LoadedCheckpoint load_checkpoint(const std::filesystem::path& path) {
 
 CheckpointExtras load_checkpoint_into(const std::filesystem::path& path, GestureNetwork& network) {
   CheckedFile checked = read_checked(path);
+  if (checked.config.text_features != network->config().text_features)
+    throw InputError(path.string(), "__metadata__.model_config.text_features",
+                     "the file was trained with the \"" + to_string(checked.config.text_features) +
+                         "\" text featuriser but the model being loaded uses \"" +
+                         to_string(network->config().text_features) + "\"; one cannot run with the other's features");
   if (architecture_json(checked.config) != architecture_json(network->config()))
     throw InputError(path.string(), "__metadata__.model_config",
                      "describes another architecture (" + checked.config.name + ") than the model being loaded (" +

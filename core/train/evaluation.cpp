@@ -11,6 +11,7 @@
 #include "core/train/checkpoint.h"
 #include "core/train/evaluation_network.h"
 #include "core/train/segment_batch.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -145,11 +146,13 @@ EvaluationReport evaluate_model_file(const std::filesystem::path& model, const D
   if (!std::filesystem::exists(model))
     throw InputError(model.string(), "", "model file does not exist (pass --model or train one with gesturegen train)");
   LoadedCheckpoint loaded = load_checkpoint(model);
-  if (options.feature_model.empty()) return evaluate_network(loaded.network, data, data_folder, options);
+  std::unique_ptr<Dataset> featured_holder;  // the segments with the model's own text features
+  const Dataset& featured = dataset_for_model(data, loaded.network->config(), model.string(), featured_holder, nullptr);
+  if (options.feature_model.empty()) return evaluate_network(loaded.network, featured, data_folder, options);
   if (!std::filesystem::exists(options.feature_model))
     throw InputError(options.feature_model.string(), "", "feature model file does not exist");
   LoadedCheckpoint features = load_checkpoint(options.feature_model);
-  return evaluate_network(loaded.network, data, data_folder, options, &features.network);
+  return evaluate_network(loaded.network, featured, data_folder, options, &features.network);
 }
 
 }  // namespace gesturegen

@@ -18,6 +18,7 @@
 #include "core/train/evaluation_network.h"
 #include "core/train/pretrained_start.h"
 #include "core/train/segment_batch.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -163,7 +164,13 @@ struct Position {
 
 }  // namespace
 
-TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options) {
+TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data, const TrainOptions& options) {
+  // The text featuriser the run really uses (MiniLM falls back to hashed, said once, on a
+  // machine without its weights; the checkpoint records which), and the segments' features by it.
+  ModelConfig config = requested;
+  config.text_features = available_text_features(requested.text_features, options.progress);
+  std::unique_ptr<Dataset> featured;
+  const Dataset& data = dataset_for_model(stored_data, config, "config " + config.name, featured, options.progress);
   const auto& t = config.training;
   const int64_t train_size = data.size(Split::Train);
   if (train_size == 0) throw InputError("dataset", "train split", "has no segments to train on");

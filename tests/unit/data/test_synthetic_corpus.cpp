@@ -239,5 +239,68 @@ TEST(SyntheticCorpus, ClipsLastAsLongAsTheSpeechAndStayPlausible) {
   }
 }
 
+TEST(SyntheticSynonyms, EveryGesturingWordHasOneAndNoneIsACorpusWord) {
+  const std::set<std::string> vocabulary = corpus_vocabulary();
+  EXPECT_TRUE(vocabulary.count("big") && vocabulary.count("garden") && vocabulary.count("think") && vocabulary.count("i"));
+  for (const auto& [word, synonym] : gesture_word_synonyms()) {
+    EXPECT_TRUE(vocabulary.count(word)) << word << " is not a corpus word";
+    EXPECT_FALSE(vocabulary.count(synonym)) << "the synonym of " << word << ", " << synonym << ", is a corpus word";
+    for (char c : synonym) EXPECT_TRUE(std::islower(static_cast<unsigned char>(c))) << synonym;  // one plain word
+  }
+  // Every gesturing word any sentence can hold has a synonym.
+  SyntheticRandom random(5);
+  for (int i = 0; i < 400; ++i)
+    for (const SyntheticWord& w : generate_sentence(random).words)
+      if (w.word_class != WordClass::Function && w.word_class != WordClass::Content)
+        EXPECT_TRUE(gesture_word_synonyms().count(w.text)) << w.text;
+}
+
+TEST(SyntheticSynonyms, ASynonymClipSaysTheSameSentencesWithOnlyTheGesturingWordsChanged) {
+  const SpeakerStyle speaker = make_speaker(9, 1);
+  for (int index : {0, 3}) {
+    const SyntheticClip original = synthesise_clip(9, index, speaker);
+    const SyntheticClip synonyms = synthesise_clip(9, index, speaker, true);
+    EXPECT_EQ(synonyms.clip.provenance["words"], "synonyms");
+    // The same content and gesturing words in the same order and classes, the gesturing ones
+    // replaced by their synonyms. (Function words are left out: the voice may fold a pair such
+    // as "no one" into one spoken word, and "nope one" into two.)
+    auto lower = [](std::string w) {
+      for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return w;
+    };
+    auto carrying = [&](const SyntheticClip& c) {
+      std::vector<std::pair<std::string, std::string>> words;  // (class, word)
+      const auto& classes = c.clip.provenance["word_classes"];
+      for (size_t w = 0; w < c.transcript.size(); ++w)
+        if (classes[w] != "function") words.emplace_back(classes[w], lower(c.transcript[w].word));
+      return words;
+    };
+    const auto a = carrying(original), b = carrying(synonyms);
+    ASSERT_EQ(a.size(), b.size()) << index;
+    int replaced = 0;
+    for (size_t w = 0; w < a.size(); ++w) {
+      EXPECT_EQ(a[w].first, b[w].first) << index << " word " << w;
+      if (a[w].first == "content") {
+        EXPECT_EQ(a[w].second, b[w].second) << index << " word " << w;
+      } else {
+        EXPECT_EQ(gesture_word_synonyms().at(a[w].second), b[w].second) << index << " word " << w;
+        ++replaced;
+      }
+    }
+    EXPECT_GT(replaced, 0);
+    // Its lexicon gestures are carried by the synonyms (which of them gesture, and the beats,
+    // follow the new speech as in any clip).
+    std::set<std::string> synonym_words;
+    for (const auto& [word, synonym] : gesture_word_synonyms()) synonym_words.insert(synonym);
+    int lexicon = 0;
+    for (const auto& phrase : synonyms.clip.provenance["gestures"]) {
+      if (phrase["gesture"] == "beat") continue;
+      EXPECT_TRUE(synonym_words.count(phrase["word"].get<std::string>())) << phrase.dump();
+      ++lexicon;
+    }
+    EXPECT_GT(lexicon, 0) << index;
+  }
+}
+
 }  // namespace
 }  // namespace gesturegen

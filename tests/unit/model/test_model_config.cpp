@@ -118,3 +118,22 @@ TEST(ModelConfig, FamilyAndBaselineSizesAreArchitectureButLossWeightsAreNot) {
   other_weight.baseline.kl_weight = 1.0;
   EXPECT_EQ(architecture_json(other_weight), architecture_json(c));
 }
+
+TEST(ModelConfig, TextFeaturesAreHashedWhenAbsentMiniLmWhenSaidAndPartOfTheArchitecture) {
+  EXPECT_EQ(parse_model_config(nlohmann::json::object(), "c.json").text_features, TextFeatures::Hashed);
+  const ModelConfig minilm = parse_model_config({{"text_features", "minilm"}}, "c.json");
+  EXPECT_EQ(minilm.text_features, TextFeatures::MiniLM);
+  EXPECT_EQ(parse_model_config(model_config_to_json(minilm), "c.json").text_features, TextFeatures::MiniLM);
+  EXPECT_EQ(model_config_to_json(minilm)["text_features"], "minilm");
+  const std::string error = error_of({{"text_features", "word2vec"}});
+  EXPECT_NE(error.find("text_features"), std::string::npos) << error;
+  EXPECT_NE(error.find("hashed, minilm"), std::string::npos) << error;
+  ModelConfig hashed = minilm;
+  hashed.text_features = TextFeatures::Hashed;
+  EXPECT_NE(architecture_json(hashed), architecture_json(minilm));
+  // Only the memory-network generator with its dictionary reads the feature.
+  EXPECT_TRUE(reads_text_features(minilm));
+  ModelConfig speech2gesture = minilm;
+  speech2gesture.dictionary.enabled = false;
+  EXPECT_FALSE(reads_text_features(speech2gesture));
+}

@@ -1,0 +1,65 @@
+#include "core/model/minilm_text_featuriser.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <numeric>
+
+#include "core/text/segment_sentence.h"
+
+namespace gesturegen {
+
+MiniLmTextFeaturiser::MiniLmTextFeaturiser(MiniLmEncoder encoder, std::shared_ptr<const WordPieceTokenizer> tokenizer,
+                                           int64_t batch_size)
+    : encoder_(std::move(encoder)), tokenizer_(std::move(tokenizer)), batch_size_(std::max<int64_t>(1, batch_size)) {}
+
+TextFeature MiniLmTextFeaturiser::featurise(const std::vector<std::string>& words) const {
+  return embed({segment_sentence(words)}).front();
+}
+
+std::vector<TextFeature> MiniLmTextFeaturiser::featurise_all(const std::vector<std::vector<std::string>>& segments) const {
+  std::vector<std::string> sentences;
+  sentences.reserve(segments.size());
+  for (const auto& words : segments) sentences.push_back(segment_sentence(words));
+  return embed(sentences);
+}
+
+std::vector<TextFeature> MiniLmTextFeaturiser::embed(const std::vector<std::string>& sentences) const {
+  std::vector<TextFeature> features(sentences.size(), TextFeature{});
+  // Each distinct non-empty sentence is encoded once.
+  std::map<std::string, std::vector<size_t>> where;
+  for (size_t i = 0; i < sentences.size(); ++i)
+    if (!sentences[i].empty()) where[sentences[i]].push_back(i);
+  std::vector<std::vector<int64_t>> ids;
+  std::vector<const std::vector<size_t>*> targets;
+  for (const auto& [sentence, indices] : where) {
+    ids.push_back(tokenizer_->encode(sentence));
+    targets.push_back(&indices);
+  }
+  std::vector<size_t> order(ids.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ids[a].size() < ids[b].size(); });
+
+  torch::NoGradGuard no_grad;
+  for (size_t start = 0; start < order.size(); start += size_t(batch_size_)) {
+    const size_t count = std::min(order.size() - start, size_t(batch_size_));
+    int64_t length = 0;
+    for (size_t j = 0; j < count; ++j) length = std::max<int64_t>(length, int64_t(ids[order[start + j]].size()));
+    torch::Tensor batch_ids = torch::full({int64_t(count), length}, tokenizer_->pad_id(), torch::kInt64);
+    torch::Tensor mask = torch::zeros({int64_t(count), length}, torch::kInt64);
+    for (size_t j = 0; j < count; ++j) {
+      const auto& row = ids[order[start + j]];
+      std::memcpy(batch_ids[int64_t(j)].data_ptr<int64_t>(), row.data(), row.size() * sizeof(int64_t));
+      mask[int64_t(j)].narrow(0, 0, int64_t(row.size())).fill_(1);
+    }
+    const torch::Tensor embeddings = encoder_->forward(batch_ids, mask).to(torch::kFloat32).contiguous();
+    for (size_t j = 0; j < count; ++j) {
+      TextFeature feature;
+      std::memcpy(feature.data(), embeddings[int64_t(j)].data_ptr<float>(), sizeof(float) * kTextFeatureDims);
+      for (const size_t index : *targets[order[start + j]]) features[index] = feature;
+    }
+  }
+  return features;
+}
+
+}  // namespace gesturegen

@@ -5,8 +5,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+all_venvs_made() {  # each pinned requirements file has its venv, made from that very file
+  local requirements
+  for requirements in tools/requirements/*.txt; do
+    cmp -s "$requirements" "tools/venvs/$(basename "$requirements" .txt)/requirements.txt" || return 1
+  done
+}
+
 if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev >/dev/null 2>&1 \
-   || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]]; then
+   || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]] \
+   || ! all_venvs_made; then
   scripts/setup.sh
 fi
 

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Packages the Blender add-on as an installable zip (Preferences > Add-ons > Install...):
-#   gesturegen_blender/            the add-on (blender_addon/gesturegen_blender)
+# Packages the Blender add-on as one installable zip for every supported Blender: an add-on for
+# 3.4 (Preferences > Add-ons > Install..., which reads bl_info) and an extension for 4.2+ (Get
+# Extensions > Install from Disk..., which reads blender_manifest.toml):
+#   gesturegen_blender/            the add-on (blender_addon/gesturegen_blender: *.py, the manifest)
 #   gesturegen_blender/gesturegen*.so          the compiled module from BUILD_DIR/python
 #   gesturegen_blender/assets/rigs/default.glb the default character, when it has been made
 #   gesturegen_blender/assets/models/demo*     the demo model, when it exists
@@ -27,7 +29,7 @@ staging="$(mktemp -d)"
 trap 'rm -rf "$staging"' EXIT
 addon="$staging/gesturegen_blender"
 mkdir -p "$addon"
-cp "$repo"/blender_addon/gesturegen_blender/*.py "$addon/"
+cp "$repo"/blender_addon/gesturegen_blender/*.py "$repo/blender_addon/gesturegen_blender/blender_manifest.toml" "$addon/"
 cp "${modules[0]}" "$addon/"
 if [ -f "$repo/assets/rigs/default.glb" ]; then
   mkdir -p "$addon/assets/rigs"

@@ -37,6 +37,7 @@ SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 # Shared with the add-on (the speech as a sound strip), not copied.
 sys.path.insert(0, str(SOURCE_DIR / "blender_addon" / "gesturegen_blender"))
 sys.path.insert(0, str(SOURCE_DIR / "scripts"))
+import compat  # noqa: E402
 import speech_strip  # noqa: E402
 import study_camera  # noqa: E402
 import study_overlay  # noqa: E402
@@ -158,7 +159,7 @@ def empty_scene():
 def import_character(glb_path, animation_name):
     before = set(bpy.data.objects)
     # import_shading='SMOOTH': the default ('NORMALS') path breaks on Debian's numpy.
-    bpy.ops.import_scene.gltf(filepath=str(glb_path), import_shading="SMOOTH")
+    compat.import_gltf(str(glb_path), import_shading="SMOOTH")
     objects = [o for o in bpy.data.objects if o not in before]
     armatures = [o for o in objects if o.type == "ARMATURE"]
     if not armatures:
@@ -171,7 +172,7 @@ def import_character(glb_path, animation_name):
             raise RuntimeError(f"{glb_path}: animation '{animation_name}' not imported")
         action = matching[0]
     armature.animation_data_create()
-    armature.animation_data.action = action
+    compat.assign_action(armature.animation_data, action)
     for track in list(armature.animation_data.nla_tracks):  # only the study's clip plays
         armature.animation_data.nla_tracks.remove(track)
     return armature, [o for o in objects if o.type == "MESH"]
@@ -201,7 +202,7 @@ def set_frame_rate(scene, fps):
 
 def retime_action(action, factor):
     """Moves every key of the action from frame f to f × factor (handles too)."""
-    for curve in action.fcurves:
+    for curve in compat.action_fcurves(action):
         for point in curve.keyframe_points:
             point.co.x *= factor
             point.handle_left.x *= factor
@@ -210,7 +211,7 @@ def retime_action(action, factor):
 
 
 def configure_output(scene, study, fps, frames, movie_stem):
-    scene.render.engine = study.get("engine", "BLENDER_WORKBENCH")
+    scene.render.engine = compat.render_engine(study.get("engine", "BLENDER_WORKBENCH"))
     width, height = study["resolution"]
     scene.render.resolution_x, scene.render.resolution_y = width, height
     scene.render.resolution_percentage = 100

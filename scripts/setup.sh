@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs everything gesturegen needs on Debian 12: the Debian packages of DESIGN §2 and the
-# test-only npm tools (into tools/node_modules, git-ignored). Idempotent and non-interactive:
+# Installs everything gesturegen needs on Debian 12: the Debian packages of DESIGN §2, the
+# test-only npm tools (into tools/node_modules, git-ignored) and the test-only PyPI packages, each
+# set in its own virtual environment under tools/venvs/ (git-ignored) from a pinned requirements
+# file in tools/requirements/. Idempotent and non-interactive:
 # it runs `apt-get update` once, and only when a package is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,7 +14,7 @@ packages=(
   libsndfile1-dev libsamplerate0-dev libespeak-ng-dev espeak-ng-data
   libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-jsonschema
-  libgtest-dev googletest
+  libgtest-dev googletest libpng-dev         # libpng: the tests read PNGs back with it
   blender ffmpeg sox zlib1g-dev chromium   # chromium: headless questionnaire test
 )
 # Node.js and npm run the test-only tools. A machine that already has them keeps its own
@@ -41,5 +43,23 @@ if [[ ! -f tools/node_modules/gltf-validator/package.json ]]; then
   echo "setup: installing test tools with npm into tools/node_modules"
   (cd tools && npm ci --no-audit --no-fund --loglevel=error)
 fi
+
+# PyPI packages, test-only, never in the system Python: one virtual environment per pinned
+# requirements file, on /usr/bin/python3 (3.11: the compiled gesturegen module's ABI).
+#   bpy45, bpy50  Blender 4.5 LTS and 5.0 as Python modules (the blender45.*/blender50.* tests)
+#   oracles       librosa, lmdb, pyarrow: reference implementations the tests compare against
+# A venv is remade only when its requirements file changed (the copy kept inside it differs).
+for requirements in tools/requirements/*.txt; do
+  name=$(basename "$requirements" .txt)
+  venv="tools/venvs/$name"
+  if [[ -x "$venv/bin/python" ]] && cmp -s "$requirements" "$venv/requirements.txt"; then
+    continue
+  fi
+  echo "setup: making $venv from $requirements"
+  rm -rf "$venv"
+  /usr/bin/python3 -m venv "$venv"
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps -r "$requirements"
+  cp "$requirements" "$venv/requirements.txt"
+done
 
 echo "setup: done"

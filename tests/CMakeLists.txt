@@ -37,6 +37,10 @@ foreach(area IN LISTS UNIT_AREAS)
   if(needs_torch)
     target_link_libraries(unit_${area} PRIVATE gesture_model ${TORCH_LIBRARIES})
   endif()
+  if(area STREQUAL "image")  # PNGs are read back with Debian's libpng, not gesturegen's writer
+    find_package(PNG REQUIRED)
+    target_link_libraries(unit_${area} PRIVATE PNG::PNG)
+  endif()
   # The unit tests find their folders through compile definitions (the environment, when set,
   # overrides them): gtest_discover_tests cannot pass a list of environment variables.
   target_compile_definitions(unit_${area} PRIVATE
@@ -56,18 +60,44 @@ foreach(script IN LISTS INTEGRATION_TESTS)
   set_tests_properties(integration.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}")
 endforeach()
 
-# Blender tests run inside headless Blender; a raised exception must fail the test, hence
-# --python-exit-code 1.
+# Oracle tests compare gesturegen with the reference implementations themselves, from PyPI
+# (librosa, lmdb, pyarrow), in the venv scripts/setup.sh makes: tools/venvs/oracles.
+file(GLOB ORACLE_TESTS CONFIGURE_DEPENDS "oracles/test_*.py")
+set(ORACLE_PYTHON "${PROJECT_SOURCE_DIR}/tools/venvs/oracles/bin/python")
+foreach(script IN LISTS ORACLE_TESTS)
+  get_filename_component(name "${script}" NAME_WE)
+  add_test(NAME oracles.${name}
+           COMMAND sh -c "[ -x \"$0\" ] || { echo \"no $0: run scripts/setup.sh\"; exit 1; }; exec \"$0\" -m unittest -v \"$1\""
+                   "${ORACLE_PYTHON}" "${name}"
+           WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/oracles")
+  set_tests_properties(oracles.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}")
+endforeach()
+
+# Blender tests run inside headless Blender, each script in every Blender the project supports,
+# through one harness (tests/blender/blender_harness.py): blender34.* in Debian's Blender 3.4
+# program (a raised exception must fail the test, hence --python-exit-code 1), blender45.* and
+# blender50.* in the bpy 4.5 LTS and 5.0 modules from PyPI, in the virtual environments
+# scripts/setup.sh makes under tools/venvs/ (Python 3.11, the module's /usr/bin/python3 ABI).
 find_program(BLENDER_EXECUTABLE blender)
+set(BLENDER_HARNESS "${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_harness.py")
+set(GESTUREGEN_BPY_VERSIONS 45 50)
 file(GLOB BLENDER_TESTS CONFIGURE_DEPENDS "blender/test_*.py")
 foreach(script IN LISTS BLENDER_TESTS)
   get_filename_component(name "${script}" NAME_WE)
   if(BLENDER_EXECUTABLE)
-    add_test(NAME blender.${name}
+    add_test(NAME blender34.${name}
              COMMAND "${BLENDER_EXECUTABLE}" -b --factory-startup --python-exit-code 1
-                     --python "${script}")
+                     --python "${BLENDER_HARNESS}" -- "${script}")
   else()
-    add_test(NAME blender.${name} COMMAND sh -c "echo 'blender is not installed: run scripts/setup.sh'; exit 1")
+    add_test(NAME blender34.${name} COMMAND sh -c "echo 'blender is not installed: run scripts/setup.sh'; exit 1")
   endif()
-  set_tests_properties(blender.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600)
+  set_tests_properties(blender34.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600)
+  foreach(version IN LISTS GESTUREGEN_BPY_VERSIONS)
+    set(bpy_python "${PROJECT_SOURCE_DIR}/tools/venvs/bpy${version}/bin/python")
+    # Checked when the test runs, not at configure time: setup.sh may make the venv later.
+    add_test(NAME blender${version}.${name}
+             COMMAND sh -c "[ -x \"$0\" ] || { echo \"no $0: run scripts/setup.sh\"; exit 1; }; exec \"$0\" \"$@\""
+                     "${bpy_python}" "${BLENDER_HARNESS}" "${script}")
+    set_tests_properties(blender${version}.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600)
+  endforeach()
 endforeach()

@@ -1,14 +1,18 @@
 """Writes retargeted rotations as an Action: one quaternion F-curve per channel (w, x, y, z =
 rotation_quaternion[0..3]) on each mapped pose bone, LINEAR keys at consecutive scene frames,
-filled with keyframe_points.foreach_set (no per-key Python loop)."""
+filled with keyframe_points.foreach_set (no per-key Python loop). The curves go into the
+armature's slot's channel bag where Actions are slotted (4.4+), else into Action.fcurves
+(compat.assign_new_action)."""
 import numpy as np
+
+from . import compat
 
 ACTION_TAG = "gesturegen"          # custom property marking actions this add-on made
 _LINEAR = 1                        # KeyframePoint.interpolation enum value of 'LINEAR'
 
 
 def replace_action(armature_object, name):
-    """A fresh, empty Action assigned to the armature. A previous gesturegen action only this
+    """A fresh, empty Action assigned to the armature; returns compat.ActionKeys to fill it. A previous gesturegen action only this
     armature used is removed first (so the new one keeps the plain name); any other action is
     only unassigned, never deleted, and gets a fake user so saving the file keeps it."""
     import bpy
@@ -21,14 +25,13 @@ def replace_action(armature_object, name):
             bpy.data.actions.remove(old)
         elif not old.get(ACTION_TAG) and old.users == 0:
             old.use_fake_user = True  # the user's own action: keep it through save and reload
-    action = bpy.data.actions.new(name)
-    action[ACTION_TAG] = True
-    animation.action = action
-    return action
+    keys = compat.assign_new_action(animation, armature_object, name)
+    keys.action[ACTION_TAG] = True
+    return keys
 
 
-def write_rotations(action, armature_object, rotations, start_frame, progress=None):
-    """rotations: {bone name: (frames, 4) w-first quaternions}. Returns the keyframe count per
+def write_rotations(keys, armature_object, rotations, start_frame, progress=None):
+    """keys: replace_action's. rotations: {bone name: (frames, 4) w-first quaternions}. Returns the keyframe count per
     curve. `progress(i)` is called after each bone."""
     frames = None
     for i, (bone_name, quaternions) in enumerate(rotations.items()):
@@ -39,7 +42,7 @@ def write_rotations(action, armature_object, rotations, start_frame, progress=No
         times = start_frame + np.arange(frames, dtype=np.float32)
         data_path = pose_bone.path_from_id("rotation_quaternion")
         for channel in range(4):
-            curve = action.fcurves.new(data_path, index=channel, action_group=bone_name)
+            curve = keys.new_fcurve(data_path, channel, bone_name)
             curve.keyframe_points.add(frames)
             co = np.empty(2 * frames, dtype=np.float32)
             co[0::2] = times

@@ -1,9 +1,10 @@
 """bpy.ops.gesturegen.add_default_character: imports the bundled character (assets/rigs/default.glb:
-a skinned mesh on an armature whose bone names match the 'default' bone-map preset) and makes its
+a skinned mesh on an armature whose bone names match the 'default' bone-map preset), puts the
+bones' tails inside the body (bone_tails.py: the importer only guesses them) and makes its
 armature the active object, ready for Generate."""
 import bpy
 
-from . import assets
+from . import assets, bone_tails, compat
 
 
 class GESTUREGEN_OT_add_default_character(bpy.types.Operator):
@@ -21,7 +22,7 @@ class GESTUREGEN_OT_add_default_character(bpy.types.Operator):
         before = set(bpy.data.objects)
         # import_shading='SMOOTH' is required: Blender 3.4's importer fails in its default
         # 'NORMALS' shading path with Debian's numpy 1.24.
-        result = bpy.ops.import_scene.gltf(filepath=path, import_shading="SMOOTH")
+        result = compat.import_gltf(path, import_shading="SMOOTH")
         if "FINISHED" not in result:
             self.report({"ERROR"}, f"importing {path} failed")
             return {"CANCELLED"}
@@ -31,6 +32,7 @@ class GESTUREGEN_OT_add_default_character(bpy.types.Operator):
             self.report({"ERROR"}, f"{path} holds no armature")
             return {"CANCELLED"}
         armature = armatures[0]
+        bone_tails.fit_tails(context, armature, [obj for obj in added if obj.type == "MESH"])
         for obj in context.view_layer.objects:
             obj.select_set(obj in added)
         context.view_layer.objects.active = armature

@@ -156,12 +156,12 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
         wm.progress_update(40)
 
         start = scene.frame_start
-        action = action_writer.replace_action(armature, f"{armature.name} gesture")
+        keys = action_writer.replace_action(armature, f"{armature.name} gesture")
         count = len(rotations)
         frames = action_writer.write_rotations(
-            action, armature, rotations, start,
+            keys, armature, rotations, start,
             progress=lambda i: wm.progress_update(40 + int(50 * i / max(count, 1))))
-        stored_clip.store(action, clip, used_map, start)
+        stored_clip.store(keys.action, clip, used_map, start)
 
         end = start + max(frames, 1) - 1
         if audio:

@@ -32,6 +32,13 @@ def matched_joints(armature, choice, path):
     return _match_cache[key]
 
 
+def _wrapped(text, width=32, lines=6):
+    """A long message as short lines the sidebar shows whole."""
+    import textwrap
+
+    return textwrap.wrap(text, width)[:lines]
+
+
 class GESTUREGEN_PT_gesture(bpy.types.Panel):
     bl_label = "Gesture"
     bl_idname = "GESTUREGEN_PT_gesture"
@@ -40,6 +47,10 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
     bl_category = "Gesture"
 
     def draw(self, context):
+        # Laid out for the sidebar's default width (about 20 characters beside an icon): every
+        # field's label sits on its own line above the field (a label beside a field is cut to
+        # "Trans…" there), the bone map reads as one "joint → bone" row per joint, and Generate
+        # comes before the list so it stays in view.
         layout = self.layout
         settings = context.scene.gesturegen
         try:
@@ -50,11 +61,9 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
             return
 
         column = layout.column(align=True)
-        column.prop(settings, "audio_path")
-        column.prop(settings, "transcript_path")
-        column.prop(settings, "text")
-        layout.prop(settings, "model_path")
-        layout.prop(settings, "clip_path")
+        for name in ("audio_path", "transcript_path", "text", "model_path", "clip_path"):
+            column.label(text=settings.bl_rna.properties[name].name)
+            column.prop(settings, name, text="")
 
         armature = context.active_object
         box = layout.box()
@@ -63,26 +72,33 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
             box.operator("gesturegen.add_default_character", icon="OUTLINER_OB_ARMATURE")
             return
         box.label(text=f"Target: {armature.name}", icon="ARMATURE_DATA")
-        box.prop(settings, "bonemap")
+        box.label(text="Bone map")
+        box.prop(settings, "bonemap", text="")
         if settings.bonemap == "FILE":
-            box.prop(settings, "bonemap_path")
-        mapping, problem = matched_joints(armature, settings.bonemap, settings.bonemap_path)
-        if problem:
-            box.label(text=problem[:160], icon="ERROR")
-        else:
-            grid = box.grid_flow(columns=2, even_columns=False, align=True)
-            for joint in _JOINTS:
-                grid.label(text=joint)
-                grid.label(text=mapping.get(joint) or "—")
+            box.prop(settings, "bonemap_path", text="")
 
         bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
-        op = layout.operator("gesturegen.generate", icon="PLAY_SOUND")
+        generate = layout.row()
+        generate.scale_y = 1.5
+        op = generate.operator("gesturegen.generate", icon="PLAY_SOUND")
         op.audio_path = settings.audio_path
         op.transcript_path = settings.transcript_path
         op.text = settings.text
         op.model_path = settings.model_path
         op.clip_path = settings.clip_path
         op.bonemap = bonemap
-        row = layout.row(align=True)
+
+        mapping, problem = matched_joints(armature, settings.bonemap, settings.bonemap_path)
+        joints = layout.box().column(align=True)
+        if problem:
+            joints.label(text="Bone map problem:", icon="ERROR")
+            for line in _wrapped(problem):
+                joints.label(text=line)
+        else:
+            joints.label(text="Matched joints", icon="BONE_DATA")
+            for joint in _JOINTS:
+                joints.label(text=f"{joint} \u2192 {mapping.get(joint) or '(none)'}")
+
+        row = layout.column(align=True)  # one button a line: side by side they are cut
         row.operator("gesturegen.add_default_character", icon="OUTLINER_OB_ARMATURE")
         row.operator("gesturegen.export_gltf", icon="EXPORT")

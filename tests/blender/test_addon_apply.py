@@ -21,7 +21,7 @@ import test_addon_support as support  # noqa: E402
 TOLERANCE_DEG = 1.5
 WORK = tempfile.TemporaryDirectory(prefix="gesturegen-addon-test-")
 INSTALLED = support.install_addon(WORK.name)
-from gesturegen_blender import native  # noqa: E402
+from gesturegen_blender import compat, native  # noqa: E402
 
 gesturegen = native.module()
 
@@ -33,8 +33,9 @@ def reset_scene(fps):
         bpy.data.actions.remove(action)
     scene = bpy.context.scene
     if scene.sequence_editor:
-        for strip in list(scene.sequence_editor.sequences):
-            scene.sequence_editor.sequences.remove(strip)
+        strips = compat.sequencer_strips(scene.sequence_editor)
+        for strip in list(strips):
+            strips.remove(strip)
     scene.render.fps, scene.render.fps_base = fps, 1.0
     scene.frame_start = 1
 
@@ -46,8 +47,17 @@ def write_clip(name, frames, seed=0, audio=None):
     return path, gesturegen.read_clip(str(path))["dir_vecs"]
 
 
-def quaternion_curves(action):
-    return [c for c in action.fcurves if c.data_path.endswith("rotation_quaternion")]
+def curves(obj):
+    """The F-curves of the object's assigned action (and slot, where Actions are slotted)."""
+    return compat.action_fcurves(obj.animation_data.action, obj.animation_data)
+
+
+def quaternion_curves(obj):
+    return [c for c in curves(obj) if c.data_path.endswith("rotation_quaternion")]
+
+
+def sound_strips():
+    return [s for s in compat.sequencer_strips(bpy.context.scene.sequence_editor) if s.type == "SOUND"]
 
 
 class InstalledAddon(unittest.TestCase):
@@ -57,12 +67,12 @@ class InstalledAddon(unittest.TestCase):
         self.assertIn("GESTUREGEN_PT_gesture", dir(bpy.types))
 
     def test_disable_and_enable_again(self):
-        self.assertEqual(bpy.ops.preferences.addon_disable(module="gesturegen_blender"), {"FINISHED"})
+        self.assertEqual(bpy.ops.preferences.addon_disable(module=support.ADDON_MODULE), {"FINISHED"})
         self.assertFalse(hasattr(bpy.types.Scene, "gesturegen"))
         self.assertNotIn("GESTUREGEN_PT_gesture", dir(bpy.types))
-        self.assertEqual(bpy.ops.preferences.addon_enable(module="gesturegen_blender"), {"FINISHED"})
+        self.assertEqual(bpy.ops.preferences.addon_enable(module=support.ADDON_MODULE), {"FINISHED"})
         self.assertTrue(hasattr(bpy.context.scene, "gesturegen"))
-        prefs = bpy.context.preferences.addons["gesturegen_blender"].preferences
+        prefs = bpy.context.preferences.addons[support.ADDON_MODULE].preferences
         self.assertEqual(prefs.default_model_path, "")
 
     def test_retarget_returns_w_first_views(self):
@@ -109,8 +119,12 @@ class Panel(unittest.TestCase):
         bpy.context.scene.gesturegen.bonemap = "AUTO"
         panel.GESTUREGEN_PT_gesture.draw(drawer, bpy.context)
         self.assertIn("Target: panel_mixamo", labels)
-        self.assertIn("mixamorig:LeftForeArm", labels)
-        self.assertEqual(labels[labels.index("l_elbow") + 1], "mixamorig:LeftForeArm")
+        # One "joint → bone" row per ted10 joint, and each field's full label on its own line.
+        self.assertIn("l_elbow \u2192 mixamorig:LeftForeArm", labels)
+        self.assertIn("nose \u2192 (none)", labels)
+        self.assertEqual(len([label for label in labels if "\u2192" in label]), 10)
+        for label in ("Audio", "Transcript", "Text", "Model", "Clip", "Bone map"):
+            self.assertIn(label, labels)
 
     def test_says_why_a_preset_does_not_fit(self):
         from gesturegen_blender import panel
@@ -155,7 +169,7 @@ class ApplyClip(unittest.TestCase):
         arm = support.build_armature("mixamo", support.mixamo_bones())
         clip_path, dir_vecs = write_clip("mixamo", 46, seed=1)
         action = self.apply(arm, clip_path)
-        curves = quaternion_curves(action)
+        curves = quaternion_curves(arm)
         # spine, the head carrier, two clavicles, two upper arms, two forearms (retarget_solver.h)
         moved = {c.data_path.split('"')[1] for c in curves}
         self.assertEqual(len(curves), 4 * len(moved))
@@ -183,7 +197,7 @@ class ApplyClip(unittest.TestCase):
         worst = self.check_directions(arm, dir_vecs, 24, 1, 5, 8)
         print(f"rigify-like 24 fps: worst exact-bone error {worst:.3f} deg")
         self.assertNotIn('pose.bones["DEF-upper_arm.L.001"].rotation_quaternion',
-                         {c.data_path for c in arm.animation_data.action.fcurves})
+                         {c.data_path for c in curves(arm)})
 
     def test_moved_armature_object_and_later_start_frame(self):
         reset_scene(15)
@@ -201,7 +215,7 @@ class ApplyClip(unittest.TestCase):
         support.write_wav(wav, 3.0)
         clip_path, _ = write_clip("speech", 45, seed=4, audio="speech.wav")  # relative to the clip
         self.apply(arm, clip_path)
-        strips = [s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"]
+        strips = sound_strips()
         self.assertEqual(len(strips), 1)
         self.assertEqual(strips[0].frame_start, 1)
         self.assertEqual(pathlib.Path(bpy.path.abspath(strips[0].sound.filepath)).resolve(), wav.resolve())
@@ -209,7 +223,7 @@ class ApplyClip(unittest.TestCase):
         # Applying again replaces the strip and the action instead of piling them up.
         first = arm.animation_data.action.name
         self.apply(arm, clip_path, audio_path=str(wav))
-        self.assertEqual(len([s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"]), 1)
+        self.assertEqual(len(sound_strips()), 1)
         self.assertEqual(arm.animation_data.action.name, first)  # the old one was removed, the name kept
         self.assertEqual([a.name for a in bpy.data.actions], [first])
 
@@ -239,11 +253,11 @@ class ApplyClip(unittest.TestCase):
         # Round trip: Blender's glTF importer reads the file back (glTF +Y up → Blender +Z up),
         # and its FK of the imported animation follows the clip like the original keys did.
         before = set(bpy.data.objects)
-        self.assertEqual(bpy.ops.import_scene.gltf(filepath=str(out), import_shading="SMOOTH"), {"FINISHED"})
+        self.assertEqual(compat.import_gltf(str(out), import_shading="SMOOTH"), {"FINISHED"})
         imported = [o for o in bpy.data.objects if o not in before and o.type == "ARMATURE"][0]
-        action = imported.animation_data.action
-        first = min(c.keyframe_points[0].co.x for c in action.fcurves)
-        self.assertEqual(len(action.fcurves[0].keyframe_points), 61)
+        imported_curves = curves(imported)
+        first = min(c.keyframe_points[0].co.x for c in imported_curves)
+        self.assertEqual(len(imported_curves[0].keyframe_points), 61)
         self.check_directions(imported, dir_vecs, 30, int(round(first)), 1, 2)
 
 
@@ -256,22 +270,41 @@ class Timing(unittest.TestCase):
         began = time.perf_counter()
         self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(clip_path)), {"FINISHED"})
         seconds = time.perf_counter() - began
-        keys = sum(len(c.keyframe_points) for c in arm.animation_data.action.fcurves)
-        frames = len(arm.animation_data.action.fcurves[0].keyframe_points)
+        keys = sum(len(c.keyframe_points) for c in curves(arm))
+        frames = len(curves(arm)[0].keyframe_points)
         self.assertEqual(frames, 1 + 899 * 2)
         print(f"TIMING apply 60 s clip (900 clip frames → {frames} scene frames at 30 fps, {keys} keys, "
-              f"{len(arm.animation_data.action.fcurves)} curves): {seconds:.3f} s")
+              f"{len(curves(arm))} curves) in Blender {bpy.app.version_string}: {seconds:.3f} s")
 
 
 @unittest.skipUnless((support.SOURCE_DIR / "assets" / "rigs" / "default.glb").is_file(),
                      "assets/rigs/default.glb not made yet (gesturegen rig make-default)")
 class DefaultCharacter(unittest.TestCase):
+    def check_bones_inside_the_body(self, arm, meshes):
+        """Points along every bone (a quarter, half, three quarters, the tail) lie inside the
+        mesh: the closest surface point's normal points away from them. The importer's own
+        guess has the arm and hand bones poking out sideways."""
+        self.assertEqual(len(meshes), 1)
+        mesh = meshes[0]
+        to_mesh = mesh.matrix_world.inverted() @ arm.matrix_world
+        outside = []
+        for bone in arm.data.bones:
+            for fraction in (0.25, 0.5, 0.75, 1.0):
+                point = to_mesh @ bone.head_local.lerp(bone.tail_local, fraction)
+                found, surface, normal, _ = mesh.closest_point_on_mesh(point)
+                self.assertTrue(found)
+                if (surface - point).dot(normal) <= 0:
+                    outside.append((bone.name, fraction))
+        self.assertEqual(outside, [])
+        self.assertGreater(arm.data.bones["hand.L"].length, 0.05)  # a hand, not a dot
+
     def test_add_and_animate_the_default_character(self):
         reset_scene(30)
         self.assertEqual(bpy.ops.gesturegen.add_default_character(), {"FINISHED"})
         arm = bpy.context.view_layer.objects.active
         self.assertEqual(arm.type, "ARMATURE")
         self.assertTrue(any(o.type == "MESH" for o in bpy.data.objects))
+        self.check_bones_inside_the_body(arm, [o for o in bpy.data.objects if o.type == "MESH"])
         clip_path, dir_vecs = write_clip("default", 31, seed=7)
         self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(clip_path), bonemap="default"), {"FINISHED"})
         bonemap = gesturegen.default_bonemap_presets()["default"]

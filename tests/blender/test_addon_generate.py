@@ -19,7 +19,7 @@ import test_addon_support as support  # noqa: E402
 
 WORK = tempfile.TemporaryDirectory(prefix="gesturegen-addon-generate-")
 support.install_addon(WORK.name)
-from gesturegen_blender import assets, native, stored_clip  # noqa: E402
+from gesturegen_blender import assets, compat, native, stored_clip  # noqa: E402
 
 gesturegen = native.module()
 MODEL = os.environ.get("GESTUREGEN_MODEL") or assets.demo_model()
@@ -39,9 +39,9 @@ class GenerateFromSpeech(unittest.TestCase):
 
     def check(self, arm, speech_seconds):
         scene = bpy.context.scene
-        strips = [s for s in scene.sequence_editor.sequences if s.type == "SOUND"]
+        strips = [s for s in compat.sequencer_strips(scene.sequence_editor) if s.type == "SOUND"]
         self.assertEqual(len(strips), 1)
-        keys = len(arm.animation_data.action.fcurves[0].keyframe_points)
+        keys = len(compat.action_fcurves(arm.animation_data.action, arm.animation_data)[0].keyframe_points)
         # The clip covers the speech to within one 15 fps frame.
         self.assertGreaterEqual(keys, int((speech_seconds - 1 / 15) * 30))
         clip, bonemap, start = stored_clip.load(arm.animation_data.action)
@@ -52,7 +52,7 @@ class GenerateFromSpeech(unittest.TestCase):
 
     def test_typed_text_spoken_by_the_voice(self):
         arm = self.generate(text="Hello, this is a short test of the gesture generator.")
-        strip = [s for s in bpy.context.scene.sequence_editor.sequences if s.type == "SOUND"][0]
+        strip = [s for s in compat.sequencer_strips(bpy.context.scene.sequence_editor) if s.type == "SOUND"][0]
         with wave.open(bpy.path.abspath(strip.sound.filepath)) as speech:
             seconds = speech.getnframes() / speech.getframerate()
         self.check(arm, seconds)

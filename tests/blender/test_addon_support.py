@@ -9,6 +9,7 @@ as  B_rig · B_clip^T · v, with B = [left | up | forward] column matrices, forw
 B_rig read from the armature's REST pose (up: spine joint → neck joint; left: right shoulder
 joint → left shoulder joint, made orthogonal to up) — computed here independently of the add-on.
 """
+import importlib
 import math
 import os
 import pathlib
@@ -60,16 +61,43 @@ def package_addon(folder):
     return zip_path
 
 
+ADDON_PACKAGE = "gesturegen_blender"  # the add-on's package; its module name once enabled is ADDON_MODULE
+ADDON_MODULE = None
+
+
+def installs_as_extension():
+    """Blender 4.2+ installs zips with a blender_manifest.toml as extensions (bl_pkg's operator)."""
+    return hasattr(bpy.ops, "extensions") and "package_install_files" in dir(bpy.ops.extensions)
+
+
 def install_addon(folder):
-    """Installs the packaged zip through Preferences > Install (into a private user-scripts
-    folder, so the real user's Blender config is untouched) and enables it."""
+    """Installs the packaged zip the way a user does, into private user folders (the real user's
+    Blender config is untouched), and enables it: on Blender 4.2+ as an extension (Get Extensions
+    > Install from Disk, repository user_default; the module is bl_ext.user_default.<id>), on 3.4
+    through Preferences > Add-ons > Install. Returns the installed package's folder. The package is
+    also importable as `gesturegen_blender` in either case, so the tests import it one way."""
+    global ADDON_MODULE
     zip_path = package_addon(folder)
-    os.environ["BLENDER_USER_SCRIPTS"] = str(pathlib.Path(folder) / "user_scripts")
-    assert bpy.ops.preferences.addon_install(filepath=str(zip_path)) == {"FINISHED"}
-    assert bpy.ops.preferences.addon_enable(module="gesturegen_blender") == {"FINISHED"}
-    import gesturegen_blender  # noqa: F401
-    installed = pathlib.Path(sys.modules["gesturegen_blender"].__file__).resolve().parent
-    assert str(installed).startswith(str(pathlib.Path(folder).resolve())), installed
+    if installs_as_extension():
+        repo = bpy.context.preferences.extensions.repos["user_default"]
+        assert pathlib.Path(repo.directory).resolve().is_relative_to(pathlib.Path(tempfile.gettempdir()).resolve()), \
+            f"the harness did not isolate the user folders: {repo.directory}"
+        result = bpy.ops.extensions.package_install_files(filepath=str(zip_path), repo="user_default",
+                                                          enable_on_install=True)
+        assert result == {"FINISHED"}, result
+        ADDON_MODULE = f"bl_ext.user_default.{ADDON_PACKAGE}"
+        installed_root = pathlib.Path(repo.directory)
+    else:
+        os.environ["BLENDER_USER_SCRIPTS"] = str(pathlib.Path(folder) / "user_scripts")
+        assert bpy.ops.preferences.addon_install(filepath=str(zip_path)) == {"FINISHED"}
+        assert bpy.ops.preferences.addon_enable(module=ADDON_PACKAGE) == {"FINISHED"}
+        ADDON_MODULE = ADDON_PACKAGE
+        installed_root = pathlib.Path(folder)
+    assert ADDON_MODULE in bpy.context.preferences.addons, sorted(bpy.context.preferences.addons.keys())
+    package = importlib.import_module(ADDON_MODULE)
+    sys.modules.setdefault(ADDON_PACKAGE, package)  # `from gesturegen_blender import native` in tests
+    installed = pathlib.Path(package.__file__).resolve().parent
+    assert installed.is_relative_to(installed_root.resolve()), (installed, installed_root)
     return installed
 
 

@@ -12,6 +12,8 @@ import bpy
 CLI = os.environ["GESTUREGEN_CLI"]
 SOURCE = os.environ.get("GESTUREGEN_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 RIG = os.path.join(SOURCE, "assets", "rigs", "default.glb")
+sys.path.insert(0, os.path.join(SOURCE, "blender_addon", "gesturegen_blender"))
+import compat  # noqa: E402  (the add-on's: what differs between Blender versions)
 FRAMES, FPS = 45, 15
 
 tmp = tempfile.mkdtemp(prefix="gesturegen-blender-retarget-")
@@ -25,7 +27,7 @@ for name in ("speech.glb", "speech.gltf"):
     assert result.returncode == 0, result.stderr
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
-    bpy.ops.import_scene.gltf(filepath=out, import_shading='SMOOTH')
+    compat.import_gltf(out, import_shading='SMOOTH')
     scene = bpy.context.scene
     armatures = [o for o in scene.objects if o.type == 'ARMATURE']
     assert len(armatures) == 1, armatures
@@ -38,7 +40,7 @@ for name in ("speech.glb", "speech.gltf"):
     start, end = action.frame_range
     assert abs(start - 0) < 1e-3, action.frame_range
     assert abs(end - expected_end) < 1e-2, (action.frame_range, expected_end)
-    animated = sorted({c.data_path.split('"')[1] for c in action.fcurves if c.data_path.endswith("rotation_quaternion")})
+    animated = sorted({c.data_path.split('"')[1] for c in compat.action_fcurves(action) if c.data_path.endswith("rotation_quaternion")})
     assert animated == sorted(["spine_01", "neck", "clavicle.L", "clavicle.R", "upper_arm.L", "upper_arm.R",
                                "forearm.L", "forearm.R"]), animated
     # The mesh is skinned to the armature and keeps all its vertices.

@@ -119,8 +119,6 @@ TEST(PngWriter, DecodesToTheSameSrgbPixels) {
   EXPECT_EQ(png.width, 23);
   EXPECT_EQ(png.height, 11);
   ASSERT_EQ(png.channels, 4);
-  EXPECT_EQ(png.chunk_types.front(), "IHDR");
-  EXPECT_EQ(png.chunk_types.back(), "IEND");
   EXPECT_EQ(png.pixels, to_srgb8_rgba(picture));
   // And the values are what sRGB encoding says: pixel (1, 1): alpha 1, r = 1/22 linear.
   const std::uint8_t* p = png.pixels.data() + 4 * (1 * 23 + 1);

@@ -219,8 +219,7 @@ def configure_output(scene, study, fps, frames, movie_stem):
     # Video frame k is scene frame k, time k / fps: the animation's key at k / fps and the
     # speech's sample at k / fps (the stick-figure overlay draws the clip at k / fps too).
     scene.frame_start, scene.frame_end = 0, frames - 1
-    settings = scene.render.image_settings
-    settings.file_format = "FFMPEG"
+    compat.set_video_output(scene.render.image_settings)
     scene.render.ffmpeg.format = "MPEG4"
     scene.render.ffmpeg.codec = "H264"
     # With the overlay, ffmpeg encodes the final video: Blender's is then lossless, so the

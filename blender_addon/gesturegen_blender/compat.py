@@ -4,7 +4,9 @@ by what the running Blender has, never by its version number:
     the legacy Action.fcurves); 3.4 has only Action.fcurves.
   - the sequencer's strips: `SequenceEditor.strips` (4.4+; 5.0 removed `sequences`) or `sequences`.
   - render engines: EEVEE is "BLENDER_EEVEE_NEXT" on 4.2-4.5 and "BLENDER_EEVEE" before and after.
-  - the glTF importer's options: only those the installed importer has are passed.
+  - video output: 5.0 picks it as image_settings.media_type "VIDEO" before file_format "FFMPEG".
+  - the glTF importer's options: only those the installed importer has are passed (4.x's
+    disable_bone_shape, say, which 3.4 lacks).
 Imported as `gesturegen_blender.compat` by the add-on and as `compat` by scripts/render_study.py."""
 import bpy
 
@@ -98,8 +100,19 @@ def render_engine(requested):
     return requested
 
 
+def set_video_output(image_settings):
+    """Render output to a movie through FFmpeg (the format, codecs and rates are set on
+    scene.render.ffmpeg as before)."""
+    if "media_type" in image_settings.bl_rna.properties:
+        image_settings.media_type = "VIDEO"
+    image_settings.file_format = "FFMPEG"
+
+
 def import_gltf(filepath, **options):
     """bpy.ops.import_scene.gltf with the options this importer has (others are dropped: an
-    option an older importer lacks keeps its behaviour). Returns the operator's result."""
+    option an older importer lacks keeps its behaviour). Bone shapes are off unless asked for:
+    4.x's importer otherwise adds a shape mesh object per import, which would count as one more
+    mesh of the character. Returns the operator's result."""
+    options.setdefault("disable_bone_shape", True)
     known = {p.identifier for p in bpy.ops.import_scene.gltf.get_rna_type().properties}
     return bpy.ops.import_scene.gltf(filepath=filepath, **{k: v for k, v in options.items() if k in known})

@@ -261,6 +261,43 @@ class ApplyClip(unittest.TestCase):
         self.check_directions(imported, dir_vecs, 30, int(round(first)), 1, 2)
 
 
+class Undo(unittest.TestCase):
+    """Generate is one undo step (bl_options UNDO): Edit > Undo brings the previous gesture back.
+    Headless Blender starts with undo off until a first ed.undo_push() (its own message says
+    so); a window (headless Blender has one, without pixels) is the context undo runs in; and
+    the operator is called as a button calls it, with undo (bpy.ops' second argument: a plain
+    script call records no undo step)."""
+
+    def first_curve_values(self, name):
+        arm = bpy.data.objects[name]  # undo reloads the data: look it up again
+        curve = quaternion_curves(arm)[0]
+        values = np.empty(2 * len(curve.keyframe_points), dtype=np.float32)
+        curve.keyframe_points.foreach_get("co", values)
+        return arm.animation_data.action.name, values[1::2].copy()
+
+    def test_undo_restores_the_previous_gesture(self):
+        reset_scene(30)
+        support.build_armature("undo", support.mixamo_bones())
+        first_clip, _ = write_clip("undo_first", 20, seed=8)
+        second_clip, _ = write_clip("undo_second", 26, seed=9)
+        window = bpy.context.window_manager.windows[0]
+        with bpy.context.temp_override(window=window):
+            bpy.ops.ed.undo_push(message="start")
+            bpy.context.view_layer.objects.active = bpy.data.objects["undo"]
+            self.assertEqual(bpy.ops.gesturegen.generate("EXEC_DEFAULT", True, clip_path=str(first_clip)),
+                             {"FINISHED"})
+            first = self.first_curve_values("undo")
+            bpy.context.view_layer.objects.active = bpy.data.objects["undo"]
+            self.assertEqual(bpy.ops.gesturegen.generate("EXEC_DEFAULT", True, clip_path=str(second_clip)),
+                             {"FINISHED"})
+            second = self.first_curve_values("undo")
+            self.assertNotEqual(len(first[1]), len(second[1]))
+            self.assertEqual(bpy.ops.ed.undo(), {"FINISHED"})
+        restored = self.first_curve_values("undo")
+        self.assertEqual(restored[0], first[0])
+        np.testing.assert_array_equal(restored[1], first[1])
+
+
 class Timing(unittest.TestCase):
     def test_sixty_second_clip(self):
         reset_scene(30)
@@ -315,4 +352,4 @@ class DefaultCharacter(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    support.run(InstalledAddon, Panel, ApplyClip, Timing, DefaultCharacter)
+    support.run(InstalledAddon, Panel, ApplyClip, Undo, Timing, DefaultCharacter)

@@ -79,7 +79,7 @@ def install_addon(folder):
     global ADDON_MODULE
     zip_path = package_addon(folder)
     if installs_as_extension():
-        repo = bpy.context.preferences.extensions.repos["user_default"]
+        repo = next(r for r in bpy.context.preferences.extensions.repos if r.module == "user_default")
         assert pathlib.Path(repo.directory).resolve().is_relative_to(pathlib.Path(tempfile.gettempdir()).resolve()), \
             f"the harness did not isolate the user folders: {repo.directory}"
         result = bpy.ops.extensions.package_install_files(filepath=str(zip_path), repo="user_default",

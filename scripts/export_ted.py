@@ -7,10 +7,12 @@ dicts: {"vid": str, "clips": [{"words": [[word, start_s, end_s], ...], "skeleton
 frames x 10 x 3 (15 fps), "audio_raw": 16 kHz float samples, "start_time", "end_time", ...}]}.
 Word times are seconds of the whole video; they are made relative to the clip here.
 
-Run it where `lmdb` and `pyarrow==0.14.1` are installed (pyarrow.serialize was removed in later
-versions; gesturegen's own machines have neither, so this script is not run by the tests —
-tests/unit/data/test_dataset.cpp builds from a fixture in the layout this script writes):
-    python3 scripts/export_ted.py ted_dataset/lmdb_train OUT_DIR [--limit N]
+Run it with `lmdb` and a pyarrow that still has serialize/deserialize (deprecated since 2.0):
+tests/oracles/test_export_ted.py runs it for real in tools/venvs/oracles (lmdb 3.0.0, pyarrow
+10.0.1, the oldest pyarrow with CPython 3.11 wheels) on a small LMDB it writes in this layout, and
+builds the output into a dataset. The dataset itself was written with pyarrow 0.14.1; that 10.0.1
+reads those very bytes is not checked here (no copy of the dataset is at hand):
+    tools/venvs/oracles/bin/python scripts/export_ted.py ted_dataset/lmdb_train OUT_DIR [--limit N]
 Writes per clip VID_NNN.wav (16 kHz mono int16), VID_NNN.json (transcript, seconds),
 VID_NNN.clip.json (ted10 dir-vecs, dataset frame, 15 fps) and OUT_DIR/ted_export.json
 {"format": "gesturegen-ted-export", "version": 1, "clips": [{"name", "speaker"}]} (speaker = vid).
@@ -55,14 +57,13 @@ def write_json(path, value):
 
 
 def main():
-    import lmdb  # only needed here, not to read this file's help
-    import pyarrow
-
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("lmdb_dir")
     parser.add_argument("out_dir")
     parser.add_argument("--limit", type=int, default=0, help="stop after this many clips (0: all)")
     args = parser.parse_args()
+    import lmdb  # only needed here, not to read this file's help
+    import pyarrow
     os.makedirs(args.out_dir, exist_ok=True)
     index = {"format": "gesturegen-ted-export", "version": 1, "clips": []}
     env = lmdb.open(args.lmdb_dir, readonly=True, lock=False)

@@ -23,7 +23,7 @@ sys.path.insert(0, str(SOURCE / "scripts"))
 import render_study  # noqa: E402  (puts the add-on's folder on sys.path: compat, speech_strip)
 import compat  # noqa: E402
 
-FPS, SECONDS, SIZE = 15, 2.0, (160, 120)
+FPS, SECONDS, SIZE = 15, 0.8, (160, 120)  # few frames: each takes seconds on a CPU
 tmp = pathlib.Path(tempfile.mkdtemp(prefix="gesturegen-blender-study-engine-"))
 clip = tmp / "talk.clip.json"
 subprocess.run(["python3", str(SOURCE / "tests" / "tools" / "make_test_clip.py"), str(clip),
@@ -50,11 +50,11 @@ assert scene.render.engine == "BLENDER_WORKBENCH", scene.render.engine
 armature = next(o for o in scene.objects if o.type == "ARMATURE")
 elbow = render_study.study_camera.bone_name(bone_map["joints"]["l_elbow"])
 positions = []
-for frame in (0, frames // 2):
+for frame in (0, frames - 1):
     scene.frame_set(frame)
     positions.append(np.array(armature.matrix_world @ armature.pose.bones[elbow].head))
 moved = float(np.linalg.norm(positions[1] - positions[0]))
-assert moved > 0.01, f"the left elbow did not move between frames 0 and {frames // 2}: the animation does not play"
+assert moved > 0.01, f"the left elbow did not move between frames 0 and {frames - 1}: the animation does not play"
 
 began = time.perf_counter()
 bpy.ops.render.render(animation=True)

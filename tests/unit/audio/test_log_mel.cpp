@@ -1,7 +1,8 @@
 // The log-Mel front end against an independent computation written here from the definition
 // (librosa 0.7 melspectrogram + power_to_db as DESIGN §8 fixes it): reflect padding, a direct
 // O(N²) DFT of each Hann-windowed frame, Slaney mel filters from their formula, dB relative to
-// the maximum with an 80 dB floor. Every bin must agree within 0.05 dB.
+// the maximum with an 80 dB floor. Every bin must agree within 0.05 dB. librosa itself is the
+// oracle of tests/oracles/test_log_mel_librosa.py (ctest oracles.*, in tools/venvs/oracles).
 #include <gtest/gtest.h>
 
 #include <algorithm>

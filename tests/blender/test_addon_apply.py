@@ -310,6 +310,9 @@ class Timing(unittest.TestCase):
         keys = sum(len(c.keyframe_points) for c in curves(arm))
         frames = len(curves(arm)[0].keyframe_points)
         self.assertEqual(frames, 1 + 899 * 2)
+        print("keys written through " + ("the slotted-action API (slot, layer, strip, channel bag)"
+                                         if compat.has_slotted_actions()
+                                         else "Action.fcurves: this Blender has no slotted actions"))
         print(f"TIMING apply 60 s clip (900 clip frames → {frames} scene frames at 30 fps, {keys} keys, "
               f"{len(curves(arm))} curves) in Blender {bpy.app.version_string}: {seconds:.3f} s")
 

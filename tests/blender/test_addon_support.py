@@ -94,6 +94,9 @@ def install_addon(folder):
         ADDON_MODULE = ADDON_PACKAGE
         installed_root = pathlib.Path(folder)
     assert ADDON_MODULE in bpy.context.preferences.addons, sorted(bpy.context.preferences.addons.keys())
+    print(f"install_addon: Blender {bpy.app.version_string} installed the zip as "
+          + ("an extension (blender_manifest.toml)" if installs_as_extension()
+             else "an add-on (bl_info): this Blender has no extensions"))
     package = importlib.import_module(ADDON_MODULE)
     sys.modules.setdefault(ADDON_PACKAGE, package)  # `from gesturegen_blender import native` in tests
     installed = pathlib.Path(package.__file__).resolve().parent

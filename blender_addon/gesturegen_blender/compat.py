@@ -46,7 +46,10 @@ def assign_new_action(animation_data, owner, name):
     strip = action.layers.new("Layer").strips.new(type="KEYFRAME")
     channelbag = strip.channelbags.new(slot)
     animation_data.action = action
-    animation_data.action_slot = slot
+    # Assigning the Action already picks the slot named after the owner; assigning that same
+    # slot again crashes 4.5 and 5.0 on an armature object whose pose is not built yet.
+    if animation_data.action_slot != slot:
+        animation_data.action_slot = slot
     return ActionKeys(action, channelbag)
 
 

@@ -16,7 +16,9 @@ fs::path source_dir() { return from_env("GESTUREGEN_SOURCE_DIR", GESTUREGEN_SOUR
 fs::path build_dir() { return from_env("GESTUREGEN_BUILD_DIR", GESTUREGEN_TEST_BUILD_DIR); }
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gesturegen-test-" + name);
+  // Under the build folder, not a fixed /tmp name: two checkouts (or CI jobs) testing at once on
+  // one machine must not wipe each other's files.
+  const fs::path dir = build_dir() / "test-scratch" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

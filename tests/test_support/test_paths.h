@@ -8,7 +8,8 @@ namespace gesturegen::test {
 std::filesystem::path source_dir();
 std::filesystem::path build_dir();
 
-// A fresh, empty temporary folder for one test, removed by the next call with the same name.
+// A fresh, empty folder for one test under build_dir()/test-scratch, removed by the next call
+// with the same name.
 std::filesystem::path scratch_dir(const std::string& name);
 
 // The optional folder of third-party samples (../shared/data), or nullopt when it is absent.

@@ -93,16 +93,23 @@ class Systems:
             self.runs.setdefault(run_name.split("@")[0], []).append(run)
 
     def values(self, system, source, *keys):
-        return [get(run[source], *keys) for run in self.runs[system]]
+        return [get(run[source], *keys) for run in self.runs.get(system, [])]
 
     def cell(self, system, source, keys, digits):
+        if system not in self.runs:
+            return "not run"
         return stat(self.values(system, source, *keys), digits)
 
     def seeds(self, system):
-        return len(self.runs[system])
+        return len(self.runs.get(system, []))
+
+    def has(self, *systems):
+        return all(system in self.runs for system in systems)
 
 
 def semantic_cell(s, system, source):
+    if not s.has(system):
+        return "not run"
     error = s.cell(system, source, ("semantic", "error_deg"), 1)
     ratio = s.cell(system, source, ("semantic", "ratio"), 3)
     return f"{error}° ({ratio})" if error != "n/a" else "n/a"
@@ -118,7 +125,7 @@ def table2(s):
                     f"{s.cell(name, 'report', ('generated', 'e_absdiv', '120'), 4)} | {s.cell(name, 'report', ('generated', 'e_div', '120'), 2)} | "
                     f"{s.cell(name, 'report', ('fgd',), 2)} | {semantic_cell(s, name, 'report')} | "
                     f"{s.cell(name, 'report', ('jitter_ratio',), 2)} |")
-    truth = s.runs[TABLE2[0][1]][0]["report"]
+    truth = next(iter(s.runs.values()))[0]["report"]
     still = get(truth, "semantic", "mean_pose_error_deg")
     rows.append(f"| Ground truth | – | – | 0 | {get(truth, 'ground_truth', 'e_absdiv', '90'):.4f} | – | "
                 f"{get(truth, 'ground_truth', 'e_absdiv', '120'):.4f} | – | 0 | 0° (mean pose held still: "
@@ -130,6 +137,8 @@ def long_form_table(s):
     rows = ["| Method | backbone | runs | semantic error ↓ | mean pose held still | ratio ↓ | jitter ratio (→ 1) | e_syn ↓ |",
             "|---|---|---|---|---|---|---|---|"]
     for label, name, backbone in TABLE2 + [(l, n, b) for l, n, b in TABLE3 if not n.startswith("unet")]:
+        if not s.has(name):
+            continue
         rows.append(f"| {label} | {backbone} | {s.seeds(name)} | {s.cell(name, 'long_form', ('semantic', 'error_deg'), 1)}° | "
                     f"{s.cell(name, 'long_form', ('semantic', 'mean_pose_error_deg'), 1)}° | "
                     f"{s.cell(name, 'long_form', ('semantic', 'ratio'), 3)} | {s.cell(name, 'long_form', ('jitter_ratio',), 2)} | "
@@ -140,6 +149,8 @@ def long_form_table(s):
 def ablation_table(s):
     rows = ["| Method | memory read | semantic error ↓ (ratio) | jitter ratio | e_div (90°) | joint MAE ↓ |", "|---|---|---|---|---|---|"]
     for label, name, _ in TABLE2[4:]:
+        if not s.has(name):
+            continue
         for mode, source in (("normal", "report"), ("shuffled across clips", "shuffled"), ("zeroed", "zeroed")):
             if all(v is None for v in s.values(name, source, "generated")):
                 continue
@@ -153,6 +164,8 @@ def table3(s):
             "Time (s) ↓ | segments/s |",
             "|---|---|---|---|---|---|---|---|---|---|"]
     for label, name, backbone in TABLE3:
+        if not s.has(name):
+            continue
         rows.append(f"| {label} | {backbone} | {s.seeds(name)} | {s.cell(name, 'report', ('generated', 'e_syn'), 5)} | "
                     f"{s.cell(name, 'report', ('generated', 'e_absdiv', '120'), 4)} | {s.cell(name, 'report', ('generated', 'e_div', '120'), 2)} | "
                     f"{semantic_cell(s, name, 'report')} | {s.cell(name, 'report', ('jitter_ratio',), 2)} | "
@@ -172,34 +185,45 @@ def claims(s, long_form):
     def semantic(name, source):
         return mean_of(s, name, source, "semantic", "ratio")
 
-    baselines = ["seq2seq", "speech2gesture", "joint-embedding", "trimodal"]
-    best_baseline = max(baselines, key=e_div)
+    baselines = [n for n in ("seq2seq", "speech2gesture", "joint-embedding", "trimodal") if s.has(n)]
+    best_baseline = max(baselines, key=e_div) if baselines else None
     syn = {name: mean_of(s, name, "report", "generated", "e_syn") for _, name, _ in TABLE2}
-    checks = [
-        ("The static-memory model has the highest e_div of Table 2 (both thresholds)",
-         all(e_div("unet-static", t) >= max(e_div(n, t) for _, n, _ in TABLE2) for t in ("90", "120"))),
-        ("The dictionary raises e_div over Speech2Gesture (the same generator without it), static and dynamic",
-         e_div("unet-static") > e_div("speech2gesture") and e_div("unet-dynamic") > e_div("speech2gesture")),
-        ("Static memory beats dynamic memory in e_div (UNet)", e_div("unet-static") > e_div("unet-dynamic")),
-        (f"e_syn stays within 7 % of the best baseline's (best e_div baseline here: {best_baseline})",
-         abs(syn["unet-static"] - syn[best_baseline]) <= 0.07 * syn[best_baseline]),
-        ("Mixed has the best e_syn and e_div of Table 3 (dynamic memory)",
-         mean_of(s, "mixed-dynamic", "report", "generated", "e_syn") <=
+    table2_names = [n for _, n, _ in TABLE2 if s.has(n)]
+    checks = []
+    # Each claim with the systems it needs: a claim whose systems were not run is left out.
+    claim_list = [
+        (("unet-static",), "The static-memory model has the highest e_div of Table 2 (both thresholds)",
+         lambda: all(e_div("unet-static", t) >= max(e_div(n, t) for n in table2_names) for t in ("90", "120"))),
+        (("unet-static", "unet-dynamic", "speech2gesture"),
+         "The dictionary raises e_div over Speech2Gesture (the same generator without it), static and dynamic",
+         lambda: e_div("unet-static") > e_div("speech2gesture") and e_div("unet-dynamic") > e_div("speech2gesture")),
+        (("unet-static", "unet-dynamic"), "Static memory beats dynamic memory in e_div (UNet)",
+         lambda: e_div("unet-static") > e_div("unet-dynamic")),
+        (("unet-static",) + ((best_baseline,) if best_baseline else ("no baseline",)),
+         f"e_syn stays within 7 % of the best baseline's (best e_div baseline here: {best_baseline})",
+         lambda: abs(syn["unet-static"] - syn[best_baseline]) <= 0.07 * syn[best_baseline]),
+        (("mixed-dynamic", "unet-dynamic", "ast-dynamic"), "Mixed has the best e_syn and e_div of Table 3 (dynamic memory)",
+         lambda: mean_of(s, "mixed-dynamic", "report", "generated", "e_syn") <=
          min(mean_of(s, f"{b}-dynamic", "report", "generated", "e_syn") for b in ("unet", "ast"))
          and e_div("mixed-dynamic") >= max(e_div(f"{b}-dynamic") for b in ("unet", "ast"))),
-        ("AST takes less time than UNet for the test split (dynamic memory)",
-         mean_of(s, "ast-dynamic", "report", "seconds") < mean_of(s, "unet-dynamic", "report", "seconds")),
+        (("ast-dynamic", "unet-dynamic"), "AST takes less time than UNet for the test split (dynamic memory)",
+         lambda: mean_of(s, "ast-dynamic", "report", "seconds") < mean_of(s, "unet-dynamic", "report", "seconds")),
     ]
+    for needed, text, test in claim_list:
+        if s.has(*needed):
+            checks.append((text, test()))
     for source, where in (("report", "segment-level, test split"), ("long_form", "long-form, the other seed's corpus")):
         if source == "long_form" and not long_form:
             continue
         ratios = {n: semantic(n, source) for n in ("speech2gesture", "unet-static", "unet-dynamic")}
-        if all(v is not None for v in ratios.values()):
+        if s.has(*ratios) and all(v is not None for v in ratios.values()):
             checks.append((f"The dictionary makes gestures fit the words better than Speech2Gesture, static and dynamic "
                            f"(semantic error ratio {ratios['unet-static']:.3f} / {ratios['unet-dynamic']:.3f} against "
                            f"{ratios['speech2gesture']:.3f}; {where})",
                            ratios["unet-static"] < ratios["speech2gesture"] and ratios["unet-dynamic"] < ratios["speech2gesture"]))
     for name in ("unet-static", "unet-dynamic"):
+        if not s.has(name):
+            continue
         normal, shuffled = semantic(name, "report"), semantic(name, "shuffled")
         if normal is not None and shuffled is not None:
             checks.append((f"The {name} decoder uses what the memory retrieves: shuffling the retrieved values across clips "

@@ -61,7 +61,7 @@ GeneratedSegments GestureNetworkImpl::generate(const SegmentInputs& inputs) {
       retrieved = torch::cat({aligned.motion, aligned.matched.unsqueeze(2)}, 2);
     }
   }
-  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, value, retrieved);
+  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, value, retrieved, inputs.word_features);
   return out;
 }
 

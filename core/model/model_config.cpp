@@ -109,6 +109,8 @@ const std::vector<std::pair<std::string, ModelFamily>> kFamilies = {
     {"joint-embedding", ModelFamily::JointEmbedding}, {"trimodal", ModelFamily::Trimodal}};
 const std::vector<std::pair<std::string, DiscriminatorInput>> kDiscriminatorInputs = {
     {"velocity", DiscriminatorInput::Velocity}, {"motion", DiscriminatorInput::Motion}};
+const std::vector<std::pair<std::string, TextFeatures>> kTextFeatures = {
+    {"hashed", TextFeatures::Hashed}, {"minilm", TextFeatures::MiniLM}};
 const std::vector<std::pair<std::string, AdversarialLoss>> kAdversarialLosses = {
     {"log", AdversarialLoss::Log}, {"lsgan", AdversarialLoss::LSGAN}};
 
@@ -184,6 +186,16 @@ std::string to_string(ModelFamily family) {
   return "?";
 }
 
+std::string to_string(TextFeatures features) {
+  for (const auto& [name, f] : kTextFeatures)
+    if (f == features) return name;
+  return "?";
+}
+
+bool reads_text_features(const ModelConfig& config) {
+  return config.family == ModelFamily::MemoryGan && (config.dictionary.enabled || config.generator.word_feature_dims > 0);
+}
+
 ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source) {
   ModelConfig c;
   ObjectReader r(document, source, "");
@@ -197,6 +209,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
   r.text("name", c.name);
   r.text("description", c.description);
   r.choice("family", c.family, kFamilies);
+  r.choice("text_features", c.text_features, kTextFeatures);
   r.object("pose_autoencoder", [&](ObjectReader& s) {
     s.number("latent_dims", c.pose_autoencoder.latent_dims, 1, 1024);
     s.number("hidden", c.pose_autoencoder.hidden, 1, 8192);
@@ -226,6 +239,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.number("decoder_layers", g.decoder_layers, 1, 16);
     s.boolean("retrieved_motion", g.retrieved_motion);
     s.number("output_smoothing", g.output_smoothing, 0.0, 16.0);
+    s.number("word_feature_dims", g.word_feature_dims, 0, 4096);
     s.object("unet", [&](ObjectReader& u) { read_unet(u, g.unet); });
     s.object("ast", [&](ObjectReader& u) { read_transformer(u, g.ast); });
     s.object("mixed_unet", [&](ObjectReader& u) { read_unet(u, g.mixed_unet); });
@@ -275,6 +289,7 @@ nlohmann::json architecture_json(const ModelConfig& c) {
   // decides what a checkpoint must match; its loss weights are training settings.
   return {
       {"family", to_string(c.family)},
+      {"text_features", to_string(c.text_features)},
       {"baseline", baseline_sizes_json(c.baseline)},
       {"pose_autoencoder", {{"latent_dims", c.pose_autoencoder.latent_dims}, {"hidden", c.pose_autoencoder.hidden}}},
       {"dictionary", {{"enabled", c.dictionary.enabled},
@@ -288,6 +303,7 @@ nlohmann::json architecture_json(const ModelConfig& c) {
                      {"seed_frames", g.seed_frames}, {"seed_feature_dims", g.seed_feature_dims},
                      {"decoder_channels", g.decoder_channels}, {"decoder_layers", g.decoder_layers},
                      {"retrieved_motion", g.retrieved_motion}, {"output_smoothing", g.output_smoothing},
+                     {"word_feature_dims", g.word_feature_dims},
                      {"unet", unet_json(g.unet)}, {"ast", transformer_json(g.ast)},
                      {"mixed_unet", unet_json(g.mixed_unet)},
                      {"mixed_transformer", transformer_json(g.mixed_transformer)}}},

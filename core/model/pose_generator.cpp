@@ -4,6 +4,7 @@
 
 #include "core/data/dataset.h"
 #include "core/skeleton/ted10.h"
+#include "core/text/text_featuriser.h"
 
 namespace gesturegen {
 
@@ -22,7 +23,10 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
   seed_encoder_ = register_module(
       "seed_encoder", nn::Linear(config.seed_frames * ted10::kPoseDims + 1, config.seed_feature_dims));
   decoder_ = register_module("decoder", nn::Sequential());
-  int64_t channels = value_dims + retrieved_dims + config.audio_feature_dims + config.seed_feature_dims;
+  if (config.word_feature_dims > 0)
+    word_encoder_ = register_module("word_encoder", nn::Linear(kTextFeatureDims, config.word_feature_dims));
+  int64_t channels = value_dims + retrieved_dims + config.audio_feature_dims + config.seed_feature_dims +
+                     std::max<int64_t>(config.word_feature_dims, 0);
   for (int64_t i = 0; i < config.decoder_layers; ++i) {
     decoder_->push_back(nn::Conv1d(nn::Conv1dOptions(channels, config.decoder_channels, 3).padding(1)));
     decoder_->push_back(nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.2)));
@@ -33,7 +37,7 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
 
 torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const torch::Tensor& seed,
                                          const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
-                                         const torch::Tensor& retrieved) {
+                                         const torch::Tensor& retrieved, const torch::Tensor& word_features) {
   const int64_t batch = log_mel.size(0);
   auto audio = audio_encoder_->forward(log_mel);                         // B × 34 × F
   auto mask = seed_mask.reshape({batch, 1}).to(seed.dtype());
@@ -42,6 +46,12 @@ torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const tor
   std::vector<torch::Tensor> parts;
   if (value_dims_ > 0) parts.push_back(dictionary_value.unsqueeze(1).expand({batch, kSegmentFrames, value_dims_}));
   if (retrieved_dims_ > 0) parts.push_back(retrieved);
+  if (word_encoder_) {
+    const torch::Tensor words = word_features.defined()
+                                    ? word_features.to(log_mel.dtype())
+                                    : torch::zeros({batch, kSegmentFrames, kTextFeatureDims}, log_mel.options());
+    parts.push_back(word_encoder_->forward(words));                     // B × 34 × W
+  }
   parts.push_back(audio);
   parts.push_back(seed_features.unsqueeze(1).expand({batch, kSegmentFrames, seed_features.size(1)}));
   auto features = torch::cat(parts, 2).transpose(1, 2);                  // B × C × 34

@@ -6,6 +6,8 @@
 //                               and a mask (B: 1 = a seed is given, 0 = none, seed zeros)
 //   V_{n1}                      B × latent (the dictionary's output); absent when the config
 //                               has no dictionary (the Speech2Gesture ablation)
+//   W                           B × 34 × 384 with generator.word_feature_dims: the text feature
+//                               of each frame's word, mapped per frame to word_feature_dims
 //   R                           B × 34 × 28 with generator.retrieved_motion: per frame the
 //                               retrieved motion moved to where its words are spoken (27) and
 //                               the matched-word flag (1), retrieval_alignment.h
@@ -24,14 +26,17 @@ class PoseGeneratorImpl : public torch::nn::Module {
   // retrieved_dims: 0, or 28 with generator.retrieved_motion and a dictionary.
   PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */,
                     int64_t retrieved_dims = 0);
+  // word_features: B × 34 × 384 (read when config.word_feature_dims > 0; undefined = zeros).
   torch::Tensor forward(const torch::Tensor& log_mel, const torch::Tensor& seed, const torch::Tensor& seed_mask,
                         const torch::Tensor& dictionary_value /* undefined without a dictionary */,
-                        const torch::Tensor& retrieved = {} /* B × 34 × retrieved_dims */);
+                        const torch::Tensor& retrieved = {} /* B × 34 × retrieved_dims */,
+                        const torch::Tensor& word_features = {});
   static constexpr int64_t kRetrievedDims = 28;  // aligned motion (27) + matched flag (1)
 
   std::shared_ptr<AudioEncoderImpl> audio_encoder() { return audio_encoder_; }
   torch::nn::Linear& seed_encoder() { return seed_encoder_; }
   torch::nn::Sequential& decoder() { return decoder_; }
+  torch::nn::Linear& word_encoder() { return word_encoder_; }  // null without word features
 
  private:
   int64_t seed_frames_, value_dims_, retrieved_dims_;
@@ -39,6 +44,7 @@ class PoseGeneratorImpl : public torch::nn::Module {
   std::shared_ptr<AudioEncoderImpl> audio_encoder_;
   torch::nn::Linear seed_encoder_{nullptr};
   torch::nn::Sequential decoder_{nullptr};
+  torch::nn::Linear word_encoder_{nullptr};  // 384 → word_feature_dims, per frame
 };
 TORCH_MODULE(PoseGenerator);
 

@@ -15,6 +15,9 @@ struct SegmentInputs {
   torch::Tensor speaker;       // B int64, the dataset's speaker index; −1 = unknown (generation)
   torch::Tensor seed;          // B × l_seed × 27, mean-subtracted dir-vecs (zeros without a seed)
   torch::Tensor seed_mask;     // B float: 1 = seed given, 0 = none
+  torch::Tensor word_features; // B × 34 × 384: the text feature of each frame's word, zeros at
+                               // pads (generator.word_feature_dims > 0; frame_word_features.h);
+                               // undefined reads as zeros (no word spoken)
   // The dictionary's read (memory GAN only; both may stay undefined):
   torch::Tensor reader_clip;   // B int64: slots written by this dataset clip rank last (the
                                // trainer's reads, so no segment retrieves its own clip's motion);

@@ -16,9 +16,11 @@
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
 #include "core/train/evaluation_network.h"
+#include "core/train/frame_word_features.h"
 #include "core/train/motion_losses.h"
 #include "core/train/pretrained_start.h"
 #include "core/train/segment_batch.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -138,6 +140,7 @@ GeneratorStep generator_step(GestureNetwork& network, SegmentBatch& batch, const
   // A training read ranks the slots its own clip wrote last (dictionary_network.h): no
   // segment retrieves its own motion, nor a neighbouring segment's of the same clip.
   batch.inputs.reader_clip = batch.clip;
+  attach_word_features(batch.inputs, batch.words, network->config(), "config " + network->config().name);
   auto out = network->generate(batch.inputs);
   g.poses = out.poses;
   g.lookup = out.lookup;
@@ -205,10 +208,16 @@ ModelConfig sized_for(const ModelConfig& config, const Dataset& data) {
   return sized;
 }
 
-TrainResult train_model(const ModelConfig& requested_config, const Dataset& data, const TrainOptions& options) {
+TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data, const TrainOptions& options) {
+  // The text featuriser the run really uses (MiniLM falls back to hashed, said once, on a
+  // machine without its weights; the checkpoint records which), and the segments' features by it.
+  ModelConfig config = requested;
+  config.text_features = available_text_features(requested.text_features, options.progress);
+  std::unique_ptr<Dataset> featured;
+  const Dataset& data = dataset_for_model(stored_data, config, "config " + config.name, featured, options.progress);
   // "memory_size": "dataset" becomes one slot per training segment, recorded in config.json and
   // in every checkpoint, so the file loads with the right shapes.
-  const ModelConfig config = sized_for(requested_config, data);
+  config = sized_for(config, data);
   const auto& t = config.training;
   const int64_t train_size = data.size(Split::Train);
   if (train_size == 0) throw InputError("dataset", "train split", "has no segments to train on");

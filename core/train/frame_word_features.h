@@ -1,0 +1,31 @@
+#pragma once
+// Per-frame word features (generator.word_feature_dims > 0, docs/model.md "When the words are
+// spoken"): for every frame of a segment, the model's own text featuriser's feature of the ONE
+// word spoken at that frame (the featuriser applied to that word alone), zeros at pad frames.
+// The segment's dictionary query says WHICH gestures its words call for; these say WHEN each
+// word is spoken, which a single 34-frame query cannot. With MiniLM, a word the corpus never
+// said gets a feature near its synonyms'; with the hashed featuriser it gets an unrelated one.
+// Frames are 15 fps pose frames.
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "core/model/model_config.h"
+#include "core/model/segment_inputs.h"
+#include "core/text/text_featuriser.h"
+
+namespace gesturegen {
+
+// B × T × 384 float: row [b][t] = featuriser.featurise({frame_words[b][t]}) (zeros for a pad,
+// kPadToken or ""). Every distinct word is featurised once per process and featuriser.
+torch::Tensor frame_word_features(const TextFeaturiser& featuriser,
+                                  const std::vector<std::vector<std::string>>& frame_words);
+
+// Sets inputs.word_features from frame_words when `config` reads them (word_feature_dims > 0),
+// with the featuriser of config.text_features; does nothing otherwise. Throws InputError (naming
+// `who`) for a MiniLM model without MiniLM weights (text_featuriser_choice.h).
+void attach_word_features(SegmentInputs& inputs, const std::vector<std::vector<std::string>>& frame_words,
+                          const ModelConfig& config, const std::string& who);
+
+}  // namespace gesturegen

@@ -1,0 +1,60 @@
+// Per-frame word features (core/train/frame_word_features.h, generator.word_feature_dims):
+// each frame gets its own word's feature, pads get zeros, and the decoder reading them places a
+// word's effect at that word's frames — a change of one frame's word moves only the outputs
+// within the decoder's receptive field (3 convolutions of width 3: ±3 frames), which is what
+// lets a model say WHEN a gesture's word is spoken.
+#include <gtest/gtest.h>
+
+#include "core/model/gesture_network.h"
+#include "core/text/text_featuriser.h"
+#include "core/train/frame_word_features.h"
+#include "test_support/model_inputs.h"
+#include "test_support/test_paths.h"
+
+using namespace gesturegen;
+
+TEST(FrameWordFeatures, EachFrameHoldsItsOwnWordsFeatureAndPadsAreZero) {
+  const HashedTextFeaturiser hashed;
+  const std::vector<std::vector<std::string>> words = {{"", "big", "big", "", "you"}, {"no", "", "", "", ""}};
+  const torch::Tensor f = frame_word_features(hashed, words);
+  ASSERT_EQ(f.sizes(), (std::vector<int64_t>{2, 5, kTextFeatureDims}));
+  auto expected = [&](const std::string& word) {
+    const TextFeature t = hashed.featurise({word});
+    return torch::from_blob(const_cast<float*>(t.data()), {kTextFeatureDims}).clone();
+  };
+  EXPECT_TRUE(torch::equal(f[0][1], expected("big")));
+  EXPECT_TRUE(torch::equal(f[0][2], expected("big")));
+  EXPECT_TRUE(torch::equal(f[0][4], expected("you")));
+  EXPECT_TRUE(torch::equal(f[1][0], expected("no")));
+  EXPECT_FALSE(torch::equal(f[0][1], f[0][4]));
+  for (auto [b, t] : {std::pair{0, 0}, {0, 3}, {1, 1}, {1, 4}}) EXPECT_EQ(f[b][t].abs().sum().item<float>(), 0.f);
+  // A word's feature is unit length (the featuriser's L2 normalisation).
+  EXPECT_NEAR(f[0][1].norm().item<float>(), 1.f, 1e-5);
+}
+
+TEST(FrameWordFeatures, AWordMovesTheOutputOnlyNearItsOwnFrames) {
+  ModelConfig c = read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json");
+  c.generator.word_feature_dims = 8;
+  GestureNetwork net(c);
+  net->eval();
+  ASSERT_TRUE(net->generator()->word_encoder());
+  torch::NoGradGuard no_grad;
+  SegmentInputs in = test::segment_inputs(1, torch::rand({1, 128, 70}) * -80.0, torch::randn({1, 384}));
+  const HashedTextFeaturiser hashed;
+  std::vector<std::vector<std::string>> words(1, std::vector<std::string>(kSegmentFrames));
+  in.word_features = frame_word_features(hashed, words);
+  const torch::Tensor silent = net->generate(in).poses;
+  // Undefined word features read as zeros: the same as a segment without words.
+  SegmentInputs unset = in;
+  unset.word_features = torch::Tensor();
+  EXPECT_TRUE(torch::allclose(net->generate(unset).poses, silent));
+  words[0][20] = "big";
+  in.word_features = frame_word_features(hashed, words);
+  const torch::Tensor spoken = net->generate(in).poses;
+  const torch::Tensor change = (spoken - silent).abs().sum(2)[0];  // per frame
+  for (int t = 0; t < kSegmentFrames; ++t) {
+    if (t >= 17 && t <= 23) continue;
+    EXPECT_EQ(change[t].item<float>(), 0.f) << "frame " << t;
+  }
+  EXPECT_GT(change[20].item<float>(), 0.f);
+}

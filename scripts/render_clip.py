@@ -7,7 +7,6 @@
 The scene (camera on the upper body, lighting, output settings, the sound strip) is the user
 study's (scripts/render_study.py), so a demo video looks like a study video."""
 import argparse
-import os
 import pathlib
 import shutil
 import sys
@@ -35,9 +34,7 @@ def main(argv):
     seconds = render_study.speech_seconds(args.audio)
     frames = max(1, int(round(seconds * args.fps)))
     out = pathlib.Path(args.out).resolve()
-    staging = out.parent / f".{out.stem}.render"
-    shutil.rmtree(staging, ignore_errors=True)
-    staging.mkdir(parents=True)
+    staging = render_study.staging_folder(out.parent / f".{out.stem}.render")
     bone_map = render_study.write_bone_map(render_study.gesturegen_cli(), args.glb, args.bonemap,
                                            staging / "character.bonemap.json")
     scene = render_study.build_scene(args.glb, args.animation, args.audio, args.fps, args.resolution,
@@ -48,7 +45,7 @@ def main(argv):
     movies = sorted(staging.glob("movie*.mp4"))
     if len(movies) != 1:
         raise RuntimeError(f"Blender wrote {[m.name for m in movies]} instead of one movie")
-    os.replace(movies[0], out)  # the finished video appears whole, or not at all
+    render_study.move_into_place(movies[0], out)  # the finished video appears whole, or not at all
     shutil.rmtree(staging, ignore_errors=True)
     render_study.log(f"{out}: {seconds:.2f} s of video in {time.time() - started:.1f} s")
 

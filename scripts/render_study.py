@@ -28,6 +28,7 @@ import pathlib
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 import wave
 
@@ -62,6 +63,28 @@ def run(command):
     if result.returncode != 0:
         raise RuntimeError(f"{' '.join(map(str, command))} failed ({result.returncode}):\n{result.stdout}{result.stderr}")
     return result.stdout
+
+
+def staging_folder(preferred):
+    """An empty folder for Blender's output movie. Blender reads every '#' in an output path as a
+    digit of the frame number, so when `preferred` holds one, a temporary folder is used instead."""
+    if "#" in str(preferred):
+        return pathlib.Path(tempfile.mkdtemp(prefix="gesturegen-render-"))
+    shutil.rmtree(preferred, ignore_errors=True)
+    preferred.mkdir(parents=True)
+    return preferred
+
+
+def move_into_place(source, target):
+    """Renames source over target; across file systems (a temporary staging folder), copies to a
+    temporary name beside target first, so target still appears whole or not at all."""
+    try:
+        os.replace(source, target)
+    except OSError:
+        partial = target.with_name(target.name + ".partial")
+        shutil.copyfile(source, partial)
+        os.replace(partial, target)
+        os.remove(source)
 
 
 def write_json_atomically(path, document):
@@ -270,9 +293,7 @@ def render_condition(study, condition, out_dir, cli, seconds, fps):
     frames = max(1, int(round(seconds * fps)))
     scene = build_scene(glb, name, study["audio"], fps, study["resolution"],
                         study.get("engine", "BLENDER_WORKBENCH"), bone_map)
-    staging = out_dir / "work" / f"{name}.render"
-    shutil.rmtree(staging, ignore_errors=True)
-    staging.mkdir(parents=True)
+    staging = staging_folder(out_dir / "work" / f"{name}.render")
     configure_output(scene, study, fps, frames, staging / "movie")
     started = time.time()
     bpy.ops.render.render(animation=True)
@@ -291,7 +312,7 @@ def render_condition(study, condition, out_dir, cli, seconds, fps):
     if not complete(movie, width, height, seconds):
         raise RuntimeError(f"{name}: the rendered movie is incomplete: {probe(movie)}")
     target.parent.mkdir(parents=True, exist_ok=True)
-    os.replace(movie, target)
+    move_into_place(movie, target)
     shutil.rmtree(staging, ignore_errors=True)
     overlay = (f" with the stick-figure overlay ({overlay_seconds:.2f} s of it)"
                if study.get("stickman") else "")

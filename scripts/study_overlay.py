@@ -30,7 +30,8 @@ def draw_frames(run, cli, clip, folder, box, fps, frames):
     _, _, box_w, box_h = box
     run([cli, "study", "stickman", "--clip", clip, "--out", folder, "--size", box_w, box_h,
          "--fps", repr(float(fps)), "--frames", frames])
-    return folder / "frame_%05d.png"
+    # ffmpeg reads the pattern's '%' as a format: one in the folder's own name is doubled.
+    return str(folder).replace("%", "%%") + "/frame_%05d.png"
 
 
 def composite(run, movie, sequence, box, fps, out):

@@ -1,6 +1,5 @@
 // gesturegen demo: the main job on the bundled defaults — a sentence spoken by the built-in
 // voice → gestures from the demo model → the default character → glTF, BVH, WAV and a video.
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +8,7 @@
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
 #include "core/common/atomic_file.h"
+#include "core/common/child_process.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
 #include "retarget/bvh_export.h"
@@ -28,19 +28,25 @@ std::string bundled_sentence() {
   return text;
 }
 
-bool blender_available() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
+bool blender_available() { return find_program("blender").has_value(); }
 
-// Renders DIR/demo.glb with its speech through scripts/render_clip.py in headless Blender.
+// Renders DIR/demo.glb with its speech through scripts/render_clip.py in headless Blender. The
+// paths travel as arguments, never through a shell, so any file name works; they are absolute
+// so that none of them can read as an option.
 void render_video(const fs::path& glb, const fs::path& wav, const fs::path& mp4) {
+  const fs::path log = fs::absolute(mp4.parent_path() / "render.log");
+  ChildProcessOptions options;
   // The script asks this executable (GESTUREGEN_CLI) for the character's bone map, for its camera.
-  const std::string command = fmt::format(
-      "GESTUREGEN_CLI='{}' blender -b --factory-startup --python-exit-code 1 --python '{}' -- --glb '{}' "
-      "--animation demo --audio '{}' --out '{}' > '{}' 2>&1",
-      fs::canonical("/proc/self/exe").string(), source_path("scripts/render_clip.py").string(), glb.string(),
-      wav.string(), mp4.string(),
-      (mp4.parent_path() / "render.log").string());
-  if (std::system(command.c_str()) != 0)
-    throw std::runtime_error("the Blender render failed; see " + (mp4.parent_path() / "render.log").string());
+  options.environment["GESTUREGEN_CLI"] = fs::canonical("/proc/self/exe").string();
+  options.stdout_to = ChildOutput::to_file(log);
+  options.stderr_to = ChildOutput::same_as_stdout();
+  const ChildResult result = run_child_process(
+      {"blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python",
+       source_path("scripts/render_clip.py").string(), "--", "--glb", fs::absolute(glb).string(), "--animation",
+       "demo", "--audio", fs::absolute(wav).string(), "--out", fs::absolute(mp4).string()},
+      options);
+  if (!result.succeeded())
+    throw std::runtime_error("the Blender render " + result.describe() + "; see " + log.string());
 }
 
 }  // namespace

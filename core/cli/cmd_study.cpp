@@ -11,6 +11,7 @@
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
 #include "core/common/atomic_file.h"
+#include "core/common/child_process.h"
 #include "core/common/input_error.h"
 #include "core/data/clip.h"
 #include "core/figure/stick_figure_overlay.h"
@@ -137,14 +138,16 @@ void add_render(CLI::App& study_app) {
     const fs::path script = render_script();
     if (!fs::exists(script)) throw InputError(script.string(), "", "the render script is missing");
     study::read_study_spec(options->spec);  // fail here, with the spec's own message, before Blender starts
-    // The script finds this executable through GESTUREGEN_CLI.
-    const fs::path self = fs::canonical("/proc/self/exe");
-    const std::string command = fmt::format(
-        "GESTUREGEN_CLI='{}' '{}' -b --factory-startup --python-exit-code 1 --python '{}' -- --study '{}' --out '{}'",
-        self.string(), options->blender, script.string(), fs::absolute(options->spec).string(),
-        fs::absolute(options->out).string());
-    const int status = std::system(command.c_str());
-    if (status != 0) throw std::runtime_error(fmt::format("Blender render failed (status {})", status));
+    // Blender gets an argument vector, never a shell line, so any path works; the script finds
+    // this executable through GESTUREGEN_CLI.
+    ChildProcessOptions child;
+    child.environment["GESTUREGEN_CLI"] = fs::canonical("/proc/self/exe").string();
+    const ChildResult result = run_child_process(
+        {options->blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
+         fs::absolute(script).string(), "--", "--study", fs::absolute(options->spec).string(), "--out",
+         fs::absolute(options->out).string()},
+        child);
+    if (!result.succeeded()) throw std::runtime_error("the Blender render " + result.describe());
   });
 }
 

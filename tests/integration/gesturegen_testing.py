@@ -29,6 +29,19 @@ def scratch(testcase):
     return pathlib.Path(folder.name)
 
 
+# A folder name that breaks anything which pastes paths into shell lines or format strings:
+# spaces, both quotes, $( ), backticks, ; & |, a glob, ffmpeg's '%' pattern, Blender's '#' frame
+# placeholder, and non-ASCII letters.
+HOSTILE_NAME = "it's a \"hostile\" $(touch pwned) `id`; & | * %d #1 ünïcödé 日本"
+
+
+def hostile_scratch(testcase):
+    """A temporary folder removed when the test case ends, whose own name is HOSTILE_NAME."""
+    folder = scratch(testcase) / HOSTILE_NAME
+    folder.mkdir()
+    return folder
+
+
 def run_cli(*args, check=True):
     """Runs build/bin/gesturegen; returns the CompletedProcess (text mode)."""
     result = subprocess.run([str(CLI), *map(str, args)], capture_output=True, text=True)

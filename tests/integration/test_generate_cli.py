@@ -1,5 +1,6 @@
 """`gesturegen generate` and `gesturegen demo` with the bundled demo model, as a user runs them."""
 import json
+import pathlib
 import shutil
 import subprocess
 import unittest
@@ -8,7 +9,7 @@ import wave
 import numpy as np
 
 import gesturegen
-from gesturegen_testing import SOURCE_DIR, run_cli, scratch
+from gesturegen_testing import HOSTILE_NAME, SOURCE_DIR, hostile_scratch, run_cli, scratch
 
 DEMO_MODEL = SOURCE_DIR / "assets" / "models" / "demo.safetensors"
 
@@ -95,6 +96,27 @@ class Demo(unittest.TestCase):
         self.assertEqual(ran.returncode, 0, ran.stdout + ran.stderr)
         report = json.loads(ran.stdout)
         self.assertEqual((report["errors"], report["warnings"]), (0, 0), report["messages"])
+
+    @unittest.skipUnless(shutil.which("blender") and shutil.which("ffprobe"), "needs blender and ffprobe")
+    def test_demo_renders_its_video_into_a_folder_with_a_hostile_name(self):
+        """Blender starts from an argument vector, so quotes, $( ), ';', '%', '#' and non-ASCII
+        in the output folder reach the render script as they are, and run nothing."""
+        if not has_generator():
+            self.skipTest("gesturegen was built without libtorch")
+        out = hostile_scratch(self) / "demo out"
+        run_cli("demo", "--out", out, "--text", "Look here.")
+        for name in ("demo.wav", "demo.clip.json", "demo.glb", "demo.bvh", "demo.mp4"):
+            self.assertTrue((out / name).stat().st_size > 0, name)
+        probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "stream=codec_type,codec_name,duration",
+                                "-of", "json", str(out / "demo.mp4")], capture_output=True, text=True, check=True)
+        streams = {s["codec_type"]: s for s in json.loads(probe.stdout)["streams"]}
+        self.assertEqual((streams["video"]["codec_name"], streams["audio"]["codec_name"]), ("h264", "aac"))
+        with wave.open(str(out / "demo.wav")) as w:
+            seconds = w.getnframes() / w.getframerate()
+        self.assertAlmostEqual(float(streams["video"]["duration"]), seconds, delta=0.12)
+        for folder in (out, out.parent, out.parent.parent, pathlib.Path.cwd()):
+            self.assertFalse((folder / "pwned").exists(), f"a command ran in {folder}")
+        self.assertEqual(out.parent.name, HOSTILE_NAME)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ import unittest
 
 import numpy as np
 
-from gesturegen_testing import SOURCE_DIR, run_cli, scratch, wobbling_dir_vecs, write_clip_json
+from gesturegen_testing import HOSTILE_NAME, SOURCE_DIR, run_cli, scratch, wobbling_dir_vecs, write_clip_json
 from test_study_cli import write_wav
 
 RIG = SOURCE_DIR / "assets" / "rigs" / "default.glb"
@@ -53,7 +53,9 @@ def frame_number(path, k, width=WIDTH, height=HEIGHT):
 def png_luma_alpha(path):
     """An overlay PNG's luma (the same conversion as the video's) and alpha in [0, 1]."""
     def decode(pix_fmt, channels):
-        raw = subprocess.run(["ffmpeg", "-v", "error", "-i", str(path), "-f", "rawvideo", "-pix_fmt", pix_fmt, "-"],
+        # One file, not a pattern: the folder's name holds a '%d' (HOSTILE_NAME).
+        raw = subprocess.run(["ffmpeg", "-v", "error", "-f", "image2", "-pattern_type", "none", "-i", str(path),
+                              "-f", "rawvideo", "-pix_fmt", pix_fmt, "-"],
                              capture_output=True, check=True).stdout
         return np.frombuffer(raw, dtype=np.uint8).reshape(BOX_H, BOX_W, channels).astype(np.float64)
     return decode("gray", 1)[..., 0], decode("rgba", 4)[..., 3] / 255.0
@@ -81,7 +83,10 @@ class StudyRender(unittest.TestCase):
     def setUpClass(cls):
         temporary = tempfile.TemporaryDirectory(prefix="gesturegen-it-study-")
         cls.addClassCleanup(temporary.cleanup)
-        cls.folder = pathlib.Path(temporary.name)
+        # The whole study lives under a folder whose name breaks shell lines and format strings
+        # (HOSTILE_NAME): Blender, ffmpeg and gesturegen are started from argument vectors.
+        cls.folder = pathlib.Path(temporary.name) / HOSTILE_NAME
+        cls.folder.mkdir()
         write_wav(cls.folder / "speech.wav", seconds=SECONDS)
         frames = int(SECONDS * FPS)
         # Two very different gesture clips: one nearly still near the mean pose, one moving a lot.
@@ -114,6 +119,14 @@ class StudyRender(unittest.TestCase):
         self.assertGreater(calm.std(), 5.0, "the frame is blank")
         self.assertTrue((out / "questionnaire" / "index.html").exists())
         self.assertNotIn("ignored", self.stickman_run.stdout + self.stickman_run.stderr)
+
+    def test_a_study_under_a_hostile_folder_name_renders_and_runs_no_command(self):
+        self.assertEqual(self.folder.name, HOSTILE_NAME)
+        self.assertTrue((self.stickman / "conditions" / "lively.mp4").exists())
+        key = json.loads((self.plain / "key.json").read_text())
+        self.assertTrue((self.plain / key["pairs"][0]["video"]).exists())
+        for folder in (self.folder, self.folder.parent, self.plain, self.stickman, pathlib.Path.cwd()):
+            self.assertFalse((folder / "pwned").exists(), f"a command ran in {folder}")
 
     def test_the_overlay_is_in_its_corner_only_and_moves_with_the_clip(self):
         for name in ("calm", "lively"):

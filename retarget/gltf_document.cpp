@@ -1,10 +1,13 @@
 #include "retarget/gltf_document.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/input_limits.h"
+#include "core/common/json_file.h"
 
 namespace gesturegen {
 
@@ -67,11 +70,36 @@ std::vector<uint8_t> decode_data_uri(const std::string& uri, const std::string& 
 }
 
 json parse_json(const std::string& text, const std::string& source) {
+  check_json_limits(text, source);
   try {
     return json::parse(text);
   } catch (const json::parse_error& error) {
     throw InputError(source, "", std::string("is not valid glTF JSON: ") + error.what());
   }
+}
+
+// The first `length` bytes of the file a buffer's relative URI names. An asset refers to its
+// files relative to itself: an absolute path or another scheme (file://, http://) is refused,
+// and so is anything but a regular file (a device would never end).
+std::vector<uint8_t> read_external_buffer(const fs::path& base_dir, const std::string& uri, uint64_t length,
+                                          const std::string& source, const std::string& field) {
+  const std::string decoded = percent_decode(uri);
+  if (decoded.empty() || decoded.front() == '/' || uri.find(':') != std::string::npos)
+    throw InputError(source, field, "'" + uri + "' is not a relative path; a glTF asset refers to its files relative to itself");
+  const fs::path path = base_dir / decoded;
+  std::error_code error;
+  if (!fs::is_regular_file(path, error))
+    throw InputError(source, field, "'" + uri + "' is not a file beside the asset (" + path.string() + ")");
+  // byteLength may be less than the file (the rest is unused): only that much is read.
+  const uint64_t wanted = std::min<uint64_t>(length, fs::file_size(path, error));
+  if (wanted > limits::kMaxFileBytes)
+    throw InputError(source, field, "'" + uri + "' is larger than the " + std::to_string(limits::kMaxFileBytes >> 20) +
+                                        " MiB a buffer may hold");
+  std::vector<uint8_t> data(static_cast<size_t>(wanted));
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size())))
+    throw InputError(source, field, "'" + uri + "' cannot be read");
+  return data;
 }
 
 // An external URI as a path relative to `to_dir`, for a file that lives at base/uri.
@@ -177,22 +205,28 @@ GltfDocument read_gltf_document(const fs::path& path) {
 
   if (document.json.contains("buffers")) {
     const json& buffers = document.json["buffers"];
+    if (!buffers.is_array()) throw InputError(source, "buffers", "must be an array");
     for (size_t i = 0; i < buffers.size(); ++i) {
       const std::string field = "buffers[" + std::to_string(i) + "]";
+      const json& buffer = buffers[i];
+      if (!buffer.is_object()) throw InputError(source, field, "must be an object");
+      const auto length_it = buffer.find("byteLength");
+      if (length_it == buffer.end() || !length_it->is_number_integer() || length_it->get<int64_t>() < 0)
+        throw InputError(source, field + ".byteLength", "must be a whole number of bytes");
+      const auto length = static_cast<uint64_t>(length_it->get<int64_t>());
       std::vector<uint8_t> data;
-      if (!buffers[i].contains("uri")) {
+      if (!buffer.contains("uri")) {
         if (i != 0 || !has_bin) throw InputError(source, field, "has no uri and there is no GLB BIN chunk");
         data = bin_chunk;
       } else {
-        const std::string uri = buffers[i]["uri"].get<std::string>();
+        if (!buffer["uri"].is_string()) throw InputError(source, field + ".uri", "must be a string");
+        const std::string uri = buffer["uri"].get<std::string>();
         if (is_data_uri(uri)) {
           data = decode_data_uri(uri, source, field + ".uri");
         } else {
-          const std::string file = read_whole_file(document.base_dir / percent_decode(uri));
-          data.assign(file.begin(), file.end());
+          data = read_external_buffer(document.base_dir, uri, length, source, field + ".uri");
         }
       }
-      const size_t length = buffers[i].value("byteLength", size_t{0});
       if (data.size() < length)
         throw InputError(source, field, "holds " + std::to_string(data.size()) +
                                             " bytes, fewer than its byteLength " + std::to_string(length));

@@ -10,6 +10,7 @@
 #include "core/audio/log_mel.h"
 #include "core/audio/voice.h"
 #include "core/common/input_error.h"
+#include "core/common/input_warning.h"
 
 namespace gesturegen::python {
 
@@ -45,16 +46,21 @@ void bind_audio(py::module_& m) {
       "load_audio",
       [](const std::string& path) {
         MonoAudio audio;
+        std::vector<std::string> warnings;  // a cut-short WAV: raised as Python warnings below
         {
           py::gil_scoped_release release;
+          const ScopedInputWarningSink collect([&](const std::string& message) { warnings.push_back(message); });
           audio = load_audio(path);
         }
+        for (const std::string& warning : warnings)
+          if (PyErr_WarnEx(PyExc_UserWarning, warning.c_str(), 1) < 0) throw py::error_already_set();
         return to_numpy(std::move(audio.samples));
       },
       py::arg("path"),
       "Reads any audio file libsndfile reads (WAV, FLAC, OGG, …; any channels and rate) as a float32 "
       "array of 16 kHz mono samples (channels averaged, resampled with libsamplerate's best sinc). "
-      "Raises gesturegen.InputError naming the file when it is missing, unreadable, empty or holds NaN.");
+      "Raises gesturegen.InputError naming the file when it is missing, unreadable, empty or holds NaN; "
+      "a WAV cut short of what its header declares is read with a UserWarning saying so.");
 
   m.def(
       "log_mel",

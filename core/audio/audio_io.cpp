@@ -5,12 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 
+#include "core/audio/wav_data_chunk.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/input_limits.h"
+#include "core/common/input_warning.h"
 
 namespace gesturegen {
 
@@ -23,18 +28,43 @@ struct SndfileCloser {
 };
 using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
 
-// Reads every frame (interleaved) rather than trusting SF_INFO::frames, which some containers
-// (OGG, piped WAV) only estimate.
-std::vector<float> read_interleaved(SNDFILE* file, int channels) {
-  constexpr sf_count_t kChunkFrames = 1 << 16;
-  std::vector<float> interleaved;
-  std::vector<float> chunk(static_cast<size_t>(kChunkFrames) * channels);
-  for (;;) {
-    const sf_count_t got = sf_readf_float(file, chunk.data(), kChunkFrames);
-    if (got <= 0) break;
-    interleaved.insert(interleaved.end(), chunk.begin(), chunk.begin() + got * channels);
+// Bytes per sample of the PCM and float subtypes (0 for compressed ones: ADPCM, GSM, …).
+int bytes_per_sample(int format) {
+  switch (format & SF_FORMAT_SUBMASK) {
+    case SF_FORMAT_PCM_S8: case SF_FORMAT_PCM_U8: case SF_FORMAT_ULAW: case SF_FORMAT_ALAW: return 1;
+    case SF_FORMAT_PCM_16: return 2;
+    case SF_FORMAT_PCM_24: return 3;
+    case SF_FORMAT_PCM_32: case SF_FORMAT_FLOAT: return 4;
+    case SF_FORMAT_DOUBLE: return 8;
+    default: return 0;
   }
-  return interleaved;
+}
+
+std::string seconds_text(double seconds) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f s", seconds);
+  return text;
+}
+
+// A WAV whose header promises more samples than the file holds was cut short (a copy or a
+// recording that stopped) or written by a streaming tool that never filled in the size.
+// libsndfile reads what is there; the user hears about the difference.
+void warn_when_cut_short(const fs::path& path, const SF_INFO& info) {
+  const int type = info.format & SF_FORMAT_TYPEMASK;
+  if (type != SF_FORMAT_WAV && type != SF_FORMAT_WAVEX && type != SF_FORMAT_RF64) return;
+  const std::optional<WavDataChunk> data = find_wav_data_chunk(path);
+  if (!data || !data->cut_short()) return;
+  const int frame_bytes = bytes_per_sample(info.format) * info.channels;
+  std::string what = std::to_string(data->declared_bytes) + " bytes of samples, but the file holds " +
+                     std::to_string(data->present_bytes);
+  if (frame_bytes > 0)
+    what = seconds_text(double(data->declared_bytes / frame_bytes) / info.samplerate) + " of audio (" +
+           std::to_string(data->declared_bytes) + " bytes), but the file holds " +
+           seconds_text(double(data->present_bytes / frame_bytes) / info.samplerate) + " (" +
+           std::to_string(data->present_bytes) + " bytes)";
+  report_input_warning(path.string(), "data",
+                       "the header declares " + what +
+                           ": the file was cut short or its size never filled in; using the audio that is there");
 }
 
 }  // namespace
@@ -52,25 +82,40 @@ MonoAudio load_audio(const fs::path& path) {
   if (info.channels <= 0 || info.samplerate <= 0)
     throw InputError(source, "header", "has " + std::to_string(info.channels) + " channels at " +
                                            std::to_string(info.samplerate) + " Hz");
-  // Integer formats come back scaled to [-1, 1); float formats keep their values.
-  const std::vector<float> interleaved = read_interleaved(file.get(), info.channels);
-  const size_t frames = interleaved.size() / static_cast<size_t>(info.channels);
-  if (frames == 0) throw InputError(source, "", "contains no audio (0 frames)");
+  const double max_frames = limits::kMaxAudioSeconds * info.samplerate;
+  auto too_long = [&] {
+    return InputError(source, "", "is longer than " + seconds_text(limits::kMaxAudioSeconds) +
+                                      ", the longest speech gesturegen reads at once: split it");
+  };
+  // SF_INFO::frames is what the header declares (some containers, OGG or piped WAV, only
+  // estimate it): refused early when it is too long, and counted again while reading.
+  if (double(info.frames) > max_frames) throw too_long();
+  warn_when_cut_short(path, info);
 
+  // Downmixed chunk by chunk, so memory holds mono samples only. Integer formats come back
+  // scaled to [-1, 1); float formats keep their values.
+  const int channels = info.channels;
+  const sf_count_t chunk_frames = std::max<sf_count_t>(1, (sf_count_t{1} << 16) / channels);
+  std::vector<float> chunk(static_cast<size_t>(chunk_frames) * channels);
   MonoAudio mono;
   mono.sample_rate = info.samplerate;
-  mono.samples.resize(frames);
-  for (size_t f = 0; f < frames; ++f) {
-    double sum = 0;
-    for (int c = 0; c < info.channels; ++c) {
-      const float value = interleaved[f * info.channels + c];
-      if (!std::isfinite(value))
-        throw InputError(source, "frame " + std::to_string(f) + ", channel " + std::to_string(c),
-                         "is not a finite number");
-      sum += value;
+  for (;;) {
+    const sf_count_t got = sf_readf_float(file.get(), chunk.data(), chunk_frames);
+    if (got <= 0) break;
+    if (double(mono.samples.size()) + double(got) > max_frames) throw too_long();
+    for (sf_count_t f = 0; f < got; ++f) {
+      double sum = 0;
+      for (int c = 0; c < channels; ++c) {
+        const float value = chunk[static_cast<size_t>(f) * channels + c];
+        if (!std::isfinite(value))
+          throw InputError(source, "frame " + std::to_string(mono.samples.size()) + ", channel " + std::to_string(c),
+                           "is not a finite number");
+        sum += value;
+      }
+      mono.samples.push_back(static_cast<float>(sum / channels));
     }
-    mono.samples[f] = static_cast<float>(sum / info.channels);
   }
+  if (mono.samples.empty()) throw InputError(source, "", "contains no audio (0 frames)");
   return resample(mono, kModelSampleRate);
 }
 

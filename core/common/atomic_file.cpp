@@ -1,8 +1,13 @@
 #include "core/common/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <system_error>
 
 #include "core/common/input_error.h"
@@ -43,15 +48,39 @@ void write_text_atomically(const fs::path& target, const std::string& contents) 
   });
 }
 
-std::string read_whole_file(const fs::path& path) {
+std::string read_whole_file(const fs::path& path, std::uint64_t max_bytes) {
+  const std::string source = path.string();
   std::error_code error;
-  if (!fs::exists(path, error)) throw InputError(path.string(), "", "no such file");
-  if (fs::is_directory(path, error)) throw InputError(path.string(), "", "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot be opened for reading");
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return contents.str();
+  if (!fs::exists(path, error)) throw InputError(source, "", "no such file");
+  if (fs::is_directory(path, error)) throw InputError(source, "", "is a folder, not a file");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(source, "", std::string("cannot be opened for reading: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  auto too_long = [&] {
+    return InputError(source, "", "is longer than the " + std::to_string(max_bytes >> 20) +
+                                      " MiB this reader accepts");
+  };
+  struct stat info {};
+  std::string contents;
+  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode)) {
+    if (static_cast<std::uint64_t>(info.st_size) > max_bytes) throw too_long();
+    contents.reserve(static_cast<std::size_t>(info.st_size));
+  }
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(source, "", std::string("cannot be read: ") + std::strerror(errno));
+    }
+    if (contents.size() + static_cast<std::size_t>(got) > max_bytes) throw too_long();
+    contents.append(buffer, static_cast<std::size_t>(got));
+  }
+  return contents;
 }
 
 }  // namespace gesturegen

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/input_error.h"
+#include "core/common/input_limits.h"
 #include "core/skeleton/direction_vectors.h"
 
 namespace gesturegen {
@@ -113,6 +114,11 @@ BvhImport import_bvh(const BvhMotion& motion, const BvhImportOptions& options, c
   const bool head_mapped = map.joint[ted10::kNose] >= 0 && map.joint[ted10::kHead] >= 0;
 
   const double duration_s = (motion.frame_count() - 1) * motion.frame_time_s;
+  // A tiny file with a huge Frame Time would otherwise resample to billions of frames.
+  if (!(duration_s <= limits::kMaxMotionSeconds) || !(duration_s * options.fps < 1e9))
+    throw InputError(source, "Frame Time",
+                     "makes the motion " + std::to_string(duration_s) + " s long, more than the " +
+                         std::to_string(int(limits::kMaxMotionSeconds / 3600)) + " hours gesturegen imports at once");
   const int out_frames = static_cast<int>(std::floor(duration_s * options.fps + 1e-3)) + 1;
   std::vector<FilePositions> positions(out_frames);
   std::vector<Eigen::Vector3d> head_tops(out_frames);

@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/input_limits.h"
 
 namespace gesturegen {
 
@@ -84,7 +85,7 @@ class HierarchyParser {
     expect("HIERARCHY");
     while (pos_ < tokens_.size() && tokens_[pos_].text == "ROOT") {
       ++pos_;
-      parse_joint(motion, -1);
+      parse_joint(motion, -1, 1);
     }
     if (motion.rig.joints.empty()) fail_here("expected ROOT after HIERARCHY");
     if (pos_ < tokens_.size()) fail(tokens_[pos_].line, "unexpected \"" + tokens_[pos_].text + "\" after the hierarchy");
@@ -120,9 +121,15 @@ class HierarchyParser {
     return v;
   }
 
-  void parse_joint(BvhMotion& motion, int parent) {
+  // depth: 1 for a ROOT, one more per enclosing joint. Joints nest by recursion, so the depth
+  // and the joint count are limited (input_limits.h) before the stack or memory could run out.
+  void parse_joint(BvhMotion& motion, int parent, int depth) {
     const Token& name = next("a joint name");
     if (name.text == "{") fail(name.line, "the joint has no name");
+    if (depth > limits::kMaxJointDepth)
+      fail(name.line, "joints nest more than " + std::to_string(limits::kMaxJointDepth) + " deep");
+    if (motion.joint_count() >= limits::kMaxBvhJoints)
+      fail(name.line, "the hierarchy has more than " + std::to_string(limits::kMaxBvhJoints) + " joints");
     const int index = motion.joint_count();
     RigJoint joint;
     joint.name = name.text;
@@ -161,7 +168,7 @@ class HierarchyParser {
       const Token& token = next("\"}\" closing joint \"" + joint.name + "\"");
       if (token.text == "}") return;
       if (token.text == "JOINT") {
-        parse_joint(motion, index);
+        parse_joint(motion, index, depth + 1);
       } else if (token.text == "End") {
         expect("Site");
         expect("{");
@@ -317,17 +324,24 @@ BvhMotion parse_bvh(const std::string& text, const std::string& source) {
     throw InputError(source, line_field(time_line), "expected \"Frame Time: T\" with T > 0 seconds");
   ++i;
 
-  const int frame_count = static_cast<int>(frames_value);
   int channel_count = 0;
   for (const auto& channels : motion.channels) channel_count += static_cast<int>(channels.size());
-  motion.values.resize(frame_count, channel_count);
+  // The values are kept as they are read, so memory follows what the file holds, not what its
+  // Frames line promises (a 64-byte file may promise a billion frames); the promise is checked
+  // line by line. Each value takes at least 2 bytes (a digit and a separator or line end).
+  size_t bytes_left = 0;
+  for (size_t k = i; k < lines.size(); ++k) bytes_left += lines[k].size() + 1;
+  std::vector<double> table;
+  table.reserve(static_cast<size_t>(std::min(frames_value * channel_count, double(bytes_left / 2))));
   std::vector<Token> numbers;
-  for (int f = 0; f < frame_count; ++f) {
+  int frame_count = 0;
+  for (; frame_count < frames_value; ++frame_count) {
+    const int f = frame_count;
     while (i < lines.size() && is_blank(lines[i])) ++i;
     if (i >= lines.size())
       throw InputError(source, line_field(static_cast<int>(lines.size())),
-                       "the file ends too early: Frames says " + std::to_string(frame_count) +
-                           " but only " + std::to_string(f) + " frame lines follow (truncated?)");
+                       "the file ends too early: Frames says " + frames_text + " but only " + std::to_string(f) +
+                           " frame lines follow (truncated?)");
     const int line_number = static_cast<int>(i + 1);
     numbers.clear();
     tokenize_line(lines[i], line_number, numbers);
@@ -341,14 +355,16 @@ BvhMotion parse_bvh(const std::string& text, const std::string& source) {
         throw InputError(source, line_field(line_number),
                          "value " + std::to_string(c + 1) + " of frame " + std::to_string(f) +
                              " is not a finite number (\"" + numbers[c].text + "\")");
-      motion.values(f, c) = value;
+      table.push_back(value);
     }
     ++i;
   }
+  motion.values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      table.data(), frame_count, channel_count);
   while (i < lines.size() && is_blank(lines[i])) ++i;
   if (i < lines.size())
     throw InputError(source, line_field(static_cast<int>(i + 1)),
-                     "more frame lines than \"Frames: " + std::to_string(frame_count) + "\" announces");
+                     "more frame lines than \"Frames: " + frames_text + "\" announces");
   return motion;
 }
 

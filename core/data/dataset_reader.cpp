@@ -1,16 +1,12 @@
 // Dataset::open: the manifest is parsed once; every array is memory-mapped read-only and
 // segments are views into the mappings (dataset.h, dataset_build.h for the layout).
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cstring>
 #include <map>
+#include <memory>
 
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/mapped_file.h"
 #include "core/data/dataset.h"
 #include "core/data/dataset_build.h"
 #include "core/text/text_featuriser.h"
@@ -23,40 +19,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class MappedFile {
- public:
-  MappedFile(const fs::path& path, size_t expected_bytes, const std::string& folder, const std::string& name) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw InputError(folder, name, "array file " + path.filename().string() + " is missing");
-    struct stat info {};
-    if (::fstat(fd, &info) != 0 || static_cast<size_t>(info.st_size) != expected_bytes) {
-      ::close(fd);
-      throw InputError(folder, name,
-                       path.filename().string() + " has " + std::to_string(info.st_size) +
-                           " bytes; the manifest's shape needs " + std::to_string(expected_bytes) + " (truncated or from another build?)");
-    }
-    size_ = expected_bytes;
-    if (size_ > 0) {
-      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_SHARED, fd, 0);
-      if (data_ == MAP_FAILED) {
-        ::close(fd);
-        throw std::runtime_error("mmap of " + path.string() + " failed: " + std::strerror(errno));
-      }
-    }
-    ::close(fd);  // the mapping stays valid
-  }
-  ~MappedFile() {
-    if (data_ && data_ != MAP_FAILED) ::munmap(data_, size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  template <typename T>
-  const T* as() const { return static_cast<const T*>(data_); }
-
- private:
-  void* data_ = nullptr;
-  size_t size_ = 0;
-};
+// An array file mapped read-only, of exactly the size the manifest's shape needs.
+std::unique_ptr<MappedFile> map_array(const fs::path& path, size_t expected_bytes, const std::string& folder,
+                                      const std::string& name) {
+  if (!fs::is_regular_file(path)) throw InputError(folder, name, "array file " + path.filename().string() + " is missing");
+  auto file = std::make_unique<MappedFile>(path);
+  if (file->size() != expected_bytes)
+    throw InputError(folder, name,
+                     path.filename().string() + " has " + std::to_string(file->size()) +
+                         " bytes; the manifest's shape needs " + std::to_string(expected_bytes) +
+                         " (truncated or from another build?)");
+  return file;
+}
 
 size_t dtype_size(const std::string& dtype) {
   if (dtype == "float32" || dtype == "int32") return 4;
@@ -113,13 +87,13 @@ class MappedDataset : public Dataset {
       const auto& array = arrays[name];
       if (array.value("dtype", std::string()) != spec.first)
         throw InputError(source, "arrays." + name + ".dtype", "must be " + spec.first);
-      maps_[name] = std::make_unique<MappedFile>(folder / array.value("file", std::string()),
+      maps_[name] = map_array(folder / array.value("file", std::string()),
                                                  static_cast<size_t>(segments_ * spec.second) * dtype_size(spec.first), where,
                                                  "arrays." + name);
     }
     if (!arrays.contains("audio")) throw InputError(source, "arrays.audio", "is missing");
     const int64_t audio_total = arrays["audio"].at("shape").at(0).get<int64_t>();
-    maps_["audio"] = std::make_unique<MappedFile>(folder / arrays["audio"].value("file", std::string()),
+    maps_["audio"] = map_array(folder / arrays["audio"].value("file", std::string()),
                                                   static_cast<size_t>(audio_total) * 4, where, "arrays.audio");
     // Each segment's audio window must lie inside the audio array (checked once, not per batch).
     const int64_t* offsets = maps_["audio_offset"]->as<int64_t>();

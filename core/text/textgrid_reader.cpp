@@ -121,6 +121,7 @@ class TokenReader {
   double number(const std::string& what) { return next(Token::Number, what).number; }
   const std::string& string(const std::string& what) { return next(Token::String, what).text; }
   int line_of_previous() const { return position_ > 0 ? tokens_[position_ - 1].line : 1; }
+  size_t remaining() const { return tokens_.size() - position_; }
 
   long count(const std::string& what) {
     const Token& token = next(Token::Number, what);
@@ -202,7 +203,8 @@ TextGridWords parse_textgrid(const std::string& text, const std::string& source)
     reader.number(named + " xmax");
     const long size = reader.count(named + "'s number of intervals or points");
     if (tier_class == "IntervalTier") {
-      tier.intervals.reserve(static_cast<size_t>(std::min(size, 1L << 20)));
+      // Each interval takes three tokens: a declared size the file cannot hold reserves nothing more.
+      tier.intervals.reserve(std::min(static_cast<size_t>(size), reader.remaining() / 3));
       for (long k = 1; k <= size; ++k) {
         const std::string at = named + " interval " + std::to_string(k) + " of " + std::to_string(size);
         Interval interval;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/input_error.h"
+#include "core/common/json_file.h"
 #include "core/text/utf8_text.h"
 
 namespace gesturegen {
@@ -38,6 +39,7 @@ double time_field(const json& entry, const char* key, const std::string& source,
 }  // namespace
 
 Transcript parse_transcript_json(const std::string& text, const std::string& source) {
+  check_json_limits(text, source);
   json document;
   try {
     document = json::parse(text);

@@ -1,21 +1,14 @@
 #include "core/train/checkpoint.h"
 
 #include "core/common/input_error.h"
-#include "core/skeleton/ted10.h"
+#include "core/train/checkpoint_metadata.h"
 #include "core/train/safetensors.h"
 
 namespace gesturegen {
 
 namespace {
 
-const char* kFormat = "gesturegen-checkpoint";
 const std::string kOptimizerPrefix = "training.";
-
-nlohmann::json normalisation_json() {
-  nlohmann::json mean = nlohmann::json::array();
-  for (const auto& v : ted10::mean_dir_vec()) mean.push_back({v.x(), v.y(), v.z()});
-  return {{"model_sees", "dir_vec - mean_dir_vec"}, {"mean_dir_vec", mean}};
-}
 
 std::map<std::string, torch::Tensor> network_tensors(GestureNetwork& network) {
   std::map<std::string, torch::Tensor> tensors;
@@ -24,48 +17,26 @@ std::map<std::string, torch::Tensor> network_tensors(GestureNetwork& network) {
   return tensors;
 }
 
-const std::string& required(const SafetensorsFile& file, const std::string& source, const std::string& key) {
-  auto it = file.metadata.find(key);
-  if (it == file.metadata.end()) throw InputError(source, "__metadata__." + key, "is missing: not a gesturegen checkpoint");
-  return it->second;
-}
-
-nlohmann::json parse_meta_json(const SafetensorsFile& file, const std::string& source, const std::string& key) {
-  try {
-    return nlohmann::json::parse(required(file, source, key));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(source, "__metadata__." + key, std::string("is not valid JSON: ") + error.what());
-  }
-}
-
 struct CheckedFile {
   SafetensorsFile file;
   ModelConfig config;
 };
 
 CheckedFile read_checked(const std::filesystem::path& path) {
-  const std::string source = path.string();
   CheckedFile checked{read_safetensors(path), {}};
-  const auto& file = checked.file;
-  if (required(file, source, "format") != kFormat)
-    throw InputError(source, "__metadata__.format", "is \"" + required(file, source, "format") + "\", not \"" + kFormat + "\"");
-  const std::string& version = required(file, source, "format_version");
-  if (version != std::to_string(kCheckpointFormatVersion))
-    throw InputError(source, "__metadata__.format_version",
-                     "is " + version + " but this build reads version " + std::to_string(kCheckpointFormatVersion) +
-                         " checkpoints; retrain or convert the model");
-  if (required(file, source, "skeleton") != "ted10")
-    throw InputError(source, "__metadata__.skeleton", "is \"" + required(file, source, "skeleton") + "\"; only ted10 is supported");
-  const nlohmann::json normalisation = parse_meta_json(file, source, "normalisation");
-  const nlohmann::json expected = normalisation_json();
-  bool same = normalisation.value("model_sees", "") == expected["model_sees"] &&
-              normalisation.contains("mean_dir_vec") && normalisation["mean_dir_vec"].size() == ted10::kBoneCount;
-  for (size_t b = 0; same && b < ted10::kBoneCount; ++b)
-    for (size_t c = 0; c < 3; ++c)
-      same = same && normalisation["mean_dir_vec"][b].is_array() && normalisation["mean_dir_vec"][b].size() == 3 &&
-             std::abs(normalisation["mean_dir_vec"][b][c].get<double>() - expected["mean_dir_vec"][b][c].get<double>()) < 1e-6;
-  if (!same) throw InputError(source, "__metadata__.normalisation", "differs from this build's ted10 mean_dir_vec");
-  checked.config = parse_model_config(parse_meta_json(file, source, "model_config"), source + " (model_config)");
+  checked.config = check_checkpoint_metadata(checked.file.metadata, path.string());
+  // The dictionary is the one part of a network whose size a config can make enormous (up to
+  // 10^8 slots): its keys must be in the file, of the config's shape, before a network that size
+  // is built, so a crafted config cannot make the load allocate what the file does not hold.
+  const DictionaryConfig& dictionary = checked.config.dictionary;
+  if (checked.config.family == ModelFamily::MemoryGan && dictionary.enabled) {
+    const auto keys = checked.file.tensors.find("dictionary.keys");
+    const std::vector<int64_t> expected = {dictionary.memory_size, dictionary.key_dims};
+    if (keys == checked.file.tensors.end() || keys->second.sizes().vec() != expected)
+      throw InputError(path.string(), "header.dictionary.keys",
+                       "is missing or not of the shape [" + std::to_string(dictionary.memory_size) + ", " +
+                           std::to_string(dictionary.key_dims) + "] the model config's dictionary needs");
+  }
   return checked;
 }
 
@@ -92,12 +63,15 @@ CheckpointExtras fill(const std::filesystem::path& path, CheckedFile& checked, G
     target.copy_(stored);
   }
   CheckpointExtras extras;
-  extras.provenance = parse_meta_json(checked.file, source, "provenance");
-  extras.training_state = parse_meta_json(checked.file, source, "training_state");
+  extras.provenance = checkpoint_metadata_json(checked.file.metadata, source, "provenance");
+  extras.training_state = checkpoint_metadata_json(checked.file.metadata, source, "training_state");
   for (const auto& [name, tensor] : checked.file.tensors)
     if (name.rfind(kOptimizerPrefix, 0) == 0) extras.training_tensors[name] = tensor;
-  if (network->dictionary() && extras.training_state.contains("dictionary_rng"))
-    network->dictionary()->set_rng_state(extras.training_state["dictionary_rng"].get<std::string>());
+  if (network->dictionary() && extras.training_state.is_object() && extras.training_state.contains("dictionary_rng")) {
+    const nlohmann::json& rng = extras.training_state["dictionary_rng"];
+    if (!rng.is_string()) throw InputError(source, "__metadata__.training_state.dictionary_rng", "must be a string");
+    network->dictionary()->set_rng_state(rng.get<std::string>());
+  }
   return extras;
 }
 
@@ -112,15 +86,11 @@ void save_checkpoint(const std::filesystem::path& path, GestureNetwork& network,
   }
   nlohmann::json training_state = extras.training_state;
   if (network->dictionary()) training_state["dictionary_rng"] = network->dictionary()->rng_state();
-  file.metadata = {{"format", kFormat},
-                   {"format_version", std::to_string(kCheckpointFormatVersion)},
-                   {"skeleton", "ted10"},
-                   {"frame", "dataset"},
-                   {"normalisation", normalisation_json().dump()},
-                   {"model_config", model_config_to_json(network->config()).dump()},
-                   {"parameter_counts", network->parameter_counts().dump()},
-                   {"provenance", extras.provenance.dump()},
-                   {"training_state", training_state.dump()}};
+  file.metadata = checkpoint_identity_metadata();
+  file.metadata["model_config"] = model_config_to_json(network->config()).dump();
+  file.metadata["parameter_counts"] = network->parameter_counts().dump();
+  file.metadata["provenance"] = extras.provenance.dump();
+  file.metadata["training_state"] = training_state.dump();
   write_safetensors(path, file);
 }
 

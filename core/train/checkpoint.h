@@ -16,10 +16,9 @@
 #include <torch/torch.h>
 
 #include "core/model/gesture_network.h"
+#include "core/train/checkpoint_metadata.h"
 
 namespace gesturegen {
-
-constexpr int kCheckpointFormatVersion = 1;
 
 struct CheckpointExtras {
   nlohmann::json provenance = nlohmann::json::object();

@@ -5,6 +5,7 @@ C++ writer); the log-Mel is checked against numpy's own rfft-based computation o
 definition in DESIGN §8 (librosa 0.7 melspectrogram + power_to_db, reflect padding)."""
 import math
 import unittest
+import warnings
 import wave
 
 import numpy as np
@@ -109,6 +110,24 @@ class LoadAudio(unittest.TestCase):
         with self.assertRaises(gesturegen.InputError) as caught:
             gesturegen.load_audio(str(path))
         self.assertIn(str(path), str(caught.exception))
+
+
+    def test_a_wav_cut_short_of_its_header_loads_with_a_warning_saying_so(self):
+        """The header's data chunk claims ~4 GB; the file holds 64 bytes (32 samples)."""
+        path = self.dir / "cut.wav"
+        write_int16_wav(path, [np.linspace(-0.5, 0.5, 32)], RATE)
+        raw = bytearray(path.read_bytes())
+        self.assertEqual(raw[36:40], b"data")
+        raw[40:44] = (0xFFFFFFF0).to_bytes(4, "little")
+        path.write_bytes(bytes(raw))
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            samples = gesturegen.load_audio(str(path))
+        self.assertEqual(samples.shape, (32,))
+        messages = [str(w.message) for w in caught if issubclass(w.category, UserWarning)]
+        self.assertEqual(len(messages), 1, messages)
+        self.assertIn("cut.wav: data: the header declares 134217.728 s", messages[0])
+        self.assertIn("cut short", messages[0])
 
 
 class LogMel(unittest.TestCase):

@@ -13,6 +13,7 @@
 
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
+#include "core/common/input_warning.h"
 #include "test_support/test_paths.h"
 
 namespace gesturegen {
@@ -175,6 +176,68 @@ TEST(LoadAudio, NanInAFloatWavIsAnInputErrorNamingFileAndFrame) {
 
 TEST(LoadAudio, AFolderIsAnInputError) {
   expect_input_error_naming(test::scratch_dir("audio-io-folder"), "folder");
+}
+
+// A RIFF/WAVE file written byte by byte: 16-bit PCM mono at `rate` whose data chunk header
+// declares `declared_bytes` and which holds `samples`.
+std::string pcm16_wav_bytes(uint32_t declared_bytes, const std::vector<int16_t>& samples, uint32_t rate = 16000) {
+  std::string bytes;
+  auto u32 = [&](uint32_t v) { for (int i = 0; i < 4; ++i) bytes.push_back(char((v >> (8 * i)) & 0xff)); };
+  auto u16 = [&](uint16_t v) { for (int i = 0; i < 2; ++i) bytes.push_back(char((v >> (8 * i)) & 0xff)); };
+  bytes += "RIFF";
+  u32(declared_bytes > 0xFFFFFFFFu - 36 ? 0xFFFFFFFFu : 36 + declared_bytes);
+  bytes += "WAVEfmt ";
+  u32(16), u16(1), u16(1), u32(rate), u32(rate * 2), u16(2), u16(16);
+  bytes += "data";
+  u32(declared_bytes);
+  for (int16_t s : samples) u16(static_cast<uint16_t>(s));
+  return bytes;
+}
+
+// Regression (issue #18): a header claiming 4 GB of samples over 64 bytes of them was read as
+// 2 ms of speech without a word. It is still read — a cut-short recording is worth using — but
+// the user is told what the header promised and what the file holds.
+TEST(LoadAudio, AWavCutShortOfItsHeaderIsReadWithAWarningSayingSo) {
+  const fs::path path = test::scratch_dir("audio-io-cut-short") / "cut.wav";
+  std::vector<int16_t> samples(32);
+  for (size_t i = 0; i < samples.size(); ++i) samples[i] = static_cast<int16_t>(1000 * (i % 7));
+  std::ofstream(path, std::ios::binary) << pcm16_wav_bytes(0xFFFFFFF0u, samples);
+  ASSERT_EQ(fs::file_size(path), 44u + 64u);
+
+  std::vector<std::string> warnings;
+  MonoAudio audio;
+  {
+    const ScopedInputWarningSink collect([&](const std::string& m) { warnings.push_back(m); });
+    audio = load_audio(path);
+  }
+
+  ASSERT_EQ(audio.samples.size(), 32u);
+  EXPECT_FLOAT_EQ(audio.samples[3], 3000.0f / 32768.0f);
+  ASSERT_EQ(warnings.size(), 1u);
+  const std::string& warning = warnings[0];
+  EXPECT_EQ(warning.rfind(path.string() + ": data: ", 0), 0u) << warning;
+  // 0xFFFFFFF0 bytes of 16-bit mono at 16 kHz are 134,217.728 s; 64 bytes are 2 ms.
+  EXPECT_NE(warning.find("134217.728 s"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("0.002 s (64 bytes)"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("cut short"), std::string::npos) << warning;
+}
+
+TEST(LoadAudio, AWholeWavGivesNoWarning) {
+  const fs::path path = test::scratch_dir("audio-io-whole") / "whole.wav";
+  std::ofstream(path, std::ios::binary) << pcm16_wav_bytes(64, std::vector<int16_t>(32, 100));
+  std::vector<std::string> warnings;
+  {
+    const ScopedInputWarningSink collect([&](const std::string& m) { warnings.push_back(m); });
+    EXPECT_EQ(load_audio(path).samples.size(), 32u);
+  }
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+}
+
+TEST(LoadAudio, SpeechLongerThanTwoHoursIsRefused) {
+  // 7201 frames at 1 Hz: 7201 s of audio in 14 kB, one second over the limit (input_limits.h).
+  const fs::path path = test::scratch_dir("audio-io-long") / "long.wav";
+  write_sound_file(path, SF_FORMAT_WAV | SF_FORMAT_PCM_16, 1, 1, 7201, [](long, int) { return 0.0; });
+  expect_input_error_naming(path, "longer than 7200.000 s");
 }
 
 // Optional tier: a real 62 s recording (third-party sample beside the checkout).

@@ -178,5 +178,27 @@ TEST(CheckTranscriptWithin, AllowsFiftyMillisecondsPastTheAudioAndNoMore) {
   }
 }
 
+// Regression (issue #18): a transcript nested 100,000 levels deep crashed `gesturegen
+// generate` with a segmentation fault (printing the bad entry for the error message recursed
+// once per level). It is now refused, by name, before anything recurses.
+TEST(JsonTranscript, NestingOneHundredThousandDeepIsRefusedNotACrash) {
+  const auto dir = test::scratch_dir("text-json-deep");
+  test::write_bytes(dir / "deep.json", std::string(100000, '[') + std::string(100000, ']'));
+  const std::string message = expect_refused(dir / "deep.json");
+  EXPECT_NE(message.find("byte 65: nests arrays and objects more than 64 deep"), std::string::npos) << message;
+
+  test::write_bytes(dir / "deep_object.json", "{\"words\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  EXPECT_NE(expect_refused(dir / "deep_object.json").find("more than 64 deep"), std::string::npos);
+}
+
+TEST(JsonTranscript, BracketsInsideWordsDoNotCountAsNesting) {
+  const auto dir = test::scratch_dir("text-json-brackets");
+  const std::string word = std::string(200, '[') + "\\\"" + std::string(200, '{');
+  test::write_bytes(dir / "t.json", "[{\"word\": \"" + word + "\", \"start\": 0, \"end\": 1}]");
+  const TranscriptFile file = read_transcript(dir / "t.json");
+  ASSERT_EQ(file.words.size(), 1u);
+  EXPECT_EQ(file.words[0].word, std::string(200, '[') + "\"" + std::string(200, '{'));
+}
+
 }  // namespace
 }  // namespace gesturegen

@@ -26,13 +26,22 @@ set(GESTUREGEN_PYTHON_DIR "${CMAKE_BINARY_DIR}/python")
 
 option(GESTUREGEN_BUILD_TESTS "Build the unit and integration tests" ON)
 option(GESTUREGEN_WITH_TORCH "Build the neural models (needs libtorch)" ON)
+# Hostile-input builds (docs/robustness.md): AddressSanitizer + UndefinedBehaviorSanitizer over
+# everything, and libFuzzer targets for every reader of outside data (clang only; implies the
+# sanitizers). Both leave out the Python module, which an instrumented build cannot load into an
+# uninstrumented interpreter.
+option(GESTUREGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GESTUREGEN_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang; implies GESTUREGEN_SANITIZE)" OFF)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 
 add_subdirectory(core)
 add_subdirectory(retarget)
-add_subdirectory(blender_addon)
+if(NOT GESTUREGEN_SANITIZE)
+  add_subdirectory(blender_addon)
+endif()
 
 if(GESTUREGEN_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-jsonschema
   libgtest-dev googletest
   blender ffmpeg sox zlib1g-dev chromium   # chromium: headless questionnaire test
+  clang libclang-rt-14-dev                 # the sanitizer build and libFuzzer (scripts/fuzz.sh)
 )
 # Node.js and npm run the test-only tools. A machine that already has them keeps its own
 # (NodeSource's nodejs bundles npm and conflicts with Debian's npm); others get Debian's.

@@ -45,6 +45,13 @@ foreach(area IN LISTS UNIT_AREAS)
   gtest_discover_tests(unit_${area} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# Fuzz targets, and in every build their replay over the seeds and regression inputs.
+add_subdirectory(fuzz)
+
+if(GESTUREGEN_SANITIZE)
+  return()  # the integration and Blender tests need the Python module, which this build leaves out
+endif()
+
 # Integration tests drive the CLI and the Python module as a user would, with /usr/bin/python3
 # (Blender's interpreter, the one the module is built for).
 file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS "integration/test_*.py")

@@ -31,7 +31,8 @@ while (($#)); do
   esac
 done
 
-all=(wav textgrid transcript_json transcript_file clip bone_map model_config checkpoint bvh gltf study_spec study_answers)
+all=(wav textgrid transcript_json transcript_file clip bone_map model_config checkpoint bvh gltf study_spec study_answers
+     wordpiece)
 json_targets=" transcript_json clip bone_map model_config checkpoint gltf study_spec study_answers "
 ((${#targets[@]})) || targets=("${all[@]}")
 for target in "${targets[@]}"; do

@@ -6,7 +6,8 @@ valid inputs). Never from the third-party samples in ../shared.
     /usr/bin/python3 tests/fuzz/make_seeds.py [--cli build/bin/gesturegen]
 
 The CLI (any build, with or without libtorch) writes the BVH and study-key seeds; everything else
-is written here byte by byte. Re-running replaces the folders; the output is deterministic."""
+is written here byte by byte. Re-running replaces the folders with the same files, but for the
+Ogg seed (sox gives each Ogg stream a random serial number)."""
 import argparse
 import base64
 import json
@@ -309,6 +310,17 @@ def study_seeds(cli, tmp):
                                                                          "diversity": "B"}]}))
 
 
+# ---------------------------------------------------------------------------------------------
+# Text for the MiniLM tokenizer: the demo sentence, the transcripts' words, and the scripts and
+# marks its normalisation treats specially (accents, CJK, combining marks, controls, emoji).
+
+def wordpiece_seeds():
+    put("wordpiece", "sentence.txt", (SOURCE / "assets" / "demo" / "sentence.txt").read_text())
+    put("wordpiece", "words.txt", " ".join(w for w, _, _ in WORDS if w))
+    put("wordpiece", "unicode.txt", "Caf\u00e9 na\u0308ive \u65e5\u672c\u8a9e \u3042\u30ac \u200bzero\ufeff "
+                                    "\U0001F600 \u00c5ngstr\u00f6m [MASK] [CLS]x don't -- \u201cquoted\u201d")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--cli", default=str(SOURCE / "build" / "bin" / "gesturegen"))
@@ -319,6 +331,7 @@ def main():
     json_seeds()
     checkpoint_seeds()
     gltf_seeds()
+    wordpiece_seeds()
     with tempfile.TemporaryDirectory() as tmp:
         bvh_seeds(args.cli, pathlib.Path(tmp))
         study_seeds(args.cli, pathlib.Path(tmp))

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The hostile-input checks CI runs after the normal suite (docs/robustness.md):
+#   1. the torch-free core built with clang, AddressSanitizer + UndefinedBehaviorSanitizer and
+#      libFuzzer instrumentation (build-fuzz/, the folder scripts/fuzz.sh uses), and its tests:
+#      every unit test and every fuzz target replayed over its seeds and regression inputs;
+#   2. a fuzz smoke: every target fuzzed for FUZZ_SMOKE_SECONDS (default 5; 12 targets ≈ 1 min).
+# Extra arguments go to ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! command -v clang++ >/dev/null || ! compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null; then
+  scripts/setup.sh
+fi
+jobs=${GESTUREGEN_JOBS:-$(nproc)}
+build=build-fuzz
+started=$SECONDS
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+      -DGESTUREGEN_WITH_TORCH=OFF -DGESTUREGEN_FUZZ=ON -DPYTHON_EXECUTABLE=/usr/bin/python3 >/dev/null
+cmake --build "$build" -j "$jobs"
+echo "sanitized build: $((SECONDS - started)) s"
+
+started=$SECONDS
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+echo "sanitized tests: $((SECONDS - started)) s"
+
+started=$SECONDS
+scripts/fuzz.sh --seconds "${FUZZ_SMOKE_SECONDS:-5}"
+echo "fuzz smoke: $((SECONDS - started)) s"

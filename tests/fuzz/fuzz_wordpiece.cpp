@@ -13,7 +13,7 @@ const gesturegen::WordPieceTokenizer& tokenizer() {
     std::string vocab = "[PAD]\n[UNK]\n[CLS]\n[SEP]\n[MASK]\n";
     for (char c = 'a'; c <= 'z'; ++c) vocab += std::string(1, c) + "\n##" + std::string(1, c) + "\n";
     for (const char* piece : {"the", "so", "when", "look", "here", "##ing", "##ed", "cafe", ".", ",", "!", "?", "'",
-                              "-", "\xe6\x97\xa5", "\xe6\x9c\xac", "\xe3\x81\x82", "##s", "un", "##able"})
+                              "-", "\xe6\x97\xa5", "\xe6\x9c\xac", "\xe3\x81\x82", "un", "##able"})
       vocab += std::string(piece) + "\n";
     gesturegen::WordPieceSettings settings;
     settings.max_length = 32;

@@ -89,10 +89,11 @@ void add_evaluate_command(CLI::App& app) {
       "jitter ratio, semantic error where the clips carry gesture provenance). --corpus: every clip of a corpus\n"
       "folder generated long-form from its WAV and transcript, as gesturegen generate does, and scored whole");
   sub->add_option("--model", options->model, "Model file (default: the bundled demo model)");
-  auto* data = sub->add_option("--data", options->data, "Dataset folder (gesturegen dataset build)");
-  auto* corpus = sub->add_option("--corpus", options->corpus,
-                                 "Corpus folder (gesturegen corpus synth, or any dataset source form): long-form");
-  data->excludes(corpus);
+  // --data and --corpus exclude each other; the callback refuses both or neither as bad input
+  // (exit 2, like every other argument error of evaluate), not as a CLI11 usage error.
+  sub->add_option("--data", options->data, "Dataset folder (gesturegen dataset build)");
+  sub->add_option("--corpus", options->corpus,
+                  "Corpus folder (gesturegen corpus synth, or any dataset source form): long-form");
   sub->add_option("--split", options->split, "train, val, test (default) or all (--data)");
   sub->add_option("--threshold", options->thresholds, "Angle threshold δ in degrees; repeat for several (default 90 and 120)");
   sub->add_option("--out", options->out, "Report to write (JSON)")->required();

@@ -40,7 +40,7 @@ TEST(MotionLosses, ReversalTermCountsDirectionFlipsWhateverTheirSize) {
   // Every consecutive pair reverses (cos = −1): the term is 1 against a smooth target, for a
   // tiny zig-zag as for a big one — the L1 terms see a hundredfold difference.
   EXPECT_NEAR(velocity_reversal_loss(tiny_zigzag, smooth).item<double>(), 1.0, 2e-2);  // ε² floor: 0.99
-  EXPECT_NEAR(velocity_reversal_loss(big_zigzag, smooth).item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(velocity_reversal_loss(big_zigzag, smooth).item<double>(), 1.0, 1e-5);  // float32 sums
   EXPECT_NEAR(velocity_reversal_loss(smooth, smooth).item<double>(), 0.0, 1e-9);
   EXPECT_GT(acceleration_l1(big_zigzag, smooth).item<double>(), 50 * acceleration_l1(tiny_zigzag, smooth).item<double>());
   // Where the data reverses itself, a generated reversal is not penalised.

@@ -8,10 +8,6 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
-#include "core/data/clip.h"
-#include "retarget/bone_map_choice.h"
-#include "retarget/default_rig.h"
-#include "retarget/rig_file.h"
 
 namespace gesturegen {
 
@@ -111,17 +107,11 @@ std::string bvh_text(const Rig& rig, const JointAnimation& animation) {
   return out.str();
 }
 
-BvhExportResult export_clip_bvh(const std::filesystem::path& clip_path, const std::filesystem::path& out_path,
-                                const std::string& rig_argument, const std::string& bone_map) {
-  if (out_path.extension() != ".bvh") throw InputError("--out", out_path.string(), "must end in .bvh");
-  const Clip clip = read_clip(clip_path);
-  const Rig rig = rig_argument == "default" ? default_rig_skeleton() : read_rig_file(rig_argument);
-  const std::string rig_source = rig_argument == "default" ? "the default rig" : rig_argument;
-  const BoneMap map = choose_bone_map(rig, rig_source, rig_argument == "default" && bone_map == "auto" ? "default" : bone_map);
-  const RetargetSolver solver(rig, map, rig_source);
-  const JointAnimation animation = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
-  write_text_atomically(out_path, bvh_text(rig, animation));
-  return {static_cast<int>(rig.joints.size()), animation.frame_count()};
+BvhExportResult export_clip_bvh(const RetargetRequest& request) {
+  if (request.out_path.extension() != ".bvh") throw InputError("--out", request.out_path.string(), "must end in .bvh");
+  const ClipOnRig on_rig = retarget_clip_file(request);
+  write_text_atomically(request.out_path, bvh_text(on_rig.rig.rig, on_rig.retargeted.animation));
+  return {static_cast<int>(on_rig.rig.rig.joints.size()), on_rig.retargeted.animation.frame_count()};
 }
 
 }  // namespace gesturegen

@@ -13,19 +13,19 @@
 #include <string>
 
 #include "core/skeleton/rig.h"
+#include "retarget/clip_retargeting.h"
 #include "retarget/retarget_solver.h"
 
 namespace gesturegen {
 
 std::string bvh_text(const Rig& rig, const JointAnimation& animation);
 
-// `rig` is "default" (the bundled character's skeleton) or a rig file (.glb/.gltf/.bvh);
-// `bone_map` as for retarget. Writes atomically; throws InputError for bad input.
+// Retargets (retarget_clip_file: rig "default" = the default character's skeleton, or a rig
+// file; --fps honoured) and writes BVH atomically. Throws InputError for bad input.
 struct BvhExportResult {
   int joints = 0;
   Eigen::Index frames = 0;
 };
-BvhExportResult export_clip_bvh(const std::filesystem::path& clip_path, const std::filesystem::path& out_path,
-                                const std::string& rig = "default", const std::string& bone_map = "auto");
+BvhExportResult export_clip_bvh(const RetargetRequest& request);
 
 }  // namespace gesturegen

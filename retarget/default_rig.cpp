@@ -396,6 +396,15 @@ GltfDocument make_default_rig_document(DefaultRigStats* stats) {
   return document;
 }
 
+GltfDocument default_rig_document() {
+  const std::filesystem::path bundled = std::filesystem::path(GESTUREGEN_SOURCE_DIR) / "assets/rigs/default.glb";
+  std::error_code error;
+  GltfDocument document = std::filesystem::is_regular_file(bundled, error) ? read_gltf_document(bundled)
+                                                                           : make_default_rig_document();
+  document.source = "the default rig";
+  return document;
+}
+
 Rig default_rig_skeleton() {
   const auto joints = skeleton();
   Rig rig;

@@ -24,6 +24,11 @@ struct DefaultRigStats {
 
 GltfDocument make_default_rig_document(DefaultRigStats* stats = nullptr);
 
+// The bundled character for retargeting onto "default": assets/rigs/default.glb of the source
+// tree when it is there (reading it takes milliseconds; building it takes seconds), else
+// make_default_rig_document(). Its `source` is "the default rig".
+GltfDocument default_rig_document();
+
 // The default character's skeleton alone (no mesh): the same joints, names and rest pose as the
 // glTF's skin, node index = joint index.
 Rig default_rig_skeleton();

@@ -1,5 +1,6 @@
 #include "retarget/gltf_document.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -204,10 +205,11 @@ GltfDocument read_gltf_document(const fs::path& path) {
 }
 
 void write_gltf_document(const GltfDocument& document, const fs::path& path) {
-  const std::string extension = path.extension().string();
-  const bool binary = extension == ".glb" || extension == ".GLB";
-  if (!binary && extension != ".gltf" && extension != ".GLTF")
-    throw InputError(path.string(), "", "must end in .glb or .gltf");
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  const bool binary = extension == ".glb" || extension == ".vrm";  // a VRM file is a GLB
+  if (!binary && extension != ".gltf")
+    throw InputError(path.string(), "", "must end in .glb, .gltf or .vrm");
   json out = document.json;
   const fs::path out_dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   const fs::path base = document.base_dir.empty() ? fs::path(".") : document.base_dir;

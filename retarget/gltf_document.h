@@ -35,7 +35,7 @@ struct GltfDocument {
 // shorter than its byteLength.
 GltfDocument read_gltf_document(const std::filesystem::path& path);
 
-// Writes .glb or .gltf by the extension of `path` (atomically). Throws InputError for another
+// Writes .glb (or .vrm, a GLB) or .gltf by the extension of `path` (atomically). Throws InputError for another
 // extension.
 void write_gltf_document(const GltfDocument& document, const std::filesystem::path& path);
 

@@ -1,11 +1,9 @@
 #include "retarget/gltf_export.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/common/input_error.h"
-#include "retarget/animation_resample.h"
-#include "retarget/bone_map_choice.h"
-#include "retarget/gltf_rig.h"
 
 namespace gesturegen {
 
@@ -73,36 +71,23 @@ int append_gltf_animation(GltfDocument& document, const Rig& rig, const JointAni
   return static_cast<int>(document.json["animations"].size()) - 1;
 }
 
-std::string clip_animation_name(const std::filesystem::path& clip_path) {
-  std::string name = clip_path.filename().string();
-  for (const char* suffix : {".clip.json", ".json"}) {
-    const std::string s = suffix;
-    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0)
-      return name.substr(0, name.size() - s.size());
-  }
-  return clip_path.stem().string();
-}
-
 RetargetResult retarget_clip_to_gltf(const RetargetRequest& request) {
-  const std::string out_extension = request.out_path.extension().string();
-  if (out_extension != ".glb" && out_extension != ".gltf")
-    throw InputError("--out", request.out_path.string(), "must end in .glb or .gltf");
-  if (request.fps && !(*request.fps > 0 && *request.fps <= 1000))
-    throw InputError("--fps", std::to_string(*request.fps), "must be a positive frame rate up to 1000");
-  const Clip clip = read_clip(request.clip_path);
-  GltfDocument document = read_gltf_document(request.rig_path);
-  const Rig rig = rig_from_gltf(document);
-  const BoneMap map = choose_bone_map(rig, request.rig_path.string(), request.bone_map);
-  const RetargetSolver solver(rig, map, request.rig_path.string());
-  JointAnimation animation = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
-  if (request.fps) animation = resample_animation(animation, *request.fps);
+  std::string out_extension = request.out_path.extension().string();
+  std::transform(out_extension.begin(), out_extension.end(), out_extension.begin(), ::tolower);
+  if (out_extension != ".glb" && out_extension != ".gltf" && out_extension != ".vrm")
+    throw InputError("--out", request.out_path.string(), "must end in .glb, .gltf or .vrm");
+  ClipOnRig on_rig = retarget_clip_file(request);
+  if (!on_rig.rig.document)
+    throw InputError(request.rig_path.string(), "", "glTF output needs a glTF rig (.glb, .gltf, .vrm or default)");
+  const JointAnimation& animation = on_rig.retargeted.animation;
   RetargetResult result;
   result.animation_name = request.name.empty() ? clip_animation_name(request.clip_path) : request.name;
-  append_gltf_animation(document, rig, animation, result.animation_name);
-  write_gltf_document(document, request.out_path);
+  append_gltf_animation(*on_rig.rig.document, on_rig.rig.rig, animation, result.animation_name);
+  write_gltf_document(*on_rig.rig.document, request.out_path);
   result.animated_joints = static_cast<int>(animation.joints.size());
   result.keyframes = animation.frame_count();
   result.fps = animation.fps;
+  result.hands = on_rig.retargeted.hands;
   return result;
 }
 

@@ -3,10 +3,10 @@
 // appended last, named after the clip. It has one LINEAR rotation channel per joint the
 // retargeting moves; keyframe k is at k / fps seconds.
 #include <filesystem>
-#include <optional>
 #include <string>
 
 #include "core/data/clip.h"
+#include "retarget/clip_retargeting.h"
 #include "retarget/gltf_document.h"
 #include "retarget/retarget_solver.h"
 
@@ -18,26 +18,17 @@ namespace gesturegen {
 int append_gltf_animation(GltfDocument& document, const Rig& rig, const JointAnimation& animation,
                           const std::string& name);
 
-struct RetargetRequest {
-  std::filesystem::path clip_path;
-  std::filesystem::path rig_path;       // .glb or .gltf with a skin
-  std::filesystem::path out_path;       // .glb or .gltf
-  std::string bone_map = "auto";        // "auto", a preset name or a bone-map JSON path
-  std::optional<double> fps;            // output keyframe rate; the clip's when absent
-  std::string name;                     // animation name; the clip file's stem when empty
-};
-
 struct RetargetResult {
   int animated_joints = 0;
   Eigen::Index keyframes = 0;
   double fps = 0;
   std::string animation_name;
+  HandClearanceReport hands;
 };
 
-// Reads, retargets, writes (atomically). Throws InputError for any bad input.
+// Retargets (retarget_clip_file) onto a glTF rig ("default" or .glb/.gltf/.vrm) and writes the rig
+// with the animation appended, .glb (.vrm) or .gltf by out_path's extension, atomically. Throws
+// InputError for any bad input.
 RetargetResult retarget_clip_to_gltf(const RetargetRequest& request);
-
-// The animation name for a clip file: "talk.clip.json" → "talk".
-std::string clip_animation_name(const std::filesystem::path& clip_path);
 
 }  // namespace gesturegen

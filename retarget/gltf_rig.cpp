@@ -43,17 +43,23 @@ void read_node_transform(const json& node, const std::string& source, const std:
 
 }  // namespace
 
-Rig rig_from_gltf(const GltfDocument& document) {
+size_t rig_skin_index(const GltfDocument& document) {
   const json& root = document.json;
-  const std::string& source = document.source;
-  if (!root.contains("skins") || root["skins"].empty())
-    throw InputError(source, "skins", "the asset has no skin, so it has no rig to animate");
-  const json& nodes = root.contains("nodes") ? root["nodes"] : json::array();
+  if (!root.contains("skins") || !root["skins"].is_array() || root["skins"].empty())
+    throw InputError(document.source, "skins", "the asset has no skin, so it has no rig to animate");
   size_t best = 0;
   for (size_t s = 0; s < root["skins"].size(); ++s)
     if (root["skins"][s].value("joints", json::array()).size() >
         root["skins"][best].value("joints", json::array()).size())
       best = s;
+  return best;
+}
+
+Rig rig_from_gltf(const GltfDocument& document) {
+  const json& root = document.json;
+  const std::string& source = document.source;
+  const size_t best = rig_skin_index(document);
+  const json& nodes = root.contains("nodes") ? root["nodes"] : json::array();
   const json& joints = root["skins"][best].value("joints", json::array());
   std::set<int> members;
   for (size_t i = 0; i < joints.size(); ++i) {

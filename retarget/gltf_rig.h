@@ -14,6 +14,10 @@
 
 namespace gesturegen {
 
+// The skin the rig is read from: the one with the most joints (the first of equals). Throws
+// InputError when the asset has no skin.
+size_t rig_skin_index(const GltfDocument& document);
+
 // Throws InputError(source, …) for an asset without a skin, a skin joint that is not a node, or
 // a node whose transform has a non-finite number.
 Rig rig_from_gltf(const GltfDocument& document);

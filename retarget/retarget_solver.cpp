@@ -40,15 +40,6 @@ bool make_frame(const Vector3f& primary, const Vector3f& secondary, Matrix3f& fr
   return true;
 }
 
-// Turns joint j about its own position by the world-space rotation `turn`, keeping its parent:
-// local ← R_parent⁻¹ · turn · R_parent · local (R_parent: the parent's world rotation).
-void turn_in_world(const Rig& rig, const std::vector<Eigen::Affine3f>& world,
-                   std::vector<Quaternionf>& local, int j, const Quaternionf& turn) {
-  const int p = rig.joints[j].parent;
-  const Quaternionf parent = p < 0 ? Quaternionf::Identity() : rotation_of(world[p]);
-  local[j] = (parent.conjugate() * turn * parent * local[j]).normalized();
-}
-
 float smoothstep(float edge0, float edge1, float x) {
   const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
   return t * t * (3 - 2 * t);
@@ -194,9 +185,9 @@ Matrix3f RetargetSolver::clip_to_rig(CoordinateFrame clip_frame) const {
          frame_rotation(clip_frame, CoordinateFrame::Dataset);
 }
 
-std::vector<Quaternionf> RetargetSolver::solve_frame(const PoseSequence& dir_vecs, Eigen::Index f,
-                                                     CoordinateFrame clip_frame) const {
-  const Matrix3f to_rig = clip_to_rig(clip_frame);
+std::vector<Quaternionf> RetargetSolver::solve_frame(const FramedPoses& poses, Eigen::Index f) const {
+  const PoseSequence& dir_vecs = poses.dir_vecs;
+  const Matrix3f to_rig = clip_to_rig(poses.frame);
   const Matrix3f mean_to_rig = clip_to_rig(CoordinateFrame::Dataset);
   auto target = [&](int bone) -> Vector3f {
     return to_rig * Vector3f(bone_vector(dir_vecs, f, bone)).normalized();
@@ -210,7 +201,7 @@ std::vector<Quaternionf> RetargetSolver::solve_frame(const PoseSequence& dir_vec
   std::vector<Eigen::Affine3f> world = world_transforms(rig_, &local);
   auto position = [&](int j) -> Vector3f { return world[j].translation(); };
   auto turn = [&](int j, const Quaternionf& rotation) {
-    turn_in_world(rig_, world, local, j, rotation);
+    turn_joint_in_world(rig_, world, local, j, rotation);
     world = world_transforms(rig_, &local);
   };
 
@@ -277,13 +268,12 @@ std::vector<Quaternionf> RetargetSolver::solve_frame(const PoseSequence& dir_vec
   return local;
 }
 
-JointAnimation RetargetSolver::solve(const PoseSequence& dir_vecs, CoordinateFrame frame,
-                                     double fps) const {
+JointAnimation RetargetSolver::solve(const FramedPoses& poses) const {
   JointAnimation animation;
   animation.joints = animated_;
-  animation.fps = fps;
-  for (Eigen::Index f = 0; f < dir_vecs.rows(); ++f) {
-    const std::vector<Quaternionf> local = solve_frame(dir_vecs, f, frame);
+  animation.fps = poses.fps;
+  for (Eigen::Index f = 0; f < poses.frame_count(); ++f) {
+    const std::vector<Quaternionf> local = solve_frame(poses, f);
     std::vector<Quaternionf> row;
     for (size_t k = 0; k < animated_.size(); ++k) {
       Quaternionf q = local[animated_[k]];

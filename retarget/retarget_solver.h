@@ -32,7 +32,7 @@
 
 #include "core/skeleton/bone_map.h"
 #include "core/skeleton/coordinate_frame.h"
-#include "core/skeleton/pose_sequence.h"
+#include "core/skeleton/framed_poses.h"
 #include "core/skeleton/rig.h"
 
 namespace gesturegen {
@@ -56,12 +56,15 @@ class RetargetSolver {
   // sit on top of each other in the rest pose.
   RetargetSolver(const Rig& rig, const BoneMap& map, const std::string& rig_source);
 
-  // `dir_vecs`: frames × 27 unit vectors in `frame`. Returns local rotations per frame.
-  JointAnimation solve(const PoseSequence& dir_vecs, CoordinateFrame frame, double fps) const;
+  // Local rotations per frame, at the poses' rate.
+  JointAnimation solve(const FramedPoses& poses) const;
 
   // One frame: the local rotation of every rig joint.
-  std::vector<Eigen::Quaternionf> solve_frame(const PoseSequence& dir_vecs, Eigen::Index frame,
-                                              CoordinateFrame clip_frame) const;
+  std::vector<Eigen::Quaternionf> solve_frame(const FramedPoses& poses, Eigen::Index frame) const;
+
+  // The rig's rest body frame: columns left, up, forward (unit) in the rig's world frame.
+  const Eigen::Matrix3f& body_axes() const { return rig_body_axes_; }
+  const Rig& rig() const { return rig_; }
 
   // Rotation taking vectors of `clip_frame` into the rig's world (model) frame, body to body.
   Eigen::Matrix3f clip_to_rig(CoordinateFrame clip_frame) const;

@@ -13,10 +13,6 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
-#include "core/data/clip.h"
-#include "retarget/bone_map_choice.h"
-#include "retarget/default_rig.h"
-#include "retarget/rig_file.h"
 
 namespace gesturegen {
 
@@ -101,17 +97,11 @@ RotationTexture read_rotation_texture(const std::filesystem::path& path) {
   return texture;
 }
 
-JointAnimation export_clip_texture(const TextureExportRequest& request) {
+JointAnimation export_clip_texture(const RetargetRequest& request, bool half) {
   if (request.out_path.extension() != ".exr") throw InputError("--out", request.out_path.string(), "must end in .exr");
-  const Clip clip = read_clip(request.clip_path);
-  const bool is_default = request.rig_path == "default";
-  const Rig rig = is_default ? default_rig_skeleton() : read_rig_file(request.rig_path);
-  const std::string source = is_default ? "the default rig" : request.rig_path.string();
-  const BoneMap map = choose_bone_map(rig, source, is_default && request.bone_map == "auto" ? "default" : request.bone_map);
-  const RetargetSolver solver(rig, map, source);
-  JointAnimation animation = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
-  write_rotation_texture(request.out_path, rig, animation, request.half);
-  return animation;
+  const ClipOnRig on_rig = retarget_clip_file(request);
+  write_rotation_texture(request.out_path, on_rig.rig.rig, on_rig.retargeted.animation, half);
+  return on_rig.retargeted.animation;
 }
 
 }  // namespace gesturegen

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/skeleton/rig.h"
+#include "retarget/clip_retargeting.h"
 #include "retarget/retarget_solver.h"
 
 namespace gesturegen {
@@ -26,12 +27,8 @@ struct RotationTexture {
 // Throws InputError naming the file for a file that is not such a texture.
 RotationTexture read_rotation_texture(const std::filesystem::path& path);
 
-struct TextureExportRequest {
-  std::filesystem::path clip_path, rig_path, out_path;
-  std::string bone_map = "auto";
-  bool half = false;
-};
-// Reads the clip and rig (.glb/.gltf/.bvh, or "default"), retargets, writes atomically.
-JointAnimation export_clip_texture(const TextureExportRequest& request);
+// Retargets (retarget_clip_file; rig "default" or a rig file; --fps honoured) and writes the
+// texture atomically, HALF channels when `half`. Returns the animation written.
+JointAnimation export_clip_texture(const RetargetRequest& request, bool half);
 
 }  // namespace gesturegen

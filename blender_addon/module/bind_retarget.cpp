@@ -3,8 +3,10 @@
 //
 //   default_bonemap_presets() -> {preset: {joint: bone name | None}}
 //   detect_bonemap(bone_names, source="armature") -> {joint: bone name | None}
-//   retarget(clip, rig, bonemap="auto", fps=None) -> {bone name: (frames, 4) float32}
-//   export_gltf(clip_path, rig_path, out_path, bonemap="auto", fps=None, name="") -> dict
+//   retarget(clip, rig, bonemap="auto", fps=None, body_collision=True) -> {bone name: (frames, 4) float32}
+//   retarget_armature_space(clip, rig, bonemap="auto", fps=None, body_collision=True)
+//       -> {"names": [bone], "matrices": (frames, bones, 4, 4) float32, "bonemap": {joint: bone}}
+//   export_gltf(clip_path, rig_path, out_path, bonemap="auto", fps=None, name="", body_collision=True) -> dict
 //
 // The rig description `rig` is what Blender knows of an armature (no Blender types needed):
 //   {"name": str (for messages), "names": [bone names], "parents": [parent name | None],
@@ -12,7 +14,15 @@
 // `matrices` are Blender's Bone.matrix_local as np.array(bone.matrix_local) gives them: row-major
 // (m[row][col]), the columns are the bone's X, Y (head → tail), Z axes, the last column the head.
 // Units are the armature's; retargeting reads the body's up and left from the rest pose, so the
-// armature's axes (Blender: Z up, faces −Y) need no conversion.
+// armature's axes (Blender: Z up, faces −Y) need no conversion. Optionally
+//    "mesh": {"positions": (n, 3) armature space, rest pose; "joints": (n, 4) int bone indices
+//             into "names" (−1 = none); "weights": (n, 4)}
+// the armature's skinned mesh, which the torso volume of the body collision is fitted to
+// (retarget/torso_volume.h); without it the torso comes from the bone lengths.
+//
+// retarget_armature_space() is the same retargeting, returned as every bone's pose matrix in
+// ARMATURE space per frame (Blender's PoseBone.matrix: rotation + head position, row-major): what
+// the add-on's control-rig solve makes the deform bones follow.
 //
 // retarget() returns, per moved bone, the pose-bone rotation Blender keys in
 // PoseBone.rotation_quaternion: relative to the bone's REST orientation, quaternion order
@@ -31,11 +41,12 @@
 #include "core/data/clip.h"
 #include "core/skeleton/bone_map.h"
 #include "core/skeleton/rig.h"
-#include "retarget/animation_resample.h"
+#include "retarget/clip_retargeting.h"
 #include "retarget/bone_map_choice.h"
 #include "retarget/gltf_export.h"
 #include "retarget/retarget_solver.h"
 #include "retarget/rig_description.h"
+#include "retarget/skinned_mesh.h"
 
 namespace gesturegen::python {
 
@@ -118,26 +129,15 @@ Rig rig_from_description(const py::dict& description, std::string& source) {
   return rig_from_rest_matrices(bones, source);
 }
 
-struct ClipInput {
-  PoseSequence dir_vecs;
-  CoordinateFrame frame = CoordinateFrame::Dataset;
-  double fps = 15.0;
-};
-
 // A clip argument: a .clip.json path, or a dict as read_clip returns it (dir_vecs, fps, frame).
-ClipInput clip_from_argument(const py::handle& argument) {
-  ClipInput input;
-  if (py::isinstance<py::str>(argument) || py::hasattr(argument, "__fspath__")) {
-    Clip clip = read_clip(py::str(argument).cast<std::string>());
-    input.dir_vecs = std::move(clip.dir_vecs);
-    input.frame = clip.frame;
-    input.fps = clip.fps;
-    return input;
-  }
+FramedPoses clip_from_argument(const py::handle& argument) {
+  if (py::isinstance<py::str>(argument) || py::hasattr(argument, "__fspath__"))
+    return read_clip(py::str(argument).cast<std::string>()).framed_poses();
   if (!py::isinstance<py::dict>(argument))
     throw InputError("clip", "", "must be a .clip.json path or a dict with dir_vecs, fps and frame");
   const auto clip = argument.cast<py::dict>();
   if (!clip.contains("dir_vecs")) throw InputError("clip", "dir_vecs", "is missing");
+  FramedPoses input;
   input.dir_vecs = pose_sequence_from_numpy(clip["dir_vecs"], "clip.dir_vecs");
   if (input.dir_vecs.rows() == 0) throw InputError("clip", "dir_vecs", "has no frames");
   validate_dir_vecs(input.dir_vecs, "clip.dir_vecs");
@@ -152,20 +152,74 @@ ClipInput clip_from_argument(const py::handle& argument) {
   return input;
 }
 
-py::dict retarget_to_pose_bones(const py::handle& clip_argument, const py::dict& description,
-                                const py::handle& bonemap, std::optional<double> fps) {
-  if (fps && !(*fps > 0 && *fps <= 1000)) throw InputError("fps", std::to_string(*fps), "must be in (0, 1000]");
-  const ClipInput clip = clip_from_argument(clip_argument);
-  std::string source;
-  const Rig rig = rig_from_description(description, source);
-  const BoneMap map = bone_map_from_argument(bonemap, rig, source);
-  JointAnimation animation;
-  {
-    py::gil_scoped_release release;  // the solve is pure C++; a 60 s clip is ~900 frames
-    const RetargetSolver solver(rig, map, source);
-    animation = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
-    if (fps && *fps != animation.fps) animation = resample_animation(animation, *fps);
+// The description's optional "mesh" (see the top of this file) as a SkinnedMesh on `rig`, whose
+// joints are the description's bones reordered parents-first (source_index = description index).
+SkinnedMesh mesh_from_description(const py::dict& description, const Rig& rig, const std::string& source) {
+  SkinnedMesh mesh;
+  if (!description.contains("mesh") || description["mesh"].is_none()) return mesh;
+  const auto part = description["mesh"].cast<py::dict>();
+  for (const char* key : {"positions", "joints", "weights"})
+    if (!part.contains(key)) throw InputError(source, std::string("mesh.") + key, "is missing");
+  auto positions = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(part["positions"]);
+  auto joints = py::array_t<long, py::array::c_style | py::array::forcecast>::ensure(part["joints"]);
+  auto weights = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(part["weights"]);
+  if (!positions || positions.ndim() != 2 || positions.shape(1) != 3)
+    throw InputError(source, "mesh.positions", "must be an (n, 3) array");
+  const auto n = positions.shape(0);
+  if (!joints || joints.ndim() != 2 || joints.shape(0) != n || joints.shape(1) != 4)
+    throw InputError(source, "mesh.joints", "must be an (n, 4) array of bone indices");
+  if (!weights || weights.ndim() != 2 || weights.shape(0) != n || weights.shape(1) != 4)
+    throw InputError(source, "mesh.weights", "must be an (n, 4) array");
+  std::vector<int> rig_joint(rig.joints.size(), -1);  // description index → rig joint
+  for (size_t j = 0; j < rig.joints.size(); ++j) rig_joint[rig.joints[j].source_index] = static_cast<int>(j);
+  const double* p = positions.data();
+  const long* b = joints.data();
+  const double* w = weights.data();
+  for (py::ssize_t v = 0; v < n; ++v) {
+    mesh.rest_positions.emplace_back(static_cast<float>(p[3 * v]), static_cast<float>(p[3 * v + 1]),
+                                     static_cast<float>(p[3 * v + 2]));
+    std::array<int, 4> influence{};
+    Eigen::Vector4f weight;
+    for (int k = 0; k < 4; ++k) {
+      const long bone = b[4 * v + k];
+      if (bone < -1 || bone >= static_cast<long>(rig.joints.size()))
+        throw InputError(source, "mesh.joints[" + std::to_string(v) + "]", "names bone " + std::to_string(bone) +
+                                                                              ", which is not in names");
+      influence[k] = bone < 0 ? -1 : rig_joint[bone];
+      weight[k] = static_cast<float>(w[4 * v + k]);
+    }
+    mesh.joints.push_back(influence);
+    mesh.weights.push_back(weight);
   }
+  check_skinned_mesh(mesh, rig, source);
+  return mesh;
+}
+
+RigAsset rig_asset_from_description(const py::dict& description) {
+  RigAsset asset;
+  asset.rig = rig_from_description(description, asset.source);
+  asset.mesh = mesh_from_description(description, asset.rig, asset.source);
+  return asset;
+}
+
+RetargetedClip retarget_described(const py::handle& clip_argument, const RigAsset& rig, const py::handle& bonemap,
+                                  std::optional<double> fps, bool body_collision) {
+  if (fps && !(*fps > 0 && *fps <= 1000)) throw InputError("fps", std::to_string(*fps), "must be in (0, 1000]");
+  const FramedPoses clip = clip_from_argument(clip_argument);
+  RetargetOptions options;
+  options.fps = fps;
+  options.keep_hands_out = body_collision;
+  RigAsset with_map = rig;  // a bone-map dict or string becomes the rig's declared map
+  with_map.declared_bone_map = bone_map_from_argument(bonemap, rig.rig, rig.source);
+  py::gil_scoped_release release;  // the solve is pure C++; a 60 s clip is ~900 frames
+  return retarget_onto(clip, with_map, options);
+}
+
+py::dict retarget_to_pose_bones(const py::handle& clip_argument, const py::dict& description,
+                                const py::handle& bonemap, std::optional<double> fps, bool body_collision) {
+  const RigAsset asset = rig_asset_from_description(description);
+  const Rig& rig = asset.rig;
+  const JointAnimation animation = retarget_described(clip_argument, asset, bonemap, fps, body_collision).animation;
   const size_t joints = animation.joints.size();
   const auto frames = static_cast<size_t>(animation.frame_count());
   std::vector<float> values(joints * frames * 4);
@@ -193,6 +247,38 @@ py::dict retarget_to_pose_bones(const py::handle& clip_argument, const py::dict&
   return result;
 }
 
+py::dict retarget_to_armature_space(const py::handle& clip_argument, const py::dict& description,
+                                    const py::handle& bonemap, std::optional<double> fps, bool body_collision) {
+  const RigAsset asset = rig_asset_from_description(description);
+  const Rig& rig = asset.rig;
+  const RetargetedClip retargeted = retarget_described(clip_argument, asset, bonemap, fps, body_collision);
+  const JointAnimation& animation = retargeted.animation;
+  const auto frames = static_cast<size_t>(animation.frame_count());
+  const size_t bones = rig.joints.size();
+  std::vector<float> values(frames * bones * 16);
+  for (size_t f = 0; f < frames; ++f) {
+    const std::vector<Eigen::Quaternionf> pose = animation.full_pose(rig, static_cast<Eigen::Index>(f));
+    const std::vector<Eigen::Affine3f> world = world_transforms(rig, &pose);
+    for (size_t j = 0; j < bones; ++j) {
+      const Eigen::Matrix4f m = world[j].matrix();
+      float* out = values.data() + (f * bones + j) * 16;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) out[r * 4 + c] = m(r, c);  // row-major, as numpy reads it
+    }
+  }
+  py::array_t<float> matrices({static_cast<py::ssize_t>(frames), static_cast<py::ssize_t>(bones), py::ssize_t(4),
+                               py::ssize_t(4)});
+  std::copy(values.begin(), values.end(), matrices.mutable_data());
+  py::list names;
+  for (size_t j = 0; j < bones; ++j) names.append(rig.joints[j].name);
+  py::dict result;
+  result["names"] = names;
+  result["matrices"] = matrices;
+  result["bonemap"] = bone_map_to_dict(retargeted.bone_map);
+  result["hands_adjusted_frames"] = static_cast<long>(retargeted.hands.frames_adjusted);
+  return result;
+}
+
 }  // namespace
 
 void bind_retarget(py::module_& m) {
@@ -207,6 +293,20 @@ void bind_retarget(py::module_& m) {
       "The built-in bone maps: {preset name: {ted10 joint: bone name or None}}. Joints: spine, neck, "
       "nose, head, l_shoulder, l_elbow, l_wrist, r_shoulder, r_elbow, r_wrist (l_ = the character's left).");
   m.def(
+      "read_bonemap",
+      [](const std::string& argument) {
+        const auto presets = bone_map_preset_names();
+        const BoneMap map = std::find(presets.begin(), presets.end(), argument) != presets.end()
+                                ? bone_map_preset(argument)
+                                : read_bone_map(argument);
+        const std::string text = bone_map_to_json(map).dump();
+        return py::module_::import("json").attr("loads")(text);
+      },
+      py::arg("preset_or_path"),
+      "A preset or bone-map JSON file as the checked document: {'format', 'version', 'joints': {joint: name | "
+      "None}, 'controls': {part: control bone} (control rigs), 'fk_switches': [{'bone', 'property', 'value'}]}. "
+      "Raises InputError naming the file and field.");
+  m.def(
       "detect_bonemap",
       [](const std::vector<std::string>& names, const std::string& source) {
         return bone_map_to_dict(detect_bone_map(names, source));
@@ -215,22 +315,29 @@ void bind_retarget(py::module_& m) {
       "Finds the ted10 joints among bone names (Mixamo, Rigify DEF-, Unreal, SMPL-X, side-marker "
       "variants). Returns {joint: bone name or None}; raises InputError listing what it could not find.");
   m.def("retarget", &retarget_to_pose_bones, py::arg("clip"), py::arg("rig"), py::arg("bonemap") = "auto",
-        py::arg("fps") = py::none(),
+        py::arg("fps") = py::none(), py::arg("body_collision") = true,
         "Retargets a clip (a .clip.json path or a dict as read_clip returns) onto a rig described as "
         "{'name', 'names', 'parents', 'matrices': (bones, 4, 4) armature-space rest matrices (Blender's "
         "Bone.matrix_local)}. bonemap: 'auto', a preset, a bone-map JSON path or a {joint: name} dict. "
         "Returns {bone name: (frames, 4) float32} pose-bone rotations relative to the rest pose, in "
-        "Blender's (w, x, y, z) order; frame k is at k / fps seconds (fps: the clip's when None).");
+        "Blender's (w, x, y, z) order; frame k is at k / fps seconds (fps: the clip's when None). "
+        "body_collision: keep forearms and hands out of the torso (fitted to rig['mesh'] when given).");
+  m.def("retarget_armature_space", &retarget_to_armature_space, py::arg("clip"), py::arg("rig"),
+        py::arg("bonemap") = "auto", py::arg("fps") = py::none(), py::arg("body_collision") = true,
+        "The same retargeting as retarget(), returned as {'names': every bone (parents first), 'matrices': "
+        "(frames, bones, 4, 4) float32 armature-space pose matrices (row-major, as PoseBone.matrix), "
+        "'bonemap': {joint: bone}, 'hands_adjusted_frames': int}.");
   m.def(
       "export_gltf",
       [](const std::string& clip_path, const std::string& rig_path, const std::string& out_path,
-         const std::string& bonemap, std::optional<double> fps, const std::string& name) {
+         const std::string& bonemap, std::optional<double> fps, const std::string& name, bool body_collision) {
         RetargetRequest request;
         request.clip_path = clip_path;
         request.rig_path = rig_path;
         request.out_path = out_path;
-        request.bone_map = bonemap == "AUTO" ? "auto" : bonemap;
-        request.fps = fps;
+        request.options.bone_map = bonemap == "AUTO" ? "auto" : bonemap;
+        request.options.fps = fps;
+        request.options.keep_hands_out = body_collision;
         request.name = name;
         RetargetResult result;
         {
@@ -245,7 +352,7 @@ void bind_retarget(py::module_& m) {
         return summary;
       },
       py::arg("clip_path"), py::arg("rig_path"), py::arg("out_path"), py::arg("bonemap") = "auto",
-      py::arg("fps") = py::none(), py::arg("name") = "",
+      py::arg("fps") = py::none(), py::arg("name") = "", py::arg("body_collision") = true,
       "Retargets a .clip.json onto the skin of a .glb/.gltf rig and writes the rig with the clip "
       "appended as a LINEAR rotation animation (.glb or .gltf by out_path's extension, atomically). "
       "Returns {animation, animated_joints, keyframes, fps}.");

@@ -85,7 +85,7 @@ void add_demo_command(CLI::App& app) {
     fmt::print("demo: {} joints animated on {} → {}\n", result.animated_joints, retarget.rig_path.string(),
                retarget.out_path.string());
 
-    const BvhExportResult bvh = export_clip_bvh(clip_path, out / "demo.bvh");
+    const BvhExportResult bvh = export_clip_bvh({clip_path, "default", out / "demo.bvh"});
     fmt::print("demo: {} joints × {} frames → {}\n", bvh.joints, bvh.frames, (out / "demo.bvh").string());
 
     if (options->no_video) return;

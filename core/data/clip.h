@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/skeleton/coordinate_frame.h"
+#include "core/skeleton/framed_poses.h"
 #include "core/skeleton/pose_sequence.h"
 #include "core/text/timed_word.h"
 
@@ -37,6 +38,8 @@ struct Clip {
 
   Eigen::Index frame_count() const { return dir_vecs.rows(); }
   double duration_s() const { return static_cast<double>(dir_vecs.rows()) / fps; }
+  // The vectors with their frame and rate, as retargeting takes them.
+  FramedPoses framed_poses() const { return {dir_vecs, frame, fps}; }
 };
 
 // Parses and validates a clip document. `source` names it in error messages (usually the path).

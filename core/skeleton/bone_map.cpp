@@ -13,6 +13,13 @@ namespace gesturegen {
 
 using nlohmann::json;
 
+const std::vector<std::string>& bone_map_control_names() {
+  static const std::vector<std::string> names = {"spine",     "neck",       "head",    "l_clavicle",
+                                                 "l_shoulder", "l_elbow",   "l_wrist", "r_clavicle",
+                                                 "r_shoulder", "r_elbow",   "r_wrist"};
+  return names;
+}
+
 bool bone_map_joint_required(int ted10_joint) {
   return ted10_joint != ted10::kNose && ted10_joint != ted10::kHead;
 }
@@ -54,6 +61,31 @@ BoneMap parse_bone_map(const json& document, const std::string& source) {
       throw InputError(source, field, "must be a non-empty rig joint name, \"#<index>\" or null");
     map.joints[joint] = it.value().get<std::string>();
   }
+  if (auto controls = document.find("controls"); controls != document.end()) {
+    if (!controls->is_object()) throw InputError(source, "controls", "must be an object of part → control bone name");
+    const auto& parts = bone_map_control_names();
+    for (auto it = controls->begin(); it != controls->end(); ++it) {
+      if (std::find(parts.begin(), parts.end(), it.key()) == parts.end())
+        throw InputError(source, "controls." + it.key(),
+                         "is not a control part (expected spine, neck, head, l_clavicle, l_shoulder, l_elbow, "
+                         "l_wrist, r_clavicle, r_shoulder, r_elbow, r_wrist)");
+      if (!it.value().is_string() || it.value().get<std::string>().empty())
+        throw InputError(source, "controls." + it.key(), "must be a non-empty control bone name");
+      map.controls[it.key()] = it.value().get<std::string>();
+    }
+  }
+  if (auto switches = document.find("fk_switches"); switches != document.end()) {
+    if (!switches->is_array()) throw InputError(source, "fk_switches", "must be an array");
+    for (size_t i = 0; i < switches->size(); ++i) {
+      const json& entry = (*switches)[i];
+      const std::string field = "fk_switches[" + std::to_string(i) + "]";
+      if (!entry.is_object() || !entry.contains("bone") || !entry["bone"].is_string() || !entry.contains("property") ||
+          !entry["property"].is_string() || !entry.contains("value") || !entry["value"].is_number())
+        throw InputError(source, field, "must be {\"bone\": NAME, \"property\": NAME, \"value\": NUMBER}");
+      map.fk_switches.push_back({entry["bone"].get<std::string>(), entry["property"].get<std::string>(),
+                                 entry["value"].get<double>()});
+    }
+  }
   std::map<std::string, int> seen;
   for (int j = 0; j < ted10::kJointCount; ++j) {
     const std::string field = "joints." + std::string(ted10::joint_names()[j]);
@@ -75,7 +107,14 @@ json bone_map_to_json(const BoneMap& map) {
   for (int j = 0; j < ted10::kJointCount; ++j)
     joints[std::string(ted10::joint_names()[j])] =
         map.joints[j] ? json(*map.joints[j]) : json(nullptr);
-  return json{{"format", "gesturegen-bonemap"}, {"version", kBoneMapFormatVersion}, {"joints", joints}};
+  json document{{"format", "gesturegen-bonemap"}, {"version", kBoneMapFormatVersion}, {"joints", joints}};
+  if (!map.controls.empty()) document["controls"] = map.controls;
+  if (!map.fk_switches.empty()) {
+    document["fk_switches"] = json::array();
+    for (const FkSwitch& s : map.fk_switches)
+      document["fk_switches"].push_back({{"bone", s.bone}, {"property", s.property}, {"value", s.value}});
+  }
+  return document;
 }
 
 BoneMap read_bone_map(const std::filesystem::path& path) {
@@ -118,9 +157,22 @@ BoneMap bone_map_preset(const std::string& name) {
   if (name == "mixamo" || name == "mixamo-unprefixed")
     return make_map(name == "mixamo" ? "mixamorig:" : "", "Spine", "Neck", "Head", "LeftArm",
                     "LeftForeArm", "LeftHand", "RightArm", "RightForeArm", "RightHand");
-  if (name == "rigify")  // DEF-spine is the pelvis bone (legs hang from it); .004 neck, .006 head
-    return make_map("DEF-", "spine.001", "spine.004", "spine.006", "upper_arm.L", "forearm.L",
-                    "hand.L", "upper_arm.R", "forearm.R", "hand.R");
+  if (name == "rigify") {  // DEF-spine is the pelvis bone (legs hang from it); .004 neck, .006 head
+    BoneMap map = make_map("DEF-", "spine.001", "spine.004", "spine.006", "upper_arm.L", "forearm.L",
+                           "hand.L", "upper_arm.R", "forearm.R", "hand.R");
+    // A generated rig's FK controls (Blender 3.4–5.0 Rigify: spines.basic_spine, super_head,
+    // limbs.arm); its arms switch to FK with IK_FK = 1 on upper_arm_parent.
+    map.controls = {{"spine", "chest"}, {"neck", "neck"}, {"head", "head"}};
+    for (const char* side : {"L", "R"}) {
+      const std::string s = std::string(".") + side, part = side == std::string("L") ? "l_" : "r_";
+      map.controls[part + "clavicle"] = "shoulder" + s;
+      map.controls[part + "shoulder"] = "upper_arm_fk" + s;
+      map.controls[part + "elbow"] = "forearm_fk" + s;
+      map.controls[part + "wrist"] = "hand_fk" + s;
+      map.fk_switches.push_back({"upper_arm_parent" + s, "IK_FK", 1.0});
+    }
+    return map;
+  }
   if (name == "unreal")
     return make_map("", "spine_01", "neck_01", "head", "upperarm_l", "lowerarm_l", "hand_l",
                     "upperarm_r", "lowerarm_r", "hand_r");

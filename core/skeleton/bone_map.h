@@ -22,6 +22,7 @@
 //   l_elbow    the head of the forearm bone; l_wrist the head of the hand bone.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,19 +35,38 @@ namespace gesturegen {
 
 constexpr int kBoneMapFormatVersion = 1;
 
+// A control rig's part (bone_map_control_names()) → the control bone keyed for it.
+using ControlMap = std::map<std::string, std::string>;
+
+// A custom property set and keyed for the animation so a limb follows its FK controls.
+struct FkSwitch {
+  std::string bone, property;
+  double value = 1;
+};
+
 struct BoneMap {
   // ted10 joint index → rig joint name; nose and head may be absent.
   std::array<std::optional<std::string>, ted10::kJointCount> joints;
+  // Control rigs only (empty otherwise): "controls" and "fk_switches" of the file. The joints then
+  // name the deform bones, which the controls are solved for.
+  ControlMap controls;
+  std::vector<FkSwitch> fk_switches;
 
   const std::optional<std::string>& operator[](int ted10_joint) const { return joints[ted10_joint]; }
 };
+
+// The parts a control rig's "controls" may name: spine, neck, head, l_clavicle, l_shoulder,
+// l_elbow, l_wrist, r_clavicle, r_shoulder, r_elbow, r_wrist.
+const std::vector<std::string>& bone_map_control_names();
 
 // True for the ted10 joints every bone map must name (all but nose and head).
 bool bone_map_joint_required(int ted10_joint);
 
 // Parses / validates a bone-map document. Throws InputError(source, "joints.<name>", …) for a
 // missing required joint, an unknown joint key, a name that is not a non-empty string, or one
-// rig joint mapped to two ted10 joints.
+// rig joint mapped to two ted10 joints; InputError(source, "controls.<part>" / "fk_switches[i]…")
+// for an unknown part, a name that is not a non-empty string or a switch without bone, property
+// and numeric value.
 BoneMap parse_bone_map(const nlohmann::json& document, const std::string& source);
 nlohmann::json bone_map_to_json(const BoneMap& map);
 
@@ -54,7 +74,8 @@ BoneMap read_bone_map(const std::filesystem::path& path);  // throws InputError
 void write_bone_map(const std::filesystem::path& path, const BoneMap& map);  // atomic
 
 // Built-in presets by name: "mixamo" (names with the "mixamorig:" prefix), "mixamo-unprefixed",
-// "rigify" (deform bones, DEF-), "unreal" (UE4/UE5 mannequin), "default" (our bundled rig,
+// "rigify" (deform bones, DEF-, with the controls and IK/FK switches of a generated Rigify rig),
+// "unreal" (UE4/UE5 mannequin), "default" (our bundled rig,
 // assets/rigs/default.glb). Throws InputError("bone map preset", name, …) for an unknown name.
 std::vector<std::string> bone_map_preset_names();
 BoneMap bone_map_preset(const std::string& name);

@@ -46,6 +46,14 @@ std::vector<Eigen::Affine3f> world_transforms(const Rig& rig,
   return world;
 }
 
+void turn_joint_in_world(const Rig& rig, const std::vector<Eigen::Affine3f>& world,
+                         std::vector<Eigen::Quaternionf>& local, int j, const Eigen::Quaternionf& turn) {
+  const int p = rig.joints[j].parent;
+  const Eigen::Quaternionf parent =
+      p < 0 ? Eigen::Quaternionf::Identity() : Eigen::Quaternionf(world[p].rotation()).normalized();
+  local[j] = (parent.conjugate() * turn * parent * local[j]).normalized();
+}
+
 std::vector<Eigen::Vector3f> world_positions(const Rig& rig,
                                              const std::vector<Eigen::Quaternionf>* local_rotations) {
   std::vector<Eigen::Vector3f> out;

@@ -42,6 +42,12 @@ struct Rig {
 std::vector<Eigen::Affine3f> world_transforms(
     const Rig& rig, const std::vector<Eigen::Quaternionf>* local_rotations = nullptr);
 
+// Turns joint j about its own position by the world-space rotation `turn`, keeping its parent:
+// local[j] ← R_parent⁻¹ · turn · R_parent · local[j] (R_parent: the parent's world rotation in
+// `world`, the world transforms of the pose `local` describes).
+void turn_joint_in_world(const Rig& rig, const std::vector<Eigen::Affine3f>& world,
+                         std::vector<Eigen::Quaternionf>& local, int j, const Eigen::Quaternionf& turn);
+
 // World positions of every joint (the translation part of world_transforms).
 std::vector<Eigen::Vector3f> world_positions(
     const Rig& rig, const std::vector<Eigen::Quaternionf>* local_rotations = nullptr);

@@ -26,7 +26,9 @@ TEST(BvhExport, ReadBackGivesTheClipsBoneDirections) {
       bone_vector(clip.dir_vecs, f, b) = v;
     }
   write_clip(dir / "c.clip.json", clip);
-  const auto result = export_clip_bvh(dir / "c.clip.json", dir / "c.bvh");
+  RetargetRequest request{dir / "c.clip.json", "default", dir / "c.bvh"};
+  request.options.keep_hands_out = false;  // the exporter's fidelity, not the collision rule
+  const auto result = export_clip_bvh(request);
   EXPECT_EQ(result.frames, 30);
 
   const BvhMotion motion = read_bvh(dir / "c.bvh");
@@ -57,7 +59,7 @@ TEST(BvhExport, ReadBackGivesTheClipsBoneDirections) {
 }
 
 TEST(BvhExport, OutputMustBeBvh) {
-  EXPECT_THROW(export_clip_bvh("x.clip.json", "x.fbx"), InputError);
+  EXPECT_THROW(export_clip_bvh({"x.clip.json", "default", "x.fbx"}), InputError);
 }
 
 }  // namespace

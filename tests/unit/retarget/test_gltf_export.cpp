@@ -103,6 +103,7 @@ TEST(GltfExport, AppendedAnimationHoldsTheSolverRotationsAtKOverFps) {
     request.clip_path = dir / "swing.clip.json";
     request.rig_path = dir / "rig.glb";
     request.out_path = dir / out_name;
+    request.options.keep_hands_out = false;  // compared with the bare solver below
     const RetargetResult result = retarget_clip_to_gltf(request);
     EXPECT_EQ(result.animation_name, "swing");
     EXPECT_EQ(result.keyframes, 20);
@@ -120,7 +121,7 @@ TEST(GltfExport, AppendedAnimationHoldsTheSolverRotationsAtKOverFps) {
     // Independently: the solver's rotations for the same rig and map.
     const Rig rig = read_gltf_rig(dir / "rig.glb");
     const RetargetSolver solver(rig, bone_map_preset("default"), "rig.glb");
-    const JointAnimation expected = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
+    const JointAnimation expected = solver.solve(clip.framed_poses());
     ASSERT_EQ(animation.channels.size(), expected.joints.size());
     for (size_t c = 0; c < animation.channels.size(); ++c) {
       const auto& channel = animation.channels[c];
@@ -174,11 +175,14 @@ TEST(GltfExport, BadInputsNameTheirSource) {
   request.clip_path = dir / "c.clip.json";
   request.rig_path = dir / "rig.glb";
   request.out_path = dir / "out.fbx";
-  EXPECT_NE(message(request).find("must end in .glb or .gltf"), std::string::npos);
+  EXPECT_NE(message(request).find("must end in .glb, .gltf or .vrm"), std::string::npos);
   request.out_path = dir / "out.glb";
-  request.bone_map = "mixamo";
+  request.options.bone_map = "mixamo";
   EXPECT_NE(message(request).find("mixamorig:Spine"), std::string::npos) << message(request);
-  request.bone_map = "auto";
+  request.options.bone_map = "auto";
+  request.options.fps = 0;
+  EXPECT_NE(message(request).find("--fps"), std::string::npos);
+  request.options.fps.reset();
   std::ofstream(dir / "broken.glb") << "glTF garbage";
   request.rig_path = dir / "broken.glb";
   EXPECT_NE(message(request).find("broken.glb"), std::string::npos);
@@ -199,7 +203,7 @@ TEST(GltfExport, CesiumManByNodeIndexWhenPresent) {
     if (names[j]) map.joints[j] = names[j];
   const RetargetSolver solver(rig, map, "cesium_man.gltf");
   const Clip clip = swinging_clip(60);
-  const JointAnimation animation = solver.solve(clip.dir_vecs, clip.frame, clip.fps);
+  const JointAnimation animation = solver.solve(clip.framed_poses());
   // Body frame from the rest pose, by the test's own FK.
   std::vector<Eigen::Quaternionf> rest;
   for (const auto& joint : rig.joints) rest.push_back(joint.rest_rotation);
@@ -247,12 +251,9 @@ TEST(TextureExport, ReadBackEqualsTheGltfRotations) {
   const auto model = load_with_tinygltf(gltf.out_path);
   const auto& animation = model.animations.back();
   for (bool half : {false, true}) {
-    TextureExportRequest request;
-    request.clip_path = gltf.clip_path;
-    request.rig_path = gltf.rig_path;
+    RetargetRequest request = gltf;
     request.out_path = dir / (half ? "swing_half.exr" : "swing.exr");
-    request.half = half;
-    export_clip_texture(request);
+    export_clip_texture(request, half);
     const RotationTexture texture = read_rotation_texture(request.out_path);
     EXPECT_DOUBLE_EQ(texture.fps, 15.0);
     ASSERT_EQ(texture.rotations.size(), 25u);

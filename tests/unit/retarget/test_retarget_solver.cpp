@@ -93,7 +93,7 @@ ErrorStats retarget_error(const test::SyntheticRig& synthetic, const PoseSequenc
                           JointAnimation* animation_out = nullptr) {
   const Rig& rig = synthetic.rig;
   RetargetSolver solver(rig, synthetic.map, "synthetic");
-  const JointAnimation animation = solver.solve(clip, CoordinateFrame::Dataset, 15);
+  const JointAnimation animation = solver.solve({clip, CoordinateFrame::Dataset, 15});
   // The body frame the test expects, from its own rest positions.
   std::vector<Quaternionf> rest;
   for (const auto& joint : rig.joints) rest.push_back(joint.rest_rotation);
@@ -189,7 +189,7 @@ TEST(RetargetSolver, UnmappedBonesKeepTheirRestAndOnlyDriversMove) {
   EXPECT_EQ(animated, (std::vector<std::string>{"clavicle.L", "clavicle.R", "forearm.L", "forearm.R",
                                                 "neck", "spine", "upper_arm.L", "upper_arm.R"}));
   const PoseSequence clip = test_clip();
-  const auto local = solver.solve_frame(clip, 10, CoordinateFrame::Dataset);
+  const auto local = solver.solve_frame({clip, CoordinateFrame::Dataset, 15}, 10);
   for (size_t j = 0; j < rig.joints.size(); ++j) {
     if (std::count(solver.animated_joints().begin(), solver.animated_joints().end(), int(j))) continue;
     EXPECT_LT(local[j].angularDistance(rig.joints[j].rest_rotation), 1e-6f) << rig.joints[j].name;
@@ -228,7 +228,7 @@ TEST(RetargetSolver, ElbowBendsForwardAboutItsHingeNotTheShortestArc) {
       const Vector3f hinge_in_upper = rotation(rest_world[upper]).transpose() * hinge;
       int checked = 0;
       for (Eigen::Index f = 0; f < clip.rows(); ++f) {
-        const auto world = test::test_fk(rig, solver.solve(clip.middleRows(f, 1), CoordinateFrame::Dataset, 15).full_pose(rig, 0));
+        const auto world = test::test_fk(rig, solver.solve({clip.middleRows(f, 1), CoordinateFrame::Dataset, 15}).full_pose(rig, 0));
         const Vector3f a = pos(world, fore) - pos(world, upper), b = pos(world, hand) - pos(world, fore);
         if (angle_deg(a, b) < 30) continue;  // nearly straight: the hinge is not defined
         const Vector3f h = rotation(world[upper]) * hinge_in_upper;
@@ -269,7 +269,7 @@ TEST(RetargetSolver, HeadAndClaviclesFollowTheClipRelativeToTheMeanPose) {
   const auto rest_world = test::test_fk(rig, rest);
   auto rotation = [](const Eigen::Matrix4f& m) { return Quaternionf(Eigen::Matrix3f(m.topLeftCorner<3, 3>())); };
   const int neck = rig.find("neck"), clavicle = rig.find("clavicle.L"), shoulder = rig.find("upper_arm.L");
-  const JointAnimation animation = solver.solve(clip, CoordinateFrame::Dataset, 15);
+  const JointAnimation animation = solver.solve({clip, CoordinateFrame::Dataset, 15});
   // The rig's body frame from its rest pose (DESIGN §8), not the canonical axes it was built in.
   auto pos = [](const std::vector<Eigen::Matrix4f>& w, int j) -> Vector3f { return w[j].topRightCorner<3, 1>(); };
   const Vector3f up = (pos(rest_world, rig.find("neck")) - pos(rest_world, rig.find("spine"))).normalized();
@@ -313,7 +313,7 @@ TEST(RetargetSolver, SameMotionWhateverTheRigsFacingScaleAndAxes) {
     if (options.a_pose || options.rest_elbow_bend_deg > 0 || !options.clavicles) continue;
     const auto synthetic = test::make_synthetic_rig(options);
     RetargetSolver solver(synthetic.rig, synthetic.map, "synthetic");
-    const auto animation = solver.solve(clip, CoordinateFrame::Dataset, 15);
+    const auto animation = solver.solve({clip, CoordinateFrame::Dataset, 15});
     Eigen::Matrix3f body;
     body << synthetic.left, synthetic.up, synthetic.forward;
     std::vector<Vector3f> vectors;
@@ -338,8 +338,8 @@ TEST(RetargetSolver, GltfFrameClipGivesTheSamePoseAsItsDatasetTwin) {
   RetargetSolver solver(synthetic.rig, synthetic.map, "synthetic");
   const PoseSequence clip = test_clip();
   const PoseSequence gltf = convert_frame(clip, CoordinateFrame::Dataset, CoordinateFrame::Gltf);
-  const auto a = solver.solve(clip, CoordinateFrame::Dataset, 15);
-  const auto b = solver.solve(gltf, CoordinateFrame::Gltf, 15);
+  const auto a = solver.solve({clip, CoordinateFrame::Dataset, 15});
+  const auto b = solver.solve({gltf, CoordinateFrame::Gltf, 15});
   for (Eigen::Index f = 0; f < clip.rows(); ++f)
     for (size_t k = 0; k < a.joints.size(); ++k)
       EXPECT_LT(a.rotations[f][k].angularDistance(b.rotations[f][k]), 1e-3f);

@@ -18,9 +18,10 @@ bl_info = {
 if "bpy" in locals():  # Blender's "Reload Scripts" re-imports the package
     import importlib
 
-    for _name in ("native", "compat", "assets", "bone_tails", "rig_description", "action_writer", "speech_strip",
+    for _name in ("native", "compat", "assets", "bone_tails", "rig_description", "control_rig", "fbx_writer",
+                  "action_writer", "speech_strip",
                   "stored_clip", "properties", "preferences", "op_generate", "op_default_character",
-                  "op_export_gltf", "panel"):
+                  "op_export_gltf", "op_export_fbx", "panel"):
         if _name in locals():
             importlib.reload(locals()[_name])
 
@@ -28,6 +29,7 @@ import bpy  # noqa: E402
 
 from . import (  # noqa: E402
     op_default_character,
+    op_export_fbx,
     op_export_gltf,
     op_generate,
     panel,
@@ -41,6 +43,7 @@ _CLASSES = (
     op_generate.GESTUREGEN_OT_generate,
     op_default_character.GESTUREGEN_OT_add_default_character,
     op_export_gltf.GESTUREGEN_OT_export_gltf,
+    op_export_fbx.GESTUREGEN_OT_export_fbx,
     panel.GESTUREGEN_PT_gesture,
 )
 

@@ -3,7 +3,12 @@ active armature, the speech as a sound strip, the frame range set to the speech.
 
 Time: the clip's frame k is at k / clip_fps seconds; it is resampled (slerp, in C++) to the
 scene's rate fps = render.fps / render.fps_base, so scene frame start + i is at i / fps seconds.
-The scene's fps is never changed."""
+The scene's fps is never changed.
+
+A control rig (a generated Rigify rig, recognised by its own "rig_id" data, or a rig whose bone-map
+file names its controls) is keyed on its FK controls, solved through Blender's evaluation of the
+rig so the deform bones land where the clip says (control_rig.py); metarigs and deform-only rigs
+are keyed on their bones directly."""
 import json
 import os
 import tempfile
@@ -11,7 +16,7 @@ import time
 
 import bpy
 
-from . import action_writer, assets, native, preferences, rig_description, speech_strip, stored_clip
+from . import action_writer, assets, control_rig, native, preferences, rig_description, speech_strip, stored_clip
 
 
 def _file(path, what):
@@ -103,6 +108,33 @@ def _used_bonemap(gesturegen, rig, bonemap):
         return json.load(file)["joints"]
 
 
+def _control_rig(gesturegen, armature, bonemap):
+    """{"controls", "fk_switches", "document"} when the armature is a control rig to key through
+    its controls: a generated Rigify rig (auto-detect or the rigify preset) or one whose bone-map
+    file names controls it has; else None."""
+    if bonemap.lower().endswith(".json"):
+        document = gesturegen.read_bonemap(bonemap)
+    elif bonemap in ("auto", "rigify") and control_rig.is_generated_rigify(armature):
+        document = gesturegen.read_bonemap("rigify")
+    else:
+        return None
+    found = control_rig.find_controls(armature, document)
+    if found is not None:
+        found["document"] = document
+    return found
+
+
+def _control_solver(gesturegen, context, armature, clip, controls, fps, body_collision):
+    """Retargets the deform skeleton (the targets; raises on bad input before anything changes)
+    and returns the solver of the controls (control_rig.py)."""
+    rig = rig_description.describe(armature, deform_only=True, with_mesh=True)
+    joints = {k: v for k, v in controls["document"]["joints"].items() if v is not None}
+    targets = gesturegen.retarget_armature_space(clip, rig, joints, fps=fps, body_collision=body_collision)
+    controls["used_map"] = targets["bonemap"]
+    parents = dict(zip(rig["names"], rig["parents"]))
+    return control_rig.ControlSolve(armature, context.view_layer, controls["controls"], joints, parents, targets)
+
+
 class GESTUREGEN_OT_generate(bpy.types.Operator):
     """Generate gestures for the speech and key them on the active armature"""
 
@@ -118,6 +150,9 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
                                       description="AUTO, a preset name, or a bone-map .json path")
     clip_path: bpy.props.StringProperty(name="Clip", subtype="FILE_PATH",
                                         description="Apply this .clip.json instead of generating")
+    body_collision: bpy.props.BoolProperty(
+        name="Keep hands out of the body", default=True,
+        description="Keep the forearms and hands outside the character's torso (fitted to its skinned mesh)")
 
     @classmethod
     def poll(cls, context):
@@ -148,19 +183,33 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
             audio = _file(self.audio_path, "Audio")
         wm.progress_update(20)
 
-        rig = rig_description.describe(armature)
         bonemap = _bonemap_argument(self)
-        rotations = gesturegen.retarget(clip, rig, bonemap, fps=fps)
-        used_map = _used_bonemap(gesturegen, rig, bonemap)
-        _warn_about_inheritance(self, armature, rotations)
-        wm.progress_update(40)
-
+        controls = _control_rig(gesturegen, armature, bonemap)
         start = scene.frame_start
-        keys = action_writer.replace_action(armature, f"{armature.name} gesture")
+        detail = ""
+        if controls is None:
+            rig = rig_description.describe(armature, with_mesh=True)
+            rotations = gesturegen.retarget(clip, rig, bonemap, fps=fps, body_collision=self.body_collision)
+            used_map = _used_bonemap(gesturegen, rig, bonemap)
+            _warn_about_inheritance(self, armature, rotations)
+            wm.progress_update(40)
+            keys = action_writer.replace_action(armature, f"{armature.name} gesture")
+        else:
+            solver = _control_solver(gesturegen, context, armature, clip, controls, fps,
+                                     self.body_collision)  # may refuse: before anything changes
+            used_map = controls["used_map"]
+            keys = action_writer.replace_action(armature, f"{armature.name} gesture")
+            controls["switch_paths"] = control_rig.set_fk_switches(armature, controls["fk_switches"])
+            with control_rig.MeshesHidden(rig_description.deformed_meshes(armature, context.view_layer.objects)):
+                rotations, worst = solver.solve(lambda i, n: wm.progress_update(20 + int(60 * i / max(n, 1))))
+            detail = (f" through its FK controls (IK/FK switched to FK; deform bones within "
+                      f"{worst:.2f}° of the solve)")
         count = len(rotations)
         frames = action_writer.write_rotations(
             keys, armature, rotations, start,
-            progress=lambda i: wm.progress_update(40 + int(50 * i / max(count, 1))))
+            progress=lambda i: wm.progress_update(80 + int(10 * i / max(count, 1))))
+        if controls is not None:
+            control_rig.key_fk_switches(keys, controls["switch_paths"], start)
         stored_clip.store(keys.action, clip, used_map, start)
 
         end = start + max(frames, 1) - 1
@@ -171,7 +220,7 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
         scene.frame_set(start)
         wm.progress_update(100)
         seconds = time.perf_counter() - began
-        self.report({"INFO"}, f"gesturegen: keyed {count} bones × {frames} frames at {fps:g} fps "
+        self.report({"INFO"}, f"gesturegen: keyed {count} bones × {frames} frames at {fps:g} fps{detail} "
                               f"(frames {start}–{end}){' with the speech' if audio else ''} "
                               f"in {seconds:.2f} s")
         return {"FINISHED"}

@@ -102,3 +102,4 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
         row = layout.column(align=True)  # one button a line: side by side they are cut
         row.operator("gesturegen.add_default_character", icon="OUTLINER_OB_ARMATURE")
         row.operator("gesturegen.export_gltf", icon="EXPORT")
+        row.operator("gesturegen.export_fbx", icon="EXPORT")

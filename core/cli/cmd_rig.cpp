@@ -89,11 +89,26 @@ void add_rig_command(CLI::App& app) {
   hands_cmd->add_option("--rig", hands->rig, "default, or a rig file (.glb, .gltf, .vrm, .bvh)")->default_val("default");
   hands_cmd->add_option("--bonemap", hands->options.bone_map, "auto, a preset name or a bone-map JSON")->default_val("auto");
   hands_cmd->add_option("--fps", *fps, "Keyframe rate to check at (the clip's when not given)");
+  hands_cmd->add_flag("--json", "Print the numbers as one JSON object");
   hands_cmd->callback([hands, fps, hands_cmd] {
     if (hands_cmd->count("--fps")) hands->options.fps = *fps;
     const Clip clip = read_clip(hands->clip);
     const RigAsset asset = load_rig_asset(hands->rig);
     const HandClearanceCheck check = check_hand_clearance(clip.framed_poses(), asset, hands->options);
+    if (hands_cmd->count("--json")) {
+      const nlohmann::json report{
+          {"rig", asset.source}, {"frames", check.frames}, {"frames_adjusted", check.frames_adjusted},
+          {"torso_from_mesh", check.torso_from_mesh}, {"measured_on_mesh", check.before.frames > 0},
+          {"hand_inside_before", check.before.frames_with_hand_inside}, {"hand_inside_after", check.after.frames_with_hand_inside},
+          {"forearm_inside_before", check.before.frames_with_forearm_inside},
+          {"forearm_inside_after", check.after.frames_with_forearm_inside},
+          {"largest_change_adjusted_deg", check.largest_change_adjusted_deg},
+          {"largest_change_elsewhere_deg", check.largest_change_elsewhere_deg},
+          {"jitter_before", check.jitter_before / check.shoulder_width},
+          {"jitter_after", check.jitter_after / check.shoulder_width}};
+      fmt::print("{}\n", report.dump(2));
+      return;
+    }
     fmt::print("{}: {} frames; torso volume from the {}\n", asset.source, check.frames,
                check.torso_from_mesh ? "skinned mesh" : "bone lengths (no mesh)");
     if (check.before.frames) {

@@ -2,7 +2,10 @@
 tests and renders: the dataset mean pose with the arms and head moving through typical gesture
 poses (beats in front of the chest, one arm raised, a head turn). Pure Python, no numpy needed.
 
-usage: python3 make_test_clip.py OUT.clip.json [--frames N] [--fps F]
+usage: python3 make_test_clip.py OUT.clip.json [--frames N] [--fps F] [--belly]
+--belly: instead, the upper arms hang and the forearms swing from pointing forward to pointing
+across the belly and back over the clip (a direction-exact retarget drives the hands into the
+body: what docs/retargeting.md's hands-out-of-the-body figure shows).
 """
 import argparse
 import json
@@ -61,14 +64,28 @@ def pose(t):
     return [list(v) for v in vecs]
 
 
+def belly_pose(t, span):
+    """Frame at time t of `span` seconds: forearms forward → across the belly → forward."""
+    vecs = [norm(v) for v in MEAN]
+    s = 0.5 - 0.5 * math.cos(2 * math.pi * t / span)
+    for upper, fore, medial in ((4, 5, -LEFT[0]), (7, 8, LEFT[0])):
+        vecs[upper] = norm((-0.3 * medial, 1.0, 0.15))  # hanging, a little out and forward
+        forward, across = norm((0.0, 0.25, 1.0)), norm((medial, 0.1, 0.25))
+        vecs[fore] = mix((1 - s, forward), (s, across))
+    return [list(v) for v in vecs]
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("out")
     parser.add_argument("--frames", type=int, default=60)
     parser.add_argument("--fps", type=float, default=15)
+    parser.add_argument("--belly", action="store_true")
     args = parser.parse_args()
+    span = (args.frames - 1) / args.fps
+    frames = [belly_pose(f / args.fps, span) if args.belly else pose(f / args.fps) for f in range(args.frames)]
     clip = {"format": "gesturegen-clip", "version": 1, "fps": args.fps, "skeleton": "ted10",
-            "frame": "dataset", "dir_vecs": [pose(f / args.fps) for f in range(args.frames)]}
+            "frame": "dataset", "dir_vecs": frames}
     with open(args.out, "w") as f:
         json.dump(clip, f)
 

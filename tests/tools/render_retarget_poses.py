@@ -1,10 +1,12 @@
 """Renders frames of a retargeted glTF to PNG with Blender's Workbench engine, headless.
 
 usage: blender -b --factory-startup --python render_retarget_poses.py -- IN.glb OUT_PREFIX FRAME...
+       (GESTUREGEN_RENDER_SCALE=2 renders at twice the 480 × 640 size)
 Writes OUT_PREFIX_<frame>_front.png and OUT_PREFIX_<frame>_side.png for each frame (frames in
 the animation's own frame numbers, 0-based keyframe index at the scene's fps).
 """
 import math
+import os
 import sys
 
 import bpy
@@ -38,8 +40,9 @@ height = max(hi.z - lo.z, 1e-3)
 scene.render.engine = 'BLENDER_WORKBENCH'
 scene.display.shading.light = 'STUDIO'
 scene.display.shading.color_type = 'MATERIAL'
-scene.render.resolution_x = 480
-scene.render.resolution_y = 640
+scale = float(os.environ.get("GESTUREGEN_RENDER_SCALE", "1"))
+scene.render.resolution_x = int(480 * scale)
+scene.render.resolution_y = int(640 * scale)
 scene.render.film_transparent = False
 scene.world = bpy.data.worlds.new("bg") if scene.world is None else scene.world
 

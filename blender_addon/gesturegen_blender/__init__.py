@@ -18,7 +18,7 @@ bl_info = {
 if "bpy" in locals():  # Blender's "Reload Scripts" re-imports the package
     import importlib
 
-    for _name in ("native", "compat", "assets", "bone_tails", "rig_description", "control_rig", "fbx_writer",
+    for _name in ("native", "compat", "assets", "bone_tails", "rig_description", "control_rig", "fbx_writer", "gesture_export",
                   "action_writer", "speech_strip",
                   "stored_clip", "properties", "preferences", "op_generate", "op_default_character",
                   "op_export_gltf", "op_export_fbx", "panel"):

@@ -6,10 +6,11 @@ import os
 
 import bpy
 
-from . import control_rig, fbx_writer, native, rig_description, stored_clip
+from . import control_rig, fbx_writer, rig_description
+from .gesture_export import GestureExport
 
 
-class GESTUREGEN_OT_export_fbx(bpy.types.Operator):
+class GESTUREGEN_OT_export_fbx(GestureExport, bpy.types.Operator):
     """Export the active armature, its skinned meshes and its gesture animation as FBX"""
 
     bl_idname = "gesturegen.export_fbx"
@@ -18,32 +19,13 @@ class GESTUREGEN_OT_export_fbx(bpy.types.Operator):
 
     filepath: bpy.props.StringProperty(name="File", subtype="FILE_PATH")
     filter_glob: bpy.props.StringProperty(default="*.fbx", options={"HIDDEN"})
-
-    def invoke(self, context, _event):
-        if not self.filepath:
-            self.filepath = bpy.path.ensure_ext(bpy.path.abspath("//gesture"), ".fbx")
-        context.window_manager.fileselect_add(self)
-        return {"RUNNING_MODAL"}
-
-    def execute(self, context):
-        try:
-            return self._run(context)
-        except native.input_error_types() as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+    extensions = (".fbx",)
 
     def _run(self, context):
-        armature = context.active_object
-        if armature is None or armature.type != "ARMATURE":
-            raise ValueError("the active object must be an armature with a gesture action")
-        out = bpy.path.abspath(self.filepath)
-        if not out.lower().endswith(".fbx"):
-            raise ValueError(f"'{self.filepath}' must end in .fbx")
+        armature, out, _stored = self.gesture_to_export(context)
         if not os.path.isdir(os.path.dirname(os.path.abspath(out))):
             raise ValueError(f"the folder of '{self.filepath}' does not exist")
-        action = armature.animation_data.action if armature.animation_data else None
-        if stored_clip.load(action) is None:
-            raise ValueError(f"'{armature.name}' has no gesture action: run Generate first")
+        action = armature.animation_data.action
         start, end = (int(round(f)) for f in action.frame_range)
         meshes = rig_description.deformed_meshes(armature, context.view_layer.objects)
         deform_only = control_rig.is_generated_rigify(armature)

@@ -9,10 +9,11 @@ import tempfile
 
 import bpy
 
-from . import native, stored_clip
+from . import native, rig_description
+from .gesture_export import GestureExport
 
 
-class GESTUREGEN_OT_export_gltf(bpy.types.Operator):
+class GESTUREGEN_OT_export_gltf(GestureExport, bpy.types.Operator):
     """Export the active armature with its gesture animation as glTF (.glb or .gltf)"""
 
     bl_idname = "gesturegen.export_gltf"
@@ -21,31 +22,10 @@ class GESTUREGEN_OT_export_gltf(bpy.types.Operator):
 
     filepath: bpy.props.StringProperty(name="File", subtype="FILE_PATH")
     filter_glob: bpy.props.StringProperty(default="*.glb;*.gltf", options={"HIDDEN"})
-
-    def invoke(self, context, _event):
-        if not self.filepath:
-            self.filepath = bpy.path.ensure_ext(bpy.path.abspath("//gesture"), ".glb")
-        context.window_manager.fileselect_add(self)
-        return {"RUNNING_MODAL"}
-
-    def execute(self, context):
-        try:
-            return self._run(context)
-        except native.input_error_types() as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+    extensions = (".glb", ".gltf")
 
     def _run(self, context):
-        armature = context.active_object
-        if armature is None or armature.type != "ARMATURE":
-            raise ValueError("the active object must be an armature with a gesture action")
-        out = bpy.path.abspath(self.filepath)
-        if not out.lower().endswith((".glb", ".gltf")):
-            raise ValueError(f"'{self.filepath}' must end in .glb or .gltf")
-        stored = stored_clip.load(armature.animation_data.action if armature.animation_data else None)
-        if stored is None:
-            raise ValueError(f"'{armature.name}' has no gesture action: run Generate first")
-        clip, bonemap, _start = stored
+        armature, out, (clip, bonemap, _start) = self.gesture_to_export(context)
         gesturegen = native.module()
         scene = context.scene
         fps = scene.render.fps / scene.render.fps_base
@@ -67,9 +47,7 @@ class GESTUREGEN_OT_export_gltf(bpy.types.Operator):
     @staticmethod
     def _export_rig(context, armature, path):
         """The armature and the meshes it deforms, in their rest pose, without animation."""
-        selection = [armature] + [obj for obj in context.view_layer.objects
-                                  if obj.type == "MESH" and any(m.type == "ARMATURE" and m.object == armature
-                                                                for m in obj.modifiers)]
+        selection = [armature] + rig_description.deformed_meshes(armature, context.view_layer.objects)
         previous = (list(context.selected_objects), context.view_layer.objects.active,
                     armature.data.pose_position)
         for obj in context.view_layer.objects:

@@ -39,7 +39,8 @@ class GESTUREGEN_OT_export_gltf(GestureExport, bpy.types.Operator):
                            "joints": {k: v for k, v in bonemap.items() if v is not None}}, file)
             self._export_rig(context, armature, rig_path)
             name = armature.animation_data.action.name
-            summary = gesturegen.export_gltf(clip_path, rig_path, out, bonemap=map_path, fps=fps, name=name)
+            summary = gesturegen.export_gltf(clip_path, rig_path, out, bonemap=map_path, fps=fps, name=name,
+                                            body_collision=clip["body_collision"])  # as it was keyed
         self.report({"INFO"}, f"wrote {out}: animation '{summary['animation']}', "
                               f"{summary['animated_joints']} joints × {summary['keyframes']} keyframes")
         return {"FINISHED"}

@@ -210,7 +210,7 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
             progress=lambda i: wm.progress_update(80 + int(10 * i / max(count, 1))))
         if controls is not None:
             control_rig.key_fk_switches(keys, controls["switch_paths"], start)
-        stored_clip.store(keys.action, clip, used_map, start)
+        stored_clip.store(keys.action, clip, used_map, start, self.body_collision)
 
         end = start + max(frames, 1) - 1
         if audio:

@@ -15,6 +15,7 @@ void add_retarget_command(CLI::App& app);
 void add_rig_command(CLI::App& app);
 void add_export_bvh_command(CLI::App& app);
 void add_export_texture_command(CLI::App& app);
+void add_export_fbx_command(CLI::App& app);
 void add_figure_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_demo_command(CLI::App& app);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   cli::add_rig_command(app);
   cli::add_export_bvh_command(app);
   cli::add_export_texture_command(app);
+  cli::add_export_fbx_command(app);
   cli::add_figure_command(app);
   cli::add_study_command(app);
   cli::add_demo_command(app);

@@ -159,6 +159,9 @@ class ApplyClip(unittest.TestCase):
         return worst
 
     def apply(self, arm, clip_path, **kwargs):
+        # These cases check that the keys follow the clip's directions exactly, so the rule that
+        # keeps hands out of the body (on by default; test_addon_rigify checks it) is off.
+        kwargs.setdefault("body_collision", False)
         bpy.context.view_layer.objects.active = arm
         result = bpy.ops.gesturegen.generate(clip_path=str(clip_path), **kwargs)
         self.assertEqual(result, {"FINISHED"})
@@ -346,7 +349,8 @@ class DefaultCharacter(unittest.TestCase):
         self.assertTrue(any(o.type == "MESH" for o in bpy.data.objects))
         self.check_bones_inside_the_body(arm, [o for o in bpy.data.objects if o.type == "MESH"])
         clip_path, dir_vecs = write_clip("default", 31, seed=7)
-        self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(clip_path), bonemap="default"), {"FINISHED"})
+        self.assertEqual(bpy.ops.gesturegen.generate(clip_path=str(clip_path), bonemap="default",
+                                                        body_collision=False), {"FINISHED"})
         bonemap = gesturegen.default_bonemap_presets()["default"]
         expected = support.expected_vectors(dir_vecs, arm, bonemap)
         for k in range(0, 31, 3):

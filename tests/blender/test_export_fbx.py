@@ -79,8 +79,10 @@ class FbxOut(unittest.TestCase):
         clear_scene(30)
         armature = import_fbx(out)
         self.assertIsNotNone(armature.animation_data and armature.animation_data.action)
-        self.assertEqual(tuple(round(f) for f in armature.animation_data.action.frame_range), (1, 61))
-        worst = worst_error(armature, DEFAULT_MAP, self.dir_vecs, 2, range(0, 31, 2))
+        # The clip's own times, as in the glTF and BVH outputs: key k at k / 30 s, so frames 0–60
+        # read back without the importer's offset.
+        self.assertEqual(tuple(round(f) for f in armature.animation_data.action.frame_range), (0, 60))
+        worst = worst_error(armature, DEFAULT_MAP, self.dir_vecs, 2, range(0, 31, 2), first_frame=0)
         print(f"FBX CLI round trip (default character, 30 fps): worst {worst:.5f} deg")
         self.assertLess(worst, TOLERANCE_DEG)
         meshes = [o for o in bpy.data.objects if o.type == "MESH"]

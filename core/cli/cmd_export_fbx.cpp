@@ -3,18 +3,12 @@
 // folder; scripts/blender_export_fbx.py imports it into Blender and writes the FBX with the
 // add-on's settings (blender_addon/gesturegen_blender/fbx_writer.py), so the CLI and the add-on's
 // "Export FBX" button write the same file.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,53 +17,15 @@
 #include "core/cli/commands.h"
 #include "core/cli/retarget_request_options.h"
 #include "core/common/atomic_file.h"
+#include "core/common/child_process.h"
 #include "core/common/input_error.h"
 #include "retarget/gltf_export.h"
-
-extern char** environ;
 
 namespace gesturegen::cli {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-bool is_executable_file(const fs::path& path) {
-  std::error_code error;
-  return fs::is_regular_file(path, error) && ::access(path.c_str(), X_OK) == 0;
-}
-
-// The Blender executable `name` runs (searched on PATH when it holds no '/'), or nullopt.
-std::optional<fs::path> find_blender(const std::string& name) {
-  if (name.find('/') != std::string::npos) return is_executable_file(name) ? std::optional<fs::path>(name) : std::nullopt;
-  const char* path = std::getenv("PATH");
-  std::istringstream folders(path ? path : "");
-  for (std::string folder; std::getline(folders, folder, ':');)
-    if (!folder.empty() && is_executable_file(fs::path(folder) / name)) return fs::path(folder) / name;
-  return std::nullopt;
-}
-
-// Runs argv (no shell: every argument reaches Blender as it is) with stdout and stderr into
-// `log`; returns its exit status, -1 when a signal ended it. core/common/child_process (#18)
-// takes this job once it is on main.
-int run_logged(const std::vector<std::string>& argv, const fs::path& log) {
-  std::vector<char*> pointers;
-  for (const std::string& argument : argv) pointers.push_back(const_cast<char*>(argument.c_str()));
-  pointers.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int spawned = ::posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, pointers.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error(fmt::format("could not start {}: {}", argv[0], std::strerror(spawned)));
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(fmt::format("waiting for {}: {}", argv[0], std::strerror(errno)));
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // The last lines of Blender's log, for the error message.
 std::string log_tail(const fs::path& log, size_t lines) {
@@ -116,7 +72,7 @@ void add_export_fbx_command(CLI::App& app) {
     finish();
     const fs::path out = request->out_path;
     if (out.extension() != ".fbx") throw InputError("--out", "", out.string() + " must end in .fbx");
-    const std::optional<fs::path> program = find_blender(*blender);
+    const std::optional<fs::path> program = find_program(*blender);
     if (!program)
       throw InputError("--blender", "", "Blender was not found ('" + *blender +
                        "'): install it (scripts/setup.sh does) or give its path with --blender");
@@ -126,13 +82,17 @@ void add_export_fbx_command(CLI::App& app) {
     const RetargetResult result = retarget_clip_to_gltf(to_gltf);
     const fs::path script = fs::path(GESTUREGEN_SOURCE_DIR) / "scripts" / "blender_export_fbx.py";
     const fs::path written = work.path / "clip.fbx", log = work.path / "blender.log";
-    const int status = run_logged({program->string(), "-b", "--factory-startup", "--python-exit-code", "1", "--python",
-                                   script.string(), "--", "--glb", to_gltf.out_path.string(), "--out",
-                                   written.string(), "--fps", fmt::format("{:.17g}", result.fps), "--animation",
-                                   result.animation_name},
-                                  log);
-    if (status != 0 || !fs::is_regular_file(written))
-      throw std::runtime_error(fmt::format("Blender's FBX export failed (exit status {}); its last lines:{}", status,
+    // An argument vector, never a shell: any file name reaches Blender as it is.
+    ChildProcessOptions logged;
+    logged.stdout_to = ChildOutput::to_file(log);
+    logged.stderr_to = ChildOutput::same_as_stdout();
+    const ChildResult blender_run = run_child_process(
+        {program->string(), "-b", "--factory-startup", "--python-exit-code", "1", "--python", script.string(), "--",
+         "--glb", to_gltf.out_path.string(), "--out", written.string(), "--fps", fmt::format("{:.17g}", result.fps),
+         "--animation", result.animation_name},
+        logged);
+    if (!blender_run.succeeded() || !fs::is_regular_file(written))
+      throw std::runtime_error(fmt::format("Blender's FBX export {}; its last lines:{}", blender_run.describe(),
                                            log_tail(log, 15)));
     write_file_atomically(out, [&](const fs::path& temp) { fs::copy_file(written, temp); });
     fmt::print("{}: animation \"{}\", {} joints, {} frames at {} fps", out.string(), result.animation_name,

@@ -13,6 +13,22 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+# CMU PocketSphinx 5prealpha (Debian 12) and its US-English model: alignment and recognition
+# (core/speech). pkg-config's modeldir tells where pocketsphinx-en-us put the model.
+# Debian's pocketsphinx.pc names /usr/include/sphinxbase, which does not exist (the headers are
+# under the multiarch folder), so the imported target is built from the folders that do.
+pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx)
+pkg_get_variable(POCKETSPHINX_MODEL_DIR pocketsphinx modeldir)
+set(POCKETSPHINX_EXISTING_INCLUDE_DIRS "")
+foreach(dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
+  if(EXISTS "${dir}")
+    list(APPEND POCKETSPHINX_EXISTING_INCLUDE_DIRS "${dir}")
+  endif()
+endforeach()
+add_library(gesturegen_pocketsphinx INTERFACE)
+target_include_directories(gesturegen_pocketsphinx SYSTEM INTERFACE ${POCKETSPHINX_EXISTING_INCLUDE_DIRS})
+target_link_directories(gesturegen_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARY_DIRS})
+target_link_libraries(gesturegen_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARIES})
 
 # pybind11 must target Blender's Python, /usr/bin/python3 (3.11): the pyenv python3 on PATH
 # breaks pybind11's interpreter finder.

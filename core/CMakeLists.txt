@@ -1,15 +1,17 @@
 # libgesture_core: everything that needs no libtorch (skeleton, audio, text, data, metrics).
 # Sources are picked up per concern folder, so adding a file needs no edit here.
 file(GLOB GESTURE_CORE_SOURCES CONFIGURE_DEPENDS
-  common/*.cpp skeleton/*.cpp audio/*.cpp text/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
+  common/*.cpp skeleton/*.cpp audio/*.cpp text/*.cpp speech/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
 add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES})
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR)
+  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG gesturegen_pocketsphinx fmt::fmt Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR)
 target_compile_definitions(gesture_core PUBLIC
   GESTUREGEN_VERSION="${PROJECT_VERSION}"
   GESTUREGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_property(SOURCE speech/speech_model.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  GESTUREGEN_POCKETSPHINX_MODEL_DIR="${POCKETSPHINX_MODEL_DIR}")
 gesturegen_warnings(gesture_core)
 
 # libgesture_model: the neural parts. The only place that includes <torch/torch.h>

@@ -10,6 +10,7 @@ packages=(
   libtorch-dev libopenblas0-pthread          # neural nets; OpenBLAS or libtorch runs 15x slower
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev
   libsndfile1-dev libsamplerate0-dev libespeak-ng-dev espeak-ng-data
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us   # word timings from speech (core/speech)
   libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-jsonschema
   libgtest-dev googletest

@@ -54,20 +54,32 @@ def _clip_from_inputs(gesturegen, context, op):
     transcript = _file(op.transcript_path, "Transcript") if op.transcript_path else None
     if transcript and not audio:
         raise ValueError("a transcript needs its audio file (or type the text to have it spoken)")
-    if audio and op.text:
-        op.report({"WARNING"}, "audio given: the typed text is not used (give a transcript for word timings)")
+    if audio and op.text and transcript:
+        op.report({"WARNING"}, "audio and transcript given: the typed text is not used")
+    elif audio and op.text:  # the typed text is the script of the audio: align it
+        transcript = _beside_blend("gesturegen_script", ".txt")
+        with open(transcript, "w", encoding="utf-8") as file:
+            file.write(op.text)
     # None: the module's default ($GESTUREGEN_MODEL, else the source tree's demo model).
     model = gesturegen.load_model(model_path)
     if audio:
-        clip = model.generate(audio=audio, transcript=transcript)
+        # Real speech without a timed transcript is transcribed by the module (the script aligned,
+        # or the words recognised); the timed words go beside the .blend for the user to correct.
+        clip = model.generate(audio=audio, transcript=transcript,
+                              words_path=_beside_blend("gesturegen_words", ".json"))
+        transcription = clip.get("transcription")
+        if transcription:
+            op.report({"INFO"}, f"gesturegen: words {transcription['method']} from the audio → "
+                                f"{transcription['words_path']}: " + "; ".join(transcription["summary"]))
     else:  # the voice speaks the text; its WAV goes beside the .blend (or to the temp folder)
-        clip = model.generate(text=op.text, wav_path=_speech_wav_path())
+        clip = model.generate(text=op.text, wav_path=_beside_blend("gesturegen_speech", ".wav"))
     return clip, audio or clip.get("audio")
 
 
-def _speech_wav_path():
+def _beside_blend(stem, suffix):
+    """A new file beside the .blend (or in the temp folder when it is not saved)."""
     folder = bpy.path.abspath("//") if bpy.data.filepath else tempfile.gettempdir()
-    return os.path.join(folder, f"gesturegen_speech_{int(time.time() * 1000)}.wav")
+    return os.path.join(folder, f"{stem}_{int(time.time() * 1000)}{suffix}")
 
 
 def _bonemap_argument(op):

@@ -24,9 +24,10 @@ class GestureGenSceneSettings(bpy.types.PropertyGroup):
     audio_path: bpy.props.StringProperty(name="Audio", subtype="FILE_PATH",
                                          description="Speech WAV (any rate; resampled to 16 kHz)")
     transcript_path: bpy.props.StringProperty(name="Transcript", subtype="FILE_PATH",
-                                              description="Word timings: JSON, Praat TextGrid or plain text")
+                                              description="Optional. Word timings (JSON, Praat TextGrid), or plain "
+                                              "text to align to the audio; empty: the words are recognised")
     text: bpy.props.StringProperty(name="Text", description="Typed text; spoken by the built-in voice "
-                                   "when no audio is given")
+                                   "when no audio is given, else the script aligned to the audio")
     model_path: bpy.props.StringProperty(name="Model", subtype="FILE_PATH",
                                          description="Empty: the add-on preference, else the bundled demo model")
     clip_path: bpy.props.StringProperty(name="Clip", subtype="FILE_PATH",

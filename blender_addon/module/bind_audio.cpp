@@ -13,31 +13,6 @@
 
 namespace gesturegen::python {
 
-namespace {
-
-// A 1-D array of samples (any numeric dtype, converted to float32); `what` names it in errors.
-std::vector<float> samples_from_numpy(const py::handle& object, const char* what) {
-  auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(object);
-  if (!array) throw InputError(what, "", "must be a 1-D array of numbers");
-  if (array.ndim() != 1)
-    throw InputError(what, "shape", "has " + std::to_string(array.ndim()) + " dimensions but must be 1-D (samples,)");
-  return std::vector<float>(array.data(), array.data() + array.size());
-}
-
-py::list transcript_dicts(const Transcript& transcript) {
-  py::list out;
-  for (const TimedWord& w : transcript) {
-    py::dict word;
-    word["word"] = w.word;
-    word["start"] = w.start_s;
-    word["end"] = w.end_s;
-    out.append(word);
-  }
-  return out;
-}
-
-}  // namespace
-
 void bind_audio(py::module_& m) {
   m.attr("SAMPLE_RATE") = kModelSampleRate;
 

@@ -2,11 +2,15 @@
 // libtorch (GESTUREGEN_HAVE_MODEL).
 //   load_model(path=None) -> Model      None: $GESTUREGEN_MODEL, else assets/models/demo.safetensors
 //   Model.path                          the model file
-//   Model.generate(audio=None, transcript=None, text=None, wav_path=None) -> clip dict
+//   Model.generate(audio=None, transcript=None, text=None, wav_path=None, transcribe=True,
+//                  words_path=None) -> clip dict
 // The clip dict has read_clip's keys: dir_vecs (frames, 9, 3) float32 in the DATASET frame
 // (up −y), fps (15), skeleton, frame, audio (path or None), audio_offset_s, transcript,
 // provenance. With text, the built-in voice speaks it and its WAV is written to wav_path (a
 // temporary file when None); clip["audio"] is that path. Exactly one of audio / text.
+// Audio whose transcript is plain text or missing is transcribed first (generation_transcript.h)
+// unless transcribe=False: the timed words go to words_path (a temporary file when None) and
+// clip["transcription"] says what happened ({"method", "words_path", "summary"}).
 #if defined(GESTUREGEN_HAVE_MODEL)
 #include <unistd.h>
 
@@ -19,6 +23,7 @@
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
+#include "core/speech/generation_transcript.h"
 
 namespace gesturegen::python {
 
@@ -28,10 +33,10 @@ struct Model {
   std::filesystem::path path;
 };
 
-std::filesystem::path temporary_wav() {
+std::filesystem::path temporary_file(const std::string& suffix) {
   static std::atomic<int> counter{0};
   return std::filesystem::temp_directory_path() /
-         ("gesturegen-speech-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".wav");
+         ("gesturegen-speech-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + suffix);
 }
 
 }  // namespace
@@ -42,7 +47,8 @@ void bind_model(py::module_& m) {
       .def(
           "generate",
           [](const Model& model, std::optional<std::string> audio, std::optional<std::string> transcript,
-             std::optional<std::string> text, std::optional<std::string> wav_path) {
+             std::optional<std::string> text, std::optional<std::string> wav_path, bool transcribe,
+             std::optional<std::string> words_path) {
             ClipRequest request;
             request.model = model.path;
             if (audio) request.audio = *audio;
@@ -51,23 +57,41 @@ void bind_model(py::module_& m) {
             if (audio && text) throw InputError("generate", "text", "give audio or text, not both");
             if (!audio && !text) throw InputError("generate", "audio", "give audio (and a transcript) or text");
             GeneratedClip generated;
+            std::optional<GenerationTranscript> transcribed;
             {
               py::gil_scoped_release release;
+              if (request.audio && transcribe) {
+                transcribed = transcribe_for_generation(
+                    *request.audio, request.transcript,
+                    words_path ? std::filesystem::path(*words_path) : temporary_file(".words.json"));
+                if (transcribed) request.transcript = transcribed->words_path;
+              }
               generated = generate_clip(request);
               if (generated.speech) {
-                const std::filesystem::path wav = wav_path ? std::filesystem::path(*wav_path) : temporary_wav();
+                const std::filesystem::path wav = wav_path ? std::filesystem::path(*wav_path) : temporary_file(".wav");
                 write_wav(wav, *generated.speech);
                 generated.clip.audio = AudioReference{std::filesystem::absolute(wav).string(), 0.0};
               } else if (audio) {
                 generated.clip.audio = AudioReference{std::filesystem::absolute(*audio).string(), 0.0};
               }
             }
-            return clip_to_dict(std::move(generated.clip));
+            py::dict clip = clip_to_dict(std::move(generated.clip));
+            if (transcribed) {
+              py::dict transcription;
+              transcription["method"] = to_string(transcribed->transcription.method);
+              transcription["words_path"] = std::filesystem::absolute(transcribed->words_path).string();
+              transcription["summary"] = transcribed->transcription.summary();
+              clip["transcription"] = transcription;
+            }
+            return clip;
           },
           py::arg("audio") = py::none(), py::arg("transcript") = py::none(), py::arg("text") = py::none(),
-          py::arg("wav_path") = py::none(),
+          py::arg("wav_path") = py::none(), py::arg("transcribe") = true, py::arg("words_path") = py::none(),
           "Generates a clip (dataset frame, 15 fps) for speech audio (+ transcript) or for text spoken by "
-          "the built-in voice (its WAV written to wav_path or a temporary file). Returns read_clip's dict.");
+          "the built-in voice (its WAV written to wav_path or a temporary file). Audio whose transcript is "
+          "plain text or missing is transcribed first unless transcribe=False (the script aligned, or the "
+          "words recognised; the timed words written to words_path or a temporary file, and "
+          "clip['transcription'] = {'method', 'words_path', 'summary'}). Returns read_clip's dict.");
   m.def(
       "load_model",
       [](std::optional<std::string> path) {

@@ -8,6 +8,7 @@
 
 #include "core/data/clip.h"
 #include "core/skeleton/pose_sequence.h"
+#include "core/text/timed_word.h"
 
 namespace gesturegen::python {
 
@@ -18,6 +19,7 @@ void bind_metrics(py::module_& m);
 void bind_text(py::module_& m);
 void bind_retarget(py::module_& m);
 void bind_audio(py::module_& m);
+void bind_speech(py::module_& m);
 void bind_model(py::module_& m);  // only with libtorch (GESTUREGEN_HAVE_MODEL)
 
 // (frames, 9, 3) float32 array that owns `poses` (moved in; no copy).
@@ -32,5 +34,11 @@ py::dict clip_to_dict(Clip&& clip);
 
 // A 1-D float32 array that owns `values` (moved in; no copy).
 py::array_t<float> to_numpy(std::vector<float>&& values);
+
+// A 1-D array of samples (any numeric dtype, converted to float32); `what` names it in errors.
+std::vector<float> samples_from_numpy(const py::handle& object, const char* what);
+
+// [{"word", "start", "end"}] dicts, times in seconds.
+py::list transcript_dicts(const Transcript& transcript);
 
 }  // namespace gesturegen::python

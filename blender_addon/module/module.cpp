@@ -11,6 +11,7 @@ PYBIND11_MODULE(gesturegen, m) {
   bind_text(m);
   bind_retarget(m);
   bind_audio(m);
+  bind_speech(m);
 #if defined(GESTUREGEN_HAVE_MODEL)
   bind_model(m);
 #endif

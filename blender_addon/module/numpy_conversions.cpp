@@ -5,6 +5,26 @@
 
 namespace gesturegen::python {
 
+std::vector<float> samples_from_numpy(const py::handle& object, const char* what) {
+  auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(object);
+  if (!array) throw InputError(what, "", "must be a 1-D array of numbers");
+  if (array.ndim() != 1)
+    throw InputError(what, "shape", "has " + std::to_string(array.ndim()) + " dimensions but must be 1-D (samples,)");
+  return std::vector<float>(array.data(), array.data() + array.size());
+}
+
+py::list transcript_dicts(const Transcript& transcript) {
+  py::list out;
+  for (const TimedWord& w : transcript) {
+    py::dict word;
+    word["word"] = w.word;
+    word["start"] = w.start_s;
+    word["end"] = w.end_s;
+    out.append(word);
+  }
+  return out;
+}
+
 py::array_t<float> to_numpy(PoseSequence&& poses) {
   auto* owned = new PoseSequence(std::move(poses));
   py::capsule free_when_done(owned, [](void* p) { delete static_cast<PoseSequence*>(p); });

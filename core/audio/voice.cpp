@@ -1,20 +1,17 @@
 #include "core/audio/voice.h"
 
 #include <espeak-ng/speak_lib.h>
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/audio/espeak_process.h"
 #include "core/common/input_error.h"
 
 namespace gesturegen {
@@ -38,7 +35,7 @@ struct WordEvent {
   int32_t audio_position = 0;  // ms from the first sample
 };
 
-// Only ever touched inside the voice process, so plain globals are fine: espeak-ng's callback
+// Only ever touched inside the espeak-ng process, so plain globals are fine: espeak-ng's callback
 // takes no context pointer that would survive to every call.
 std::vector<int16_t> g_child_samples;
 std::vector<WordEvent> g_child_words;
@@ -51,20 +48,9 @@ int collect_synthesis(short* wav, int count, espeak_EVENT* events) {
   return 0;  // continue
 }
 
-bool write_all(int fd, const void* data, size_t size) {
-  const auto* bytes = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t written = ::write(fd, bytes, size);
-    if (written < 0 && errno == EINTR) continue;
-    if (written <= 0) return false;
-    bytes += written;
-    size -= static_cast<size_t>(written);
-  }
-  return true;
-}
-
-// Runs in the forked child: synthesise from espeak-ng's pristine state, report, _exit.
-[[noreturn]] void run_voice_process(int fd, const std::string& text, const VoiceSettings& settings) {
+// Runs in the espeak-ng process: synthesise from espeak-ng's pristine state and pack the
+// answer (header, samples, word events).
+std::string run_voice_process(const std::string& text, const VoiceSettings& settings) {
   ChildHeader header;
   const int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 100, nullptr, espeakINITIALIZE_DONT_EXIT);
   if (rate <= 0) {
@@ -84,11 +70,10 @@ bool write_all(int fd, const void* data, size_t size) {
   }
   header.samples = g_child_samples.size();
   header.words = g_child_words.size();
-  const bool ok = write_all(fd, &header, sizeof header) &&
-                  write_all(fd, g_child_samples.data(), g_child_samples.size() * sizeof(int16_t)) &&
-                  write_all(fd, g_child_words.data(), g_child_words.size() * sizeof(WordEvent));
-  ::close(fd);
-  ::_exit(ok ? 0 : 1);  // no atexit handlers or destructors of the parent's objects
+  std::string answer(reinterpret_cast<const char*>(&header), sizeof header);
+  answer.append(reinterpret_cast<const char*>(g_child_samples.data()), g_child_samples.size() * sizeof(int16_t));
+  answer.append(reinterpret_cast<const char*>(g_child_words.data()), g_child_words.size() * sizeof(WordEvent));
+  return answer;
 }
 
 struct Synthesis {
@@ -97,39 +82,9 @@ struct Synthesis {
   std::vector<WordEvent> words;
 };
 
-// Serialises voice processes (one at a time, bounded memory); espeak-ng itself never runs in
-// this process, so its unsafe global state is never shared between threads.
-std::mutex g_voice_mutex;
-
 Synthesis synthesise_in_child(const std::string& text, const VoiceSettings& settings) {
-  std::lock_guard<std::mutex> lock(g_voice_mutex);
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("voice: pipe failed: ") + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const int error = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::runtime_error(std::string("voice: fork failed: ") + std::strerror(error));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    run_voice_process(fds[1], text, settings);
-  }
-  ::close(fds[1]);
-  std::string received;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t got = ::read(fds[0], buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) break;
-    received.append(buffer, static_cast<size_t>(got));
-  }
-  ::close(fds[0]);
-  int wait_status = 0;
-  while (::waitpid(pid, &wait_status, 0) < 0 && errno == EINTR) {
-  }
-
+  const std::string received =
+      run_espeak_process([&] { return run_voice_process(text, settings); }, "voice");
   ChildHeader header;
   if (received.size() < sizeof header) throw std::runtime_error("voice: the espeak-ng process died without an answer");
   std::memcpy(&header, received.data(), sizeof header);

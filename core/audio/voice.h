@@ -41,9 +41,8 @@ struct SpokenText {
 //
 // Why a child process: espeak-ng keeps synthesis state in globals that no API call resets
 // (e.g. the pitch-flutter phase), so a second call in one process gives slightly different
-// audio. Each call therefore forks, synthesises in the child from espeak-ng's initial state and
-// sends samples and word events back through a pipe. This also makes concurrent calls safe;
-// a mutex still serialises them so only one voice process runs at a time.
+// audio. Each call therefore synthesises in a forked child from espeak-ng's initial state
+// (espeak_process.h), which also makes concurrent calls safe.
 SpokenText speak(const std::string& text, const VoiceSettings& settings = {});
 
 }  // namespace gesturegen

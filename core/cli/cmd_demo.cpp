@@ -8,6 +8,7 @@
 
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
+#include "core/cli/transcribe_step.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
@@ -47,8 +48,8 @@ void render_video(const fs::path& glb, const fs::path& wav, const fs::path& mp4)
 
 void add_demo_command(CLI::App& app) {
   struct Options {
-    std::string out = "out/demo", text, model, rig;
-    bool no_video = false;
+    std::string out = "out/demo", text, model, rig, audio, transcript;
+    bool no_video = false, no_transcribe = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -56,9 +57,16 @@ void add_demo_command(CLI::App& app) {
       "Speech to gestures to a rigged character, on the bundled defaults: the voice speaks a sentence\n"
       "(assets/demo/sentence.txt or --text), the demo model gestures to it, the default character\n"
       "performs it. Writes DIR/demo.wav, demo.clip.json, demo.glb, demo.bvh and, when Blender is\n"
-      "installed, demo.mp4 (a headless render with sound).");
+      "installed, demo.mp4 (a headless render with sound). With --audio your own speech is used instead\n"
+      "of the voice; without a timed --transcript its words are aligned or recognised (demo.words.json).");
   sub->add_option("--out", options->out, "Folder for the results (default out/demo)");
-  sub->add_option("--text", options->text, "Sentence to speak instead of the bundled one");
+  auto* text = sub->add_option("--text", options->text, "Sentence to speak instead of the bundled one");
+  auto* audio = sub->add_option("--audio", options->audio, "Your speech audio instead of the voice (any rate, any channels)");
+  audio->excludes(text);
+  sub->add_option("--transcript", options->transcript,
+                  "Transcript of --audio: timed (JSON or TextGrid), or plain text to align to it")->needs(audio);
+  sub->add_flag("--no-transcribe", options->no_transcribe,
+                "Do not transcribe --audio: a plain-text or missing transcript gives the model no words");
   sub->add_option("--model", options->model, "Model file (default: the bundled demo model)");
   sub->add_option("--rig", options->rig, "Character .glb/.gltf (default: assets/rigs/default.glb)");
   sub->add_flag("--no-video", options->no_video, "Skip the Blender render");
@@ -68,11 +76,18 @@ void add_demo_command(CLI::App& app) {
     fs::create_directories(out);
     ClipRequest request;
     request.model = options->model;
-    request.text = options->text.empty() ? bundled_sentence() : options->text;
-    fmt::print("demo: speaking \"{}\"\n", *request.text);
-    GeneratedClip generated = generate_clip(request);
     const fs::path clip_path = out / "demo.clip.json";
-    const fs::path wav = save_generated_clip(clip_path, generated, request);
+    if (!options->audio.empty()) {
+      request.audio = options->audio;
+      if (!options->transcript.empty()) request.transcript = options->transcript;
+      transcribe_request(request, clip_path, options->no_transcribe, "demo");
+    } else {
+      request.text = options->text.empty() ? bundled_sentence() : options->text;
+      fmt::print("demo: speaking \"{}\"\n", *request.text);
+    }
+    GeneratedClip generated = generate_clip(request);
+    fs::path wav = save_generated_clip(clip_path, generated, request);
+    if (request.audio) wav = fs::absolute(*request.audio);
     fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", generated.clip.frame_count(),
                generated.clip.duration_s(), clip_path.string());
 

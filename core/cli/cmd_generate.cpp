@@ -3,6 +3,7 @@
 
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
+#include "core/cli/transcribe_step.h"
 #include "core/common/input_error.h"
 #include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
@@ -13,15 +14,22 @@ namespace gesturegen::cli {
 void add_generate_command(CLI::App& app) {
   struct Options {
     std::string model, audio, transcript, text, out;
+    bool no_transcribe = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "generate",
       "Generate co-speech gestures (a ted10 clip, dataset frame, 15 fps) for speech of any length.\n"
-      "With --text the built-in voice speaks it and the WAV is written beside the clip (CLIP.wav).");
+      "With --text the built-in voice speaks it and the WAV is written beside the clip (CLIP.wav).\n"
+      "Audio whose transcript is plain text (no times) or missing is transcribed first (see gesturegen\n"
+      "transcribe): the script is aligned to the speech, or the words are recognised; the timed words are\n"
+      "written beside the clip (CLIP.words.json).");
   sub->add_option("--model", options->model, "Model file (model.safetensors from gesturegen train; default: the bundled demo model)");
   auto* audio = sub->add_option("--audio", options->audio, "Speech audio (WAV, FLAC, OGG; any rate, any channels)");
-  sub->add_option("--transcript", options->transcript, "Word-timed transcript (JSON or TextGrid) of --audio")->needs(audio);
+  sub->add_option("--transcript", options->transcript,
+                  "Transcript of --audio: timed (JSON or TextGrid), or plain text to align to it")->needs(audio);
+  sub->add_flag("--no-transcribe", options->no_transcribe,
+                "Do not transcribe: a plain-text or missing transcript gives the model no words");
   auto* text = sub->add_option("--text", options->text, "Text to speak with the built-in voice instead of --audio");
   audio->excludes(text);
   sub->add_option("--out", options->out, "Clip to write (.clip.json)")->required();
@@ -33,8 +41,9 @@ void add_generate_command(CLI::App& app) {
     if (!options->transcript.empty()) request.transcript = options->transcript;
     if (!options->text.empty()) request.text = options->text;
     if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
-    GeneratedClip generated = generate_clip(request);
     const std::filesystem::path out = options->out;
+    transcribe_request(request, out, options->no_transcribe, "generate");
+    GeneratedClip generated = generate_clip(request);
     save_generated_clip(out, generated, request);
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),
                generated.clip.duration_s(), generated.clip.provenance["model"].get<std::string>());

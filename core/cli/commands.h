@@ -20,5 +20,6 @@ void add_study_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_transcribe_command(CLI::App& app);
 
 }  // namespace gesturegen::cli

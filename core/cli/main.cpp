@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   cli::add_demo_command(app);
   cli::add_evaluate_command(app);
   cli::add_bench_command(app);
+  cli::add_transcribe_command(app);
 
   try {
     app.parse(argc, argv);

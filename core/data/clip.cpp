@@ -138,6 +138,16 @@ json clip_to_json(const Clip& clip) {
   return document;
 }
 
+std::filesystem::path file_beside_clip(const std::filesystem::path& clip_path, const std::string& suffix) {
+  std::string name = clip_path.filename().string();
+  for (const std::string ending : {".clip.json", ".json"})
+    if (name.size() > ending.size() && name.compare(name.size() - ending.size(), std::string::npos, ending) == 0) {
+      name.resize(name.size() - ending.size());
+      break;
+    }
+  return clip_path.parent_path() / (name + suffix);
+}
+
 void write_clip(const std::filesystem::path& path, const Clip& clip) {
   write_text_atomically(path, clip_to_json(clip).dump() + "\n");
 }

@@ -51,6 +51,10 @@ Clip read_clip(const std::filesystem::path& path);
 nlohmann::json clip_to_json(const Clip& clip);
 void write_clip(const std::filesystem::path& path, const Clip& clip);
 
+// A file that belongs beside a clip: take.clip.json (or take.json) with suffix ".wav" →
+// take.wav in the same folder (the voice's speech, a recognised transcript ".words.json").
+std::filesystem::path file_beside_clip(const std::filesystem::path& clip_path, const std::string& suffix);
+
 // Validates a dir-vec array handed in from outside (Python, another reader) the same way the
 // clip reader does: finite, non-zero, unit within ±5 %; rescales to exactly unit length.
 void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source);

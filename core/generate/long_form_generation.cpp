@@ -157,24 +157,11 @@ GeneratedClip generate_clip(const ClipRequest& request) {
   return result;
 }
 
-namespace {
-// CLIP.clip.json → CLIP.wav (the voice's audio beside the clip).
-std::filesystem::path wav_beside(const std::filesystem::path& clip_path) {
-  std::string name = clip_path.filename().string();
-  for (const std::string suffix : {".clip.json", ".json"})
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), std::string::npos, suffix) == 0) {
-      name.resize(name.size() - suffix.size());
-      break;
-    }
-  return clip_path.parent_path() / (name + ".wav");
-}
-}  // namespace
-
 std::filesystem::path save_generated_clip(const std::filesystem::path& clip_path, GeneratedClip& generated,
                                           const ClipRequest& request) {
   std::filesystem::path wav;
   if (generated.speech) {
-    wav = wav_beside(clip_path);
+    wav = file_beside_clip(clip_path, ".wav");
     write_wav(wav, *generated.speech);
     generated.clip.audio = AudioReference{wav.filename().string(), 0.0};
   } else if (request.audio) {

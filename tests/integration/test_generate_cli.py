@@ -55,7 +55,8 @@ class Generate(unittest.TestCase):
         words.write_text(json.dumps(speech["transcript"]))
         with_text, alone = self.dir / "t.clip.json", self.dir / "a.clip.json"
         run_cli("generate", "--audio", wav, "--transcript", words, "--out", with_text)
-        run_cli("generate", "--audio", wav, "--out", alone)
+        run_cli("generate", "--audio", wav, "--no-transcribe", "--out", alone)
+        self.assertFalse((self.dir / "a.words.json").exists(), "--no-transcribe transcribes nothing")
         g1, g2 = gesturegen.read_clip(str(with_text)), gesturegen.read_clip(str(alone))
         self.assertEqual(g1["dir_vecs"].shape, g2["dir_vecs"].shape)
         self.assertFalse(np.array_equal(g1["dir_vecs"], g2["dir_vecs"]), "the transcript reaches the model")

@@ -1,0 +1,79 @@
+#pragma once
+// One CMU PocketSphinx (5prealpha, Debian 12) decoder over the US-English model: the only file
+// that includes PocketSphinx's headers. Speech is 16 kHz mono (the project's audio front end,
+// load_audio, delivers that from any file); PocketSphinx looks at it in frames of 10 ms, so every
+// time it reports is a multiple of 0.01 s.
+//
+// Settings that differ from PocketSphinx's defaults, and why:
+//   -remove_silence no   PocketSphinx 5prealpha drops the frames its voice-activity detector
+//                        calls silence before searching; the frame numbers it then reports skip
+//                        over the dropped frames, so every time after a long pause came out
+//                        early (measured: 0.34 s late in the last 12 s of a 62 s recording).
+//   -logfn /dev/null     its progress chatter would flood the CLI's output.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/speech/speech_model.h"
+
+namespace gesturegen {
+
+constexpr int kSpeechFramesPerSecond = 100;  // PocketSphinx's frame rate (10 ms frames)
+
+// fraction in [0, 1] of the current pass; stage names the pass ("aligning", "recognising").
+using SpeechProgress = std::function<void(double fraction, const std::string& stage)>;
+
+struct DecodedSegment {
+  std::string word;     // dictionary word, without PocketSphinx's "(2)" alternative marks
+  int first_frame = 0;  // 10 ms frames from the first sample, inclusive
+  int end_frame = 0;    // exclusive
+  bool filler = false;  // silence, breath or noise (<sil>, [NOISE], …), not a word
+  double start_s() const { return double(first_frame) / kSpeechFramesPerSecond; }
+  double end_s() const { return double(end_frame) / kSpeechFramesPerSecond; }
+};
+
+struct DecodeResult {
+  bool reached_end = false;  // the search found a path through the whole grammar
+  std::vector<DecodedSegment> segments;
+};
+
+class SphinxDecoder {
+ public:
+  // Loads the acoustic model and dictionary (about a second). Throws std::runtime_error when
+  // PocketSphinx cannot load them.
+  explicit SphinxDecoder(const SpeechModel& model);
+  ~SphinxDecoder();
+  SphinxDecoder(const SphinxDecoder&) = delete;
+  SphinxDecoder& operator=(const SphinxDecoder&) = delete;
+
+  // Whether `key` (lower case, as the CMU dictionary spells words) has a pronunciation.
+  bool has_word(const std::string& key) const;
+  // Adds `key` with CMU phones ("HH AH L OW"), for grammars built after this call. Throws
+  // std::runtime_error when refused.
+  void add_word(const std::string& key, const std::string& cmu_phones);
+  // The phones of every pronunciation of `key` known to the dictionary ("key", "key(2)", …).
+  std::vector<std::string> pronunciations(const std::string& key) const;
+
+  // Next decodes follow this grammar: the keys in order, each once, with optional silence and
+  // filler sounds before, between and after them. Every key must have a pronunciation.
+  void use_word_chain(const std::vector<std::string>& keys);
+  // Next decodes recognise freely with the trigram language model (loaded on first use).
+  void use_language_model();
+
+  // Decodes `samples` (16 kHz mono, nominally in [-1, 1]) as one utterance.
+  //   whole_recording = true: the cepstral mean is taken over the whole recording before the
+  //     search (PocketSphinx's batch normalisation, the most accurate); progress is reported only
+  //     at the start and the end, since PocketSphinx searches all frames in one call.
+  //   whole_recording = false: streamed in 1 s pieces with a running mean, progress after each.
+  DecodeResult decode(const std::vector<float>& samples, bool whole_recording, const std::string& stage,
+                      const SpeechProgress& progress);
+
+ private:
+  struct Handles;
+  std::unique_ptr<Handles> handles_;
+  SpeechModel model_;
+  bool language_model_loaded_ = false;
+};
+
+}  // namespace gesturegen

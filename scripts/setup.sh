@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev
   libsndfile1-dev libsamplerate0-dev libespeak-ng-dev espeak-ng-data
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us   # word timings from speech (core/speech)
+  flite   # tests only: a voice PocketSphinx's recogniser understands (it hears little of espeak-ng's)
   libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-jsonschema
   libgtest-dev googletest

@@ -83,8 +83,8 @@ void bind_speech(py::module_& m) {
       py::arg("samples_or_path"), py::arg("text") = py::none(), py::arg("sample_rate") = kModelSampleRate,
       "Word timings from US-English speech (CMU PocketSphinx). samples_or_path: an audio file (any format, "
       "rate and channels load_audio reads) or a 1-D array of mono samples at sample_rate Hz. text: the "
-      "script (a string, or a list of words) to align to the speech in one pass, checked against what a "
-      "recogniser hears; None: recognise the words. Returns {'method': 'aligned'|'recognised', 'words': "
+      "script (a string, or a list of words) to align to the speech in one pass, checked against the "
+      "sound (a script that does not belong to the speech is refused); None: recognise the words. Returns {'method': 'aligned'|'recognised', 'words': "
       "[{'word', 'start', 'end'(, 'source')}] (seconds; source for aligned words: 'dictionary', "
       "'letter-to-sound' or 'gap'), 'summary': [lines], 'duration': seconds}. Deterministic. Raises "
       "gesturegen.InputError for empty audio and for a script that does not match the speech (saying where).");

@@ -20,8 +20,9 @@ void add_transcribe_command(CLI::App& app) {
       "transcribe",
       "Word timings from speech audio (US English, CMU PocketSphinx): with --text the script's words are\n"
       "aligned to the audio in one pass (silences and fillers between words allowed; words missing from\n"
-      "the dictionary pronounced by espeak-ng's rules) and checked against what a recogniser hears, so a\n"
-      "script that does not belong to the audio is reported (exit 2) instead of forced onto it; without\n"
+      "the dictionary pronounced by espeak-ng's rules) and checked against the sound (speech left to silence,\n"
+      "words that fit far worse than elsewhere), so a script that does not belong to the audio is reported\n"
+      "(exit 2) instead of forced onto it; without\n"
       "--text the words are recognised. Writes the transcript JSON [{\"word\", \"start\", \"end\"}] (seconds).");
   sub->add_option("--audio", options->audio, "Speech audio (WAV, FLAC, OGG; any rate, any channels)")->required();
   sub->add_option("--text", options->text,

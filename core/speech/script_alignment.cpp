@@ -56,11 +56,17 @@ ScriptAlignment align_script(SphinxDecoder& decoder, const std::vector<float>& s
     return alignment;
   }
 
-  decoder.use_word_chain(chain);
-  const DecodeResult decoded = decoder.decode(samples, /*whole_recording=*/true, "aligning", progress);
+  DecodeResult decoded;
   std::vector<const DecodedSegment*> spoken;
-  for (const DecodedSegment& segment : decoded.segments)
-    if (!segment.filler) spoken.push_back(&segment);
+  for (const double beam : kAlignmentBeams) {
+    decoder.use_word_chain(chain, beam);
+    const bool first_try = beam == kAlignmentBeams[0];
+    decoded = decoder.decode(samples, /*whole_recording=*/true, first_try ? "aligning" : "aligning (wider search)", progress);
+    spoken.clear();
+    for (const DecodedSegment& segment : decoded.segments)
+      if (!segment.filler) spoken.push_back(&segment);
+    if (decoded.reached_end && spoken.size() == chain.size()) break;
+  }
   if (!decoded.reached_end || spoken.size() != chain.size()) {
     alignment.words.clear();
     return alignment;
@@ -89,6 +95,7 @@ ScriptAlignment align_script(SphinxDecoder& decoder, const std::vector<float>& s
     alignment.words[i].timed.start_s = before;
     alignment.words[i].timed.end_s = std::max(before, after);
   }
+  alignment.path = std::move(decoded.segments);
   alignment.complete = true;
   return alignment;
 }

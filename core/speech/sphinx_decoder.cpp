@@ -23,10 +23,13 @@ namespace {
 
 constexpr const char* kChainSearch = "gesturegen-chain";
 constexpr const char* kLanguageModelSearch = "gesturegen-lm";
+constexpr const char* kPhoneLoopSearch = "gesturegen-phones";
 // Probability of an optional silence at each point of the chain. Pauses between words are
 // common in speech, so this is far above PocketSphinx's -silprob default (0.005) that tunes it
 // for recognition; measured on real speech against MFA, 0.1 gave the smallest boundary errors.
 constexpr float kChainSilenceProbability = 0.1f;
+// PocketSphinx's default beams (-beam/-pbeam 1e-48, -wbeam 7e-29).
+constexpr double kDefaultBeam = 1e-48, kDefaultWordBeam = 7e-29;
 
 // "word(2)" → "word".
 std::string base_word(const char* word) {
@@ -54,7 +57,7 @@ std::vector<int16_t> to_pcm16(const std::vector<float>& samples) {
 SphinxDecoder::SphinxDecoder(const SpeechModel& model) : handles_(std::make_unique<Handles>()), model_(model) {
   const std::string hmm = model.acoustic_model.string(), dict = model.dictionary.string();
   handles_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
-                                 "-remove_silence", "no", "-logfn", "/dev/null", nullptr);
+                                 "-remove_silence", "no", "-allphone_ci", "yes", "-logfn", "/dev/null", nullptr);
   if (!handles_->config) throw std::runtime_error("PocketSphinx refused its configuration");
   handles_->decoder = ps_init(handles_->config);
   if (!handles_->decoder)
@@ -87,8 +90,15 @@ void SphinxDecoder::add_word(const std::string& key, const std::string& cmu_phon
     throw std::runtime_error("PocketSphinx refused the pronunciation '" + cmu_phones + "' of '" + key + "'");
 }
 
-void SphinxDecoder::use_word_chain(const std::vector<std::string>& keys) {
+void SphinxDecoder::set_beams(double beam, double word_beam) {
+  cmd_ln_set_float_r(handles_->config, "-beam", beam);
+  cmd_ln_set_float_r(handles_->config, "-pbeam", beam);
+  cmd_ln_set_float_r(handles_->config, "-wbeam", word_beam);
+}
+
+void SphinxDecoder::use_word_chain(const std::vector<std::string>& keys, double beam) {
   ps_decoder_t* ps = handles_->decoder;
+  set_beams(beam, beam);
   // States 0 … n: word i leads from state i to state i + 1.
   fsg_model_t* fsg = fsg_model_init(kChainSearch, ps_get_logmath(ps), 1.0f, int(keys.size()) + 1);
   fsg->start_state = 0;
@@ -107,11 +117,23 @@ void SphinxDecoder::use_word_chain(const std::vector<std::string>& keys) {
 void SphinxDecoder::use_language_model() {
   ps_decoder_t* ps = handles_->decoder;
   if (!language_model_loaded_) {
+    set_beams(kDefaultBeam, kDefaultWordBeam);
     if (ps_set_lm_file(ps, kLanguageModelSearch, model_.language_model.string().c_str()) < 0)
       throw std::runtime_error("PocketSphinx could not load the language model " + model_.language_model.string());
     language_model_loaded_ = true;
   }
   if (ps_set_search(ps, kLanguageModelSearch) < 0) throw std::runtime_error("PocketSphinx could not switch to recognition");
+}
+
+void SphinxDecoder::use_phone_loop() {
+  ps_decoder_t* ps = handles_->decoder;
+  if (!phone_loop_loaded_) {
+    set_beams(kDefaultBeam, kDefaultBeam);
+    if (ps_set_allphone(ps, kPhoneLoopSearch, nullptr) < 0)
+      throw std::runtime_error("PocketSphinx could not build the phone loop");
+    phone_loop_loaded_ = true;
+  }
+  if (ps_set_search(ps, kPhoneLoopSearch) < 0) throw std::runtime_error("PocketSphinx could not switch to the phone loop");
 }
 
 DecodeResult SphinxDecoder::decode(const std::vector<float>& samples, bool whole_recording, const std::string& stage,
@@ -147,6 +169,9 @@ DecodeResult SphinxDecoder::decode(const std::vector<float>& samples, bool whole
     s.first_frame = first;
     s.end_frame = last + 1;
     s.filler = is_filler(s.word);
+    int32 acoustic = 0, language = 0, backoff = 0;
+    ps_seg_prob(seg, &acoustic, &language, &backoff);
+    s.acoustic_score = acoustic;
     result.segments.push_back(std::move(s));
   }
   return result;

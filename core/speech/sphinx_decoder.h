@@ -9,7 +9,10 @@
 //                        calls silence before searching; the frame numbers it then reports skip
 //                        over the dropped frames, so every time after a long pause came out
 //                        early (measured: 0.34 s late in the last 12 s of a 62 s recording).
+//   -allphone_ci yes     the phone loop (use_phone_loop) uses the 42 context-independent phones:
+//                        with every triphone it needed 1.3 GB and minutes per minute of audio.
 //   -logfn /dev/null     its progress chatter would flood the CLI's output.
+// Beams are set per search (use_word_chain takes one; the others use PocketSphinx's defaults).
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,6 +32,9 @@ struct DecodedSegment {
   int first_frame = 0;  // 10 ms frames from the first sample, inclusive
   int end_frame = 0;    // exclusive
   bool filler = false;  // silence, breath or noise (<sil>, [NOISE], …), not a word
+  // How well the frames fit the segment's sounds: PocketSphinx's acoustic log-likelihood of
+  // the segment (natural log × 1/(1024 · ln 1.0001), about 0.1 nats per unit; higher is better).
+  int acoustic_score = 0;
   double start_s() const { return double(first_frame) / kSpeechFramesPerSecond; }
   double end_s() const { return double(end_frame) / kSpeechFramesPerSecond; }
 };
@@ -56,10 +62,17 @@ class SphinxDecoder {
   std::vector<std::string> pronunciations(const std::string& key) const;
 
   // Next decodes follow this grammar: the keys in order, each once, with optional silence and
-  // filler sounds before, between and after them. Every key must have a pronunciation.
-  void use_word_chain(const std::vector<std::string>& keys);
+  // filler sounds before, between and after them. Every key must have a pronunciation. `beam`
+  // (a probability ratio, e.g. 1e-80) prunes paths that far below the best one.
+  void use_word_chain(const std::vector<std::string>& keys, double beam);
   // Next decodes recognise freely with the trigram language model (loaded on first use).
   void use_language_model();
+  // Next decodes find the best sequence of context-independent phones, any phone after any
+  // other with no language model (PocketSphinx's allphone search, unconstrained): the segments
+  // are phones ("AH", "SIL", …), and their acoustic scores are about the best the acoustic
+  // model gives the audio with no words imposed, the yardstick an alignment is measured against
+  // (alignment_check.h).
+  void use_phone_loop();
 
   // Decodes `samples` (16 kHz mono, nominally in [-1, 1]) as one utterance.
   //   whole_recording = true: the cepstral mean is taken over the whole recording before the
@@ -74,6 +87,8 @@ class SphinxDecoder {
   std::unique_ptr<Handles> handles_;
   SpeechModel model_;
   bool language_model_loaded_ = false;
+  bool phone_loop_loaded_ = false;
+  void set_beams(double beam, double word_beam);
 };
 
 }  // namespace gesturegen

@@ -15,7 +15,7 @@ const char* to_string(TranscriptionMethod method) {
 
 namespace {
 
-// "word word word …" for a run of at most `limit` words.
+// "word word word …" for words [first, end), at most `limit` of them.
 std::string quoted_words(const Transcript& words, size_t first, size_t end, size_t limit = 6) {
   std::string text;
   for (size_t i = first; i < end && i < first + limit; ++i) text += (i == first ? "" : " ") + words[i].word;
@@ -23,21 +23,37 @@ std::string quoted_words(const Transcript& words, size_t first, size_t end, size
   return "\"" + text + "\"";
 }
 
-std::string mismatch_problem(const Transcription& t, const Transcript& script, const Transcript& heard) {
+std::string mismatch_problem(const AlignmentCheck& check, const Transcript& words) {
   std::vector<std::string> reasons;
-  for (const WordRun& run : t.check.unheard_script)
-    reasons.push_back(fmt::format("its words {}–{} ({}) were not heard (the audio between {:.2f} s and {:.2f} s)",
-                                  run.first + 1, run.end, quoted_words(script, run.first, run.end), run.start_s,
-                                  run.end_s));
-  for (const WordRun& run : t.check.unscripted_speech)
-    reasons.push_back(fmt::format("the audio from {:.2f} s to {:.2f} s has speech the script lacks (heard {})",
-                                  run.start_s, run.end_s, quoted_words(heard, run.first, run.end)));
-  if (reasons.empty())
-    reasons.push_back(fmt::format("only {} of its {} words ({:.0f} %) were heard in the audio", t.check.heard_words,
-                                  t.check.script_words, 100.0 * t.check.heard_share()));
+  for (const UnscriptedSpeech& s : check.unscripted_speech) {
+    std::string where = s.words_before == 0             ? "before its first word"
+                        : s.words_before >= words.size() ? "after its last word"
+                                                         : fmt::format("between its words {} and {} (\"{}\" and \"{}\")",
+                                                                       s.words_before, s.words_before + 1,
+                                                                       words[s.words_before - 1].word, words[s.words_before].word);
+    reasons.push_back(fmt::format("the audio from {:.2f} s to {:.2f} s holds {:.1f} s of speech that the script has no "
+                                  "words for ({})", s.start_s, s.end_s, s.speech_s, where));
+  }
+  constexpr size_t kMisfitsNamed = 3;
+  for (size_t i = 0; i < check.misfits.size() && i < kMisfitsNamed; ++i) {
+    const Misfit& m = check.misfits[i];
+    const std::string which = m.end_word > m.first_word
+                                  ? fmt::format("its words {}–{} ({})", m.first_word + 1, m.end_word,
+                                                quoted_words(words, m.first_word, m.end_word))
+                                  : std::string("its words");
+    reasons.push_back(fmt::format("{} do not fit the sound between {:.2f} s and {:.2f} s ({:.1f} nats per frame worse "
+                                  "than the recording's best-fitting stretches; more than {:.1f} means other words)",
+                                  which, m.start_s, m.end_s, m.excess_nats, kMostFitExcessNats));
+  }
+  if (check.misfits.size() > kMisfitsNamed)
+    reasons.push_back(fmt::format("and so do its words in {} more stretches", check.misfits.size() - kMisfitsNamed));
+  if (check.too_little_speech)
+    reasons.push_back(fmt::format("the recording holds only {:.2f} s of speech, too little for {} words", check.speech_s,
+                                  words.size()));
   std::string problem = "does not match the audio: ";
   for (size_t i = 0; i < reasons.size(); ++i) problem += (i ? "; " : "") + reasons[i];
-  return problem + ". Check that the script belongs to this recording, or leave it out to have the words recognised";
+  return problem + ". Check that the script belongs to this recording and has every sentence said, or leave it out to "
+                   "have the words recognised";
 }
 
 }  // namespace
@@ -49,8 +65,11 @@ std::vector<std::string> Transcription::summary() const {
                                   : fmt::format("recognised {} words in {:.1f} s of audio", words.size(), audio_duration_s));
     return lines;
   }
-  lines.push_back(fmt::format("aligned {} script words to {:.1f} s of audio; the recogniser confirmed {} of them ({:.0f} %)",
-                              words.size(), audio_duration_s, check.heard_words, 100.0 * check.heard_share()));
+  lines.push_back(fmt::format("aligned {} script words to {:.1f} s of audio; fit: at most {:.2f} s of speech left to "
+                              "silence (limit {:.1f} s), worst second {:.1f} nats per frame worse than the best-fitting "
+                              "(limit {:.1f})",
+                              words.size(), audio_duration_s, check.most_speech_in_silence_s, kMostSpeechInSilenceS,
+                              check.worst_excess_nats, kMostFitExcessNats));
   std::string by_rule, untimed;
   for (const AlignedWord& w : aligned) {
     if (w.source == PronunciationSource::LetterToSound) by_rule += fmt::format(" {} ({})", w.timed.word, w.phones);
@@ -76,25 +95,17 @@ Transcription transcribe_speech(const std::vector<float>& samples, const std::op
   result.method = TranscriptionMethod::Aligned;
   if (script->empty()) throw InputError(script_source, "", "has no words to align");
   const ScriptAlignment alignment = align_script(decoder, samples, *script, progress);
-  const Transcript heard = recognise_speech(decoder, samples, progress);
-  Transcript placed;
-  if (alignment.complete) {
-    for (const AlignedWord& w : alignment.words) placed.push_back(w.timed);
-  } else {
-    for (const std::string& w : *script) placed.push_back({w, 0.0, 0.0});
-  }
-  result.check = check_script(placed, heard);
-  if (!alignment.complete && result.check.matches()) {
-    // The recogniser heard the script, yet the search could not fit all of it.
+  if (!alignment.complete)
     throw InputError(script_source, "",
-                     fmt::format("could not be aligned to the audio: the search never reached its last word although "
-                                 "the recogniser heard {:.0f} % of its words. Check the script for words that are "
-                                 "not said", 100.0 * result.check.heard_share()));
-  }
-  if (!alignment.complete || !result.check.matches())
-    throw InputError(script_source, "", mismatch_problem(result, placed, heard));
+                     fmt::format("does not match the audio: its {} words cannot be fitted to the {:.1f} s of speech at "
+                                 "all (the aligner's search never reached its last word). Check that the script "
+                                 "belongs to this recording and has no sentences that were not said, or leave it out to "
+                                 "have the words recognised",
+                                 script->size(), result.audio_duration_s));
+  for (const AlignedWord& w : alignment.words) result.words.push_back(w.timed);
+  result.check = check_alignment(decoder, samples, alignment, progress);
+  if (!result.check.matches()) throw InputError(script_source, "", mismatch_problem(result.check, result.words));
   result.aligned = alignment.words;
-  result.words = placed;
   return result;
 }
 

@@ -1,6 +1,8 @@
 """`gesturegen transcribe`, the transcribe step of `generate`, and gesturegen.transcribe, on speech
-the built-in voice makes (its own word times are the truth)."""
+the built-in voice makes (its own word times are the truth) and, for recognition, on flite's
+(PocketSphinx's recogniser hears little of the built-in voice; see tests/unit/speech)."""
 import json
+import subprocess
 import unittest
 
 import numpy as np
@@ -9,7 +11,14 @@ import gesturegen
 from gesturegen_testing import SOURCE_DIR, run_cli, scratch
 from test_generate_cli import DEMO_MODEL, has_generator
 
-SENTENCE = "We point over there, and then we come back home to sit in the warm kitchen."
+# The voice speaks each of these words as one word event (no phrase folded: see voice.h).
+SENTENCE = "We point over there, and then we come back home to sit by a warm fire."
+
+
+def flite_wav(text, path):
+    """`text` spoken by flite's awb voice into the WAV `path` (Debian's flite, scripts/setup.sh)."""
+    subprocess.run(["flite", "-voice", "awb", "-t", text, "-o", str(path)], check=True)
+    return path
 
 
 class Transcribe(unittest.TestCase):
@@ -28,9 +37,11 @@ class Transcribe(unittest.TestCase):
         words = json.loads(out.read_text())
         truth = self.speech["transcript"]
         self.assertEqual([w["word"] for w in words], [w["word"] for w in truth])
-        for got, expected in zip(words, truth):  # the voice's times, to within 150 ms (see the unit tests)
-            self.assertLess(abs(got["start"] - expected["start"]), 0.15, got)
-            self.assertLess(abs(got["end"] - expected["end"]), 0.15, got)
+        # The voice's times: starts within 100 ms, ends within 200 ms (its word ends include a final
+        # stop's closure; tests/unit/speech/test_transcription.cpp measures both).
+        for got, expected in zip(words, truth):
+            self.assertLess(abs(got["start"] - expected["start"]), 0.10, got)
+            self.assertLess(abs(got["end"] - expected["end"]), 0.20, got)
         # The TextGrid reads back (through our reader) to the same words and times.
         back = gesturegen.read_transcript(str(grid))
         self.assertEqual([(w["word"], w["start"], w["end"]) for w in back],
@@ -54,12 +65,13 @@ class Transcribe(unittest.TestCase):
             self.assertLess(abs(a["start"] - b["start"]), 0.03, (a, b))
 
     def test_without_a_script_the_words_are_recognised(self):
-        out = self.dir / "heard.json"
-        result = run_cli("transcribe", "--audio", self.wav, "--out", out)
+        wav, out = flite_wav(SENTENCE, self.dir / "flite.wav"), self.dir / "heard.json"
+        result = run_cli("transcribe", "--audio", wav, "--out", out)
         self.assertIn("recognised", result.stdout)
-        heard = {w["word"] for w in json.loads(out.read_text())}
+        heard = json.loads(out.read_text())
         said = {w.strip(",.").lower() for w in SENTENCE.split()}
-        self.assertGreaterEqual(len(heard & said), len(said) // 2, heard)
+        self.assertGreaterEqual(len({w["word"] for w in heard} & said), len(said) * 2 // 3, heard)
+        self.assertEqual(heard, sorted(heard, key=lambda w: w["start"]))
 
     def test_a_script_of_other_words_is_refused_naming_it(self):
         other = self.dir / "other.txt"

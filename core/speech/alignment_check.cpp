@@ -111,7 +111,7 @@ AlignmentCheck check_alignment(const std::vector<DecodedSegment>& path, const st
 AlignmentCheck check_alignment(SphinxDecoder& decoder, const std::vector<float>& samples,
                                const ScriptAlignment& alignment, const SpeechProgress& progress) {
   decoder.use_phone_loop();
-  const DecodeResult phones = decoder.decode(samples, /*whole_recording=*/true, "checking the fit", progress);
+  const DecodeResult phones = decoder.decode(samples, "checking the fit", progress);
   Transcript words;
   for (const AlignedWord& w : alignment.words) words.push_back(w.timed);
   return check_alignment(alignment.path, phones.segments, speech_frames(samples), words);

@@ -61,7 +61,7 @@ ScriptAlignment align_script(SphinxDecoder& decoder, const std::vector<float>& s
   for (const double beam : kAlignmentBeams) {
     decoder.use_word_chain(chain, beam);
     const bool first_try = beam == kAlignmentBeams[0];
-    decoded = decoder.decode(samples, /*whole_recording=*/true, first_try ? "aligning" : "aligning (wider search)", progress);
+    decoded = decoder.decode(samples, first_try ? "aligning" : "aligning (wider search)", progress);
     spoken.clear();
     for (const DecodedSegment& segment : decoded.segments)
       if (!segment.filler) spoken.push_back(&segment);

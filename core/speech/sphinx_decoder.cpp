@@ -136,24 +136,14 @@ void SphinxDecoder::use_phone_loop() {
   if (ps_set_search(ps, kPhoneLoopSearch) < 0) throw std::runtime_error("PocketSphinx could not switch to the phone loop");
 }
 
-DecodeResult SphinxDecoder::decode(const std::vector<float>& samples, bool whole_recording, const std::string& stage,
+DecodeResult SphinxDecoder::decode(const std::vector<float>& samples, const std::string& stage,
                                    const SpeechProgress& progress) {
   ps_decoder_t* ps = handles_->decoder;
   const std::vector<int16_t> pcm = to_pcm16(samples);
   if (progress) progress(0.0, stage);
   if (ps_start_utt(ps) < 0) throw std::runtime_error("PocketSphinx could not start an utterance");
-  if (whole_recording) {
-    if (ps_process_raw(ps, pcm.data(), pcm.size(), FALSE, TRUE) < 0)
-      throw std::runtime_error("PocketSphinx failed while " + stage);
-  } else {
-    constexpr size_t kPiece = 16000;  // 1 s
-    for (size_t offset = 0; offset < pcm.size(); offset += kPiece) {
-      const size_t count = std::min(kPiece, pcm.size() - offset);
-      if (ps_process_raw(ps, pcm.data() + offset, count, FALSE, FALSE) < 0)
-        throw std::runtime_error("PocketSphinx failed while " + stage);
-      if (progress) progress(double(offset + count) / double(pcm.size()), stage);
-    }
-  }
+  if (ps_process_raw(ps, pcm.data(), pcm.size(), FALSE, TRUE) < 0)
+    throw std::runtime_error("PocketSphinx failed while " + stage);
   if (ps_end_utt(ps) < 0) throw std::runtime_error("PocketSphinx could not finish the utterance");
   if (progress) progress(1.0, stage);
 

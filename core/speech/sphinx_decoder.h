@@ -74,13 +74,12 @@ class SphinxDecoder {
   // (alignment_check.h).
   void use_phone_loop();
 
-  // Decodes `samples` (16 kHz mono, nominally in [-1, 1]) as one utterance.
-  //   whole_recording = true: the cepstral mean is taken over the whole recording before the
-  //     search (PocketSphinx's batch normalisation, the most accurate); progress is reported only
-  //     at the start and the end, since PocketSphinx searches all frames in one call.
-  //   whole_recording = false: streamed in 1 s pieces with a running mean, progress after each.
-  DecodeResult decode(const std::vector<float>& samples, bool whole_recording, const std::string& stage,
-                      const SpeechProgress& progress);
+  // Decodes `samples` (16 kHz mono, nominally in [-1, 1]) as one utterance, the cepstral mean
+  // taken over all of them before the search (PocketSphinx's batch normalisation: measured
+  // better than its running mean for alignment, 97.8 % vs 95.8 % of boundaries within 100 ms
+  // of MFA's, and for recognition, 33.8 % vs 43.8 % word error rate). PocketSphinx searches all
+  // frames in one call, so `progress` hears of the start and the end only.
+  DecodeResult decode(const std::vector<float>& samples, const std::string& stage, const SpeechProgress& progress);
 
  private:
   struct Handles;

@@ -1,7 +1,10 @@
 """Generate from speech inside Blender (the optional tier: needs a module built with the
 generator, `gesturegen.load_model`, and a model — GESTUREGEN_MODEL, else the bundled demo model).
 Checks the keys cover the speech, the sound strip is the speech, and Blender's FK of the keys
-follows the clip the add-on generated and kept on the Action (frames: test_addon_support)."""
+follows the clip the add-on generated and kept on the Action (frames: test_addon_support).
+Speech without a timed transcript is transcribed by the add-on (recognised, or typed text
+aligned) and the words it wrote beside the .blend give `gesturegen generate` the same clip."""
+import json
 import os
 import pathlib
 import subprocess
@@ -56,6 +59,50 @@ class GenerateFromSpeech(unittest.TestCase):
         with wave.open(bpy.path.abspath(strip.sound.filepath)) as speech:
             seconds = speech.getnframes() / speech.getframerate()
         self.check(arm, seconds)
+
+    def generate_from_speech(self, wav, **inputs):
+        """Generates from `wav` in a .blend saved in a fresh folder; returns the armature, the
+        words the add-on wrote beside the .blend (gesturegen_words_*.json) and the speech's seconds."""
+        folder = pathlib.Path(tempfile.mkdtemp(dir=WORK.name))
+        bpy.ops.wm.save_as_mainfile(filepath=str(folder / "scene.blend"))
+        arm = self.generate(audio_path=str(wav), **inputs)
+        words_files = list(folder.glob("gesturegen_words_*.json"))
+        self.assertEqual(len(words_files), 1, list(folder.iterdir()))
+        with wave.open(str(wav)) as speech:
+            seconds = speech.getnframes() / speech.getframerate()
+        self.check(arm, seconds)
+        return arm, words_files[0], seconds
+
+    def same_clip_as_the_cli(self, arm, wav, words_file):
+        cli = os.environ.get("GESTUREGEN_CLI")
+        if not (cli and os.path.exists(cli)):
+            return
+        out = pathlib.Path(WORK.name) / "cli.clip.json"
+        subprocess.run([cli, "generate", "--model", MODEL, "--audio", str(wav), "--transcript", str(words_file),
+                        "--out", str(out)], check=True)
+        clip, _, _ = stored_clip.load(arm.animation_data.action)
+        np.testing.assert_allclose(clip["dir_vecs"], gesturegen.read_clip(str(out))["dir_vecs"], atol=1e-5)
+
+    def test_speech_without_a_transcript_gets_its_words_recognised(self):
+        # flite's voice: the one PocketSphinx's recogniser understands (tests/unit/speech).
+        sentence = "We point over there, and then we come back home to sit by a warm fire."
+        wav = pathlib.Path(WORK.name) / "flite.wav"
+        subprocess.run(["flite", "-voice", "awb", "-t", sentence, "-o", str(wav)], check=True)
+        arm, words_file, _ = self.generate_from_speech(wav)
+        heard = {w["word"] for w in json.loads(words_file.read_text())}
+        said = {w.strip(",.").lower() for w in sentence.split()}
+        self.assertGreaterEqual(len(heard & said), len(said) * 2 // 3, heard)
+        self.same_clip_as_the_cli(arm, wav, words_file)
+
+    def test_typed_text_beside_speech_is_aligned_to_it(self):
+        sentence = "We point over there, and then we come back home to sit by a warm fire."
+        wav = pathlib.Path(WORK.name) / "voice.wav"
+        gesturegen.write_wav(str(wav), gesturegen.speak(sentence)["samples"])
+        arm, words_file, seconds = self.generate_from_speech(wav, text=sentence)
+        words = json.loads(words_file.read_text())
+        self.assertEqual([w["word"] for w in words], [w.strip(",.") for w in sentence.split()])
+        self.assertTrue(all(0 <= w["start"] < w["end"] <= seconds + 1e-6 for w in words), words)
+        self.same_clip_as_the_cli(arm, wav, words_file)
 
     @unittest.skipUnless((SHARED / "speech").is_dir(), "no shared speech samples")
     def test_real_speech_with_textgrid_matches_the_cli(self):

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "core/audio/audio_io.h"
 #include "core/audio/voice.h"
@@ -95,7 +96,9 @@ double word_error_rate(const std::vector<std::string>& reference, const std::vec
 // `text` spoken by flite's `voice` (16 kHz), through its command-line program (Debian's flite,
 // installed by scripts/setup.sh).
 std::vector<float> flite_speech(const std::string& text, const std::string& voice) {
-  const std::filesystem::path wav = test::scratch_dir("flite-" + voice) / "speech.wav";
+  // One folder per text: tests run in parallel, and each call empties its folder.
+  const std::filesystem::path wav =
+      test::scratch_dir("flite-" + voice + "-" + std::to_string(std::hash<std::string>{}(text))) / "speech.wav";
   std::vector<std::string> args{"flite", "-voice", voice, "-t", text, "-o", wav.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());

@@ -13,6 +13,7 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)  # Unicode data for the WordPiece tokenizer
 # CMU PocketSphinx 5prealpha (Debian 12) and its US-English model: alignment and recognition
 # (core/speech). pkg-config's modeldir tells where pocketsphinx-en-us put the model.
 # Debian's pocketsphinx.pc names /usr/include/sphinxbase, which does not exist (the headers are

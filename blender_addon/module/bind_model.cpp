@@ -12,6 +12,7 @@
 // unless transcribe=False: the timed words go to words_path (a temporary file when None) and
 // clip["transcription"] says what happened ({"method", "words_path", "summary"}).
 #if defined(GESTUREGEN_HAVE_MODEL)
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -24,6 +25,7 @@
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
 #include "core/speech/generation_transcript.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen::python {
 
@@ -42,6 +44,11 @@ std::filesystem::path temporary_file(const std::string& suffix) {
 }  // namespace
 
 void bind_model(py::module_& m) {
+  // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
+  // module; look there too (text_featuriser_choice.h).
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<void*>(&temporary_wav), &self) && self.dli_fname)
+    add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" / "minilm");
   py::class_<Model>(m, "Model", "A gesture model file; generate() runs it on speech.")
       .def_property_readonly("path", [](const Model& model) { return model.path.string(); })
       .def(

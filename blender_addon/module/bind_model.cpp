@@ -47,7 +47,7 @@ void bind_model(py::module_& m) {
   // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
   // module; look there too (text_featuriser_choice.h).
   Dl_info self{};
-  if (::dladdr(reinterpret_cast<void*>(&temporary_wav), &self) && self.dli_fname)
+  if (::dladdr(reinterpret_cast<void*>(&temporary_file), &self) && self.dli_fname)
     add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" / "minilm");
   py::class_<Model>(m, "Model", "A gesture model file; generate() runs it on speech.")
       .def_property_readonly("path", [](const Model& model) { return model.path.string(); })

@@ -1,5 +1,7 @@
 #include "core/speech/speech_recognition.h"
 
+#include <algorithm>
+
 #include "core/audio/audio_io.h"
 #include "core/speech/speech_activity.h"
 
@@ -37,13 +39,22 @@ std::vector<size_t> recognition_cuts(const std::vector<bool>& speech) {
 
 Transcript recognise_speech(SphinxDecoder& decoder, const std::vector<float>& samples, const SpeechProgress& progress) {
   decoder.use_language_model();
-  std::vector<size_t> bounds = recognition_cuts(speech_frames(samples));
+  const std::vector<bool> speech = speech_frames(samples);
+  std::vector<size_t> bounds = recognition_cuts(speech);
   bounds.insert(bounds.begin(), 0);
   Transcript words;
   if (progress) progress(0.0, "recognising");
   for (size_t k = 0; k < bounds.size(); ++k) {
     const size_t first = bounds[k] * kSamplesPerFrame;
     const size_t end = k + 1 < bounds.size() ? bounds[k + 1] * kSamplesPerFrame : samples.size();
+    // A piece with no frame of speech is not searched: on digital silence the batch cepstral
+    // mean leaves nothing but the search still ends in a word (measured: "dog" on 2 s of zeros).
+    const auto piece_speech_first = speech.begin() + std::ptrdiff_t(std::min(bounds[k], speech.size()));
+    const auto piece_speech_end = speech.begin() + std::ptrdiff_t(std::min(end / kSamplesPerFrame, speech.size()));
+    if (std::find(piece_speech_first, piece_speech_end, true) == piece_speech_end) {
+      if (progress) progress(double(end) / double(samples.size()), "recognising");
+      continue;
+    }
     const std::vector<float> piece(samples.begin() + std::ptrdiff_t(first), samples.begin() + std::ptrdiff_t(end));
     const DecodeResult decoded = decoder.decode(piece, "recognising", {});
     const double offset_s = double(bounds[k]) / kSpeechFramesPerSecond;

@@ -9,7 +9,8 @@
 // batch normalisation). Measured on the BEAT sample (62 s) against its MFA words: 31.8 % word
 // error rate in pieces of about 20 s, 33.8 % as one utterance, 43.8 % streamed with the running
 // mean, 36.8 % in pieces of about 6 s (too little speech for a good mean). Progress is reported
-// after each piece; memory holds one piece's search.
+// after each piece; memory holds one piece's search. A piece without a frame of speech (by
+// loudness) is not searched, so silence gives no words.
 #include <vector>
 
 #include "core/speech/sphinx_decoder.h"

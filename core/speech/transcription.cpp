@@ -1,5 +1,8 @@
 #include "core/speech/transcription.h"
 
+#include <map>
+#include <utility>
+
 #include <fmt/core.h>
 
 #include "core/audio/audio_io.h"
@@ -70,12 +73,21 @@ std::vector<std::string> Transcription::summary() const {
                               "(limit {:.1f})",
                               words.size(), audio_duration_s, check.most_speech_in_silence_s, kMostSpeechInSilenceS,
                               check.worst_excess_nats, kMostFitExcessNats));
+  // Each word pronounced by rule is named once (a long recording repeats them), with its count.
+  std::vector<std::pair<std::string, size_t>> rule_words;  // "word (PHONES)", times used; first use first
+  std::map<std::string, size_t> rule_index;
   std::string by_rule, untimed;
   for (const AlignedWord& w : aligned) {
-    if (w.source == PronunciationSource::LetterToSound) by_rule += fmt::format(" {} ({})", w.timed.word, w.phones);
+    if (w.source == PronunciationSource::LetterToSound) {
+      const std::string named = fmt::format("{} ({})", w.timed.word, w.phones);
+      const auto [at, added] = rule_index.emplace(named, rule_words.size());
+      if (added) rule_words.emplace_back(named, 0);
+      ++rule_words[at->second].second;
+    }
     if (w.source == PronunciationSource::None)
       untimed += fmt::format(" {} ({:.2f}–{:.2f} s)", w.timed.word, w.timed.start_s, w.timed.end_s);
   }
+  for (const auto& [named, count] : rule_words) by_rule += " " + named + (count > 1 ? fmt::format(" ×{}", count) : "");
   if (!by_rule.empty()) lines.push_back("not in the dictionary, pronounced by espeak-ng's rules:" + by_rule);
   if (!untimed.empty()) lines.push_back("no pronunciation, so not aligned; timed in the gap between their neighbours:" + untimed);
   return lines;

@@ -3,8 +3,6 @@
 // understands: it hears little of espeak-ng's voice), silence, scripts that do not match, and —
 // in the optional tier — real speech against its MFA alignment.
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +11,7 @@
 
 #include "core/audio/audio_io.h"
 #include "core/audio/voice.h"
+#include "core/common/child_process.h"
 #include "core/common/input_error.h"
 #include "core/speech/alignment_check.h"
 #include "core/speech/speech_model.h"
@@ -21,8 +20,6 @@
 #include "core/text/transcript_io.h"
 #include "core/text/utf8_text.h"
 #include "test_support/test_paths.h"
-
-extern char** environ;
 
 namespace gesturegen {
 namespace {
@@ -99,16 +96,8 @@ std::vector<float> flite_speech(const std::string& text, const std::string& voic
   // One folder per text: tests run in parallel, and each call empties its folder.
   const std::filesystem::path wav =
       test::scratch_dir("flite-" + voice + "-" + std::to_string(std::hash<std::string>{}(text))) / "speech.wav";
-  std::vector<std::string> args{"flite", "-voice", voice, "-t", text, "-o", wav.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, "flite", nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("cannot run flite: install it (scripts/setup.sh)");
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("flite failed");
+  const ChildResult result = run_child_process({"flite", "-voice", voice, "-t", text, "-o", wav.string()});
+  if (!result.succeeded()) throw std::runtime_error("flite " + result.describe());
   return load_audio(wav).samples;
 }
 

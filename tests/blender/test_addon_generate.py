@@ -21,11 +21,25 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import test_addon_support as support  # noqa: E402
 
 WORK = tempfile.TemporaryDirectory(prefix="gesturegen-addon-generate-")
-support.install_addon(WORK.name)
+INSTALLED = pathlib.Path(support.install_addon(WORK.name))
 from gesturegen_blender import assets, compat, native, stored_clip  # noqa: E402
 
 gesturegen = native.module()
 MODEL = os.environ.get("GESTUREGEN_MODEL") or assets.demo_model()
+
+
+def cli_environment():
+    """The environment for `gesturegen generate` to make the clip the add-on made: the add-on
+    runs the MiniLM weights its zip carries (float16, scripts/package_addon.sh), a checkout's CLI
+    would take tools/models/minilm's float32 file, and a MiniLM model's clips differ by up to
+    ~5e-4 between the two. So the CLI is pointed at the add-on's own weights."""
+    env = dict(os.environ)
+    weights = next(INSTALLED.rglob("minilm-f16.safetensors"), None)
+    if weights is not None:
+        env["GESTUREGEN_MINILM"] = str(weights)
+    return env
+
+
 SHARED = pathlib.Path(os.environ.get("GESTUREGEN_SHARED_DATA", support.SOURCE_DIR.parent / "shared" / "data"))
 
 
@@ -79,7 +93,7 @@ class GenerateFromSpeech(unittest.TestCase):
             return
         out = pathlib.Path(WORK.name) / "cli.clip.json"
         subprocess.run([cli, "generate", "--model", MODEL, "--audio", str(wav), "--transcript", str(words_file),
-                        "--out", str(out)], check=True)
+                        "--out", str(out)], check=True, env=cli_environment())
         clip, _, _ = stored_clip.load(arm.animation_data.action)
         np.testing.assert_allclose(clip["dir_vecs"], gesturegen.read_clip(str(out))["dir_vecs"], atol=1e-5)
 
@@ -118,7 +132,7 @@ class GenerateFromSpeech(unittest.TestCase):
         if cli and os.path.exists(cli):  # the same inputs through `gesturegen generate` give the same clip
             out = pathlib.Path(WORK.name) / "cli.clip.json"
             subprocess.run([cli, "generate", "--model", MODEL, "--audio", str(wav), "--transcript", str(textgrid),
-                            "--out", str(out)], check=True)
+                            "--out", str(out)], check=True, env=cli_environment())
             clip, _, _ = stored_clip.load(arm.animation_data.action)
             np.testing.assert_allclose(clip["dir_vecs"], gesturegen.read_clip(str(out))["dir_vecs"], atol=1e-5)
 

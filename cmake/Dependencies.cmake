@@ -23,6 +23,8 @@ find_package(pybind11 2.10 REQUIRED)
 
 if(GESTUREGEN_WITH_TORCH)
   find_package(Torch REQUIRED)
+  # hnswlib (header-only, libhnswlib-dev): the dictionary's approximate nearest-neighbour index.
+  find_path(HNSWLIB_INCLUDE_DIR hnswlib/hnswlib.h REQUIRED)
 endif()
 
 if(GESTUREGEN_BUILD_TESTS)

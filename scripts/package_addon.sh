@@ -2,12 +2,14 @@
 # Packages the Blender add-on as an installable zip (Preferences > Add-ons > Install...):
 #   gesturegen_blender/            the add-on (blender_addon/gesturegen_blender)
 #   gesturegen_blender/gesturegen*.so          the compiled module from BUILD_DIR/python
+#   gesturegen_blender/libgesturegen_networks.so the generator (libtorch), which the module opens
+#                                              beside itself on load_model(), when it was built
 #   gesturegen_blender/assets/rigs/default.glb the default character, when it has been made
 #   gesturegen_blender/assets/models/demo*     the demo model, when it exists
 # usage: scripts/package_addon.sh [BUILD_DIR (default build)] [OUT_ZIP (default dist/gesturegen_blender.zip)]
 # The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and links the
-# system's shared libraries (libsndfile, libsamplerate, libespeak-ng, libtorch when built with the
-# generator): the zip installs on machines with those packages (scripts/setup.sh).
+# system's shared libraries (libsndfile, libsamplerate, libespeak-ng; the networks library links
+# libtorch): the zip installs on machines with those packages (scripts/setup.sh).
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,6 +31,9 @@ addon="$staging/gesturegen_blender"
 mkdir -p "$addon"
 cp "$repo"/blender_addon/gesturegen_blender/*.py "$addon/"
 cp "${modules[0]}" "$addon/"
+if [ -f "$build/lib/libgesturegen_networks.so" ]; then
+  cp "$build/lib/libgesturegen_networks.so" "$addon/"
+fi
 if [ -f "$repo/assets/rigs/default.glb" ]; then
   mkdir -p "$addon/assets/rigs"
   cp "$repo/assets/rigs/default.glb" "$addon/assets/rigs/"

@@ -1,5 +1,6 @@
 // Python: the generator (core/generate/clip_generation.h), present when the module is built with
-// libtorch (GESTUREGEN_HAVE_MODEL).
+// libtorch (GESTUREGEN_HAVE_MODEL). It runs in libgesturegen_networks.so, opened by the first
+// load_model() (core/networks/networks_library.h): importing the module never loads libtorch.
 //   load_model(path=None) -> Model      None: $GESTUREGEN_MODEL, else assets/models/demo.safetensors
 //   Model.path                          the model file
 //   Model.generate(audio=None, transcript=None, text=None, wav_path=None) -> clip dict
@@ -19,6 +20,7 @@
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::python {
 
@@ -53,7 +55,7 @@ void bind_model(py::module_& m) {
             GeneratedClip generated;
             {
               py::gil_scoped_release release;
-              generated = generate_clip(request);
+              generated = networks().generate_clip(request);
               if (generated.speech) {
                 const std::filesystem::path wav = wav_path ? std::filesystem::path(*wav_path) : temporary_wav();
                 write_wav(wav, *generated.speech);
@@ -71,14 +73,18 @@ void bind_model(py::module_& m) {
   m.def(
       "load_model",
       [](std::optional<std::string> path) {
-        Model model{path ? std::filesystem::path(*path) : default_model_path()};
+        // Here, not at import, the networks library (libtorch) is opened: enabling the add-on
+        // and torch-free calls stay instant.
+        const NetworksLibrary& library = networks();
+        Model model{path ? std::filesystem::path(*path) : library.default_model_path()};
         if (!std::filesystem::is_regular_file(model.path))
           throw InputError(model.path.string(), "", "is not a model file (does not exist)");
         return model;
       },
       py::arg("path") = py::none(),
       "A model by path (None: $GESTUREGEN_MODEL, else the bundled assets/models/demo.safetensors). "
-      "The file is checked (format version, architecture) when generate() loads it.");
+      "Opens the networks library (libtorch) on its first call; the file is checked (format version, "
+      "architecture) when generate() loads it.");
 }
 
 }  // namespace gesturegen::python

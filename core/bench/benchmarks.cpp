@@ -1,11 +1,14 @@
 #include "core/bench/benchmarks.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <thread>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,8 +16,14 @@
 
 #include "core/audio/audio_io.h"
 #include "core/bench/flop_counter.h"
+#include "core/bench/speech_words.h"
 #include "core/data/dataset.h"
+#include "core/common/atomic_file.h"
+#include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
+#include "core/generate/long_form_generation.h"
+#include "core/skeleton/normalisation.h"
+#include "core/train/checkpoint.h"
 #include "core/model/gesture_network.h"
 #include "core/text/text_featuriser.h"
 
@@ -94,6 +103,31 @@ void generator_speed(const BenchOptions& options, nlohmann::json& report) {
   }
 }
 
+// Recall@k and first-neighbour agreement of the index against exact search. The first
+// neighbour agrees when the index names the exact search's slot, or a slot holding the very same
+// key (speech repeats itself, so a memory holds duplicate keys; exact search breaks such a tie
+// by its block order, no better a choice); first_slot_agreement counts the slot alone.
+struct IndexQuality {
+  double recall_at_k = 0, first_neighbour_agreement = 0, first_slot_agreement = 0;
+};
+IndexQuality index_quality(DictionaryNetworkImpl& dictionary, const torch::Tensor& unit_queries, int64_t k) {
+  const auto exact = dictionary.exact_nearest(unit_queries, k).first;
+  const auto indexed = dictionary.index().search(unit_queries, k).first;
+  // A slot of the exact top k counts as found when it is anywhere in the index's top k.
+  const auto found = exact.unsqueeze(2).eq(indexed.unsqueeze(1)).any(2);
+  const auto same_slot = exact.select(1, 0).eq(indexed.select(1, 0));
+  const auto same_key = dictionary.keys().index_select(0, exact.select(1, 0))
+                            .eq(dictionary.keys().index_select(0, indexed.select(1, 0)))
+                            .all(1);
+  IndexQuality quality;
+  quality.recall_at_k = found.to(torch::kFloat64).mean().item<double>();
+  quality.first_slot_agreement = same_slot.to(torch::kFloat64).mean().item<double>();
+  quality.first_neighbour_agreement = same_slot.logical_or(same_key).to(torch::kFloat64).mean().item<double>();
+  return quality;
+}
+
+// lookup[slots]: the dictionary read (query encoder, k-NN, value gather) per query, exact and
+// through the ANN index, at batch 1 and 64; the index's build time, memory and quality.
 nlohmann::json lookup_speed(const BenchOptions& options) {
   nlohmann::json out;
   std::vector<int64_t> sizes = {10'000, 199'384, 1'000'000};
@@ -105,17 +139,49 @@ nlohmann::json lookup_speed(const BenchOptions& options) {
     DictionaryNetwork dictionary(config, kTextFeatureDims, 32);
     dictionary->eval();
     torch::NoGradGuard no_grad;
+    fill_with_speech_keys(*dictionary, 1);
+    // Queries: the text of new speech's units (another stream, the generation stride).
+    const int64_t query_count = options.quick ? 200 : 2000;
+    const torch::Tensor text = speech_text_features(query_count, 30, 1'000'003);
+    auto text_batch = [&](int64_t batch, int64_t call) { return text.narrow(0, (call * batch) % (query_count - batch + 1), batch); };
     nlohmann::json entry;
+    DictionaryIndex& index = dictionary->index();
+    index.set_mode(DictionaryIndexMode::Exact);
     for (int64_t batch : {int64_t(1), int64_t(64)}) {
-      const auto queries = torch::randn({batch, kTextFeatureDims});
-      const double s = seconds_per_call([&] { (void)dictionary->lookup(queries); }, options.min_seconds);
-      entry["ms_per_query"][std::to_string(batch)] = s / double(batch) * 1e3;
+      int64_t call = 0;
+      const double s = seconds_per_call([&] { (void)dictionary->lookup(text_batch(batch, call++)); }, options.min_seconds);
+      entry["exact_ms_per_query"][std::to_string(batch)] = s / double(batch) * 1e3;
     }
-    say(options, "lookup " + std::to_string(slots) + " slots: " + entry["ms_per_query"]["1"].dump() + " ms per query (batch 1), " +
-                     entry["ms_per_query"]["64"].dump() + " (batch 64)");
+    entry["ms_per_query"] = entry["exact_ms_per_query"];  // the key of earlier reports: exact search
+    index.set_mode(DictionaryIndexMode::Indexed);
+    index.build(dictionary->keys());
+    entry["index_build_s"] = index.last_build_seconds();
+    entry["index_bytes"] = index.memory_bytes();
+    for (int64_t batch : {int64_t(1), int64_t(64)}) {
+      int64_t call = 0;
+      const double s = seconds_per_call([&] { (void)dictionary->lookup(text_batch(batch, call++)); }, options.min_seconds);
+      entry["indexed_ms_per_query"][std::to_string(batch)] = s / double(batch) * 1e3;
+    }
+    const auto queries = dictionary->lookup(text).query;
+    const IndexQuality quality = index_quality(*dictionary, queries, config.top_k);
+    entry["recall_at_k"] = quality.recall_at_k;
+    entry["first_neighbour_agreement"] = quality.first_neighbour_agreement;
+    entry["first_slot_agreement"] = quality.first_slot_agreement;
+    entry["quality_queries"] = queries.size(0);
+    say(options, "lookup " + std::to_string(slots) + " slots, ms per query at batch 1 / 64: exact " +
+                     entry["exact_ms_per_query"]["1"].dump() + " / " + entry["exact_ms_per_query"]["64"].dump() +
+                     ", indexed " + entry["indexed_ms_per_query"]["1"].dump() + " / " +
+                     entry["indexed_ms_per_query"]["64"].dump() + "; recall@" + std::to_string(config.top_k) + " " +
+                     std::to_string(quality.recall_at_k) + ", first neighbour " +
+                     std::to_string(quality.first_neighbour_agreement) + ", build " +
+                     std::to_string(index.last_build_seconds()) + " s");
     entry["slots"] = slots;
     entry["top_k"] = config.top_k;
     entry["key_dims"] = config.key_dims;
+    const DictionaryIndexSettings& settings = index.settings();
+    entry["memory"] = "speech-like text: query-encoder keys of 34-frame word windows (core/bench/speech_words.h)";
+    entry["index"] = {{"library", "hnswlib"}, {"graph_degree", settings.graph_degree},
+                      {"build_candidates", settings.build_candidates}, {"search_candidates", settings.search_candidates}};
     out[std::to_string(slots)] = entry;
   }
   return out;
@@ -141,35 +207,125 @@ MonoAudio speech_like_signal(double seconds) {
   return audio;
 }
 
-nlohmann::json end_to_end(const BenchOptions& options) {
-  constexpr double kSpeechSeconds = 60.0;
-  const auto folder = std::filesystem::temp_directory_path() / ("gesturegen-bench-" + std::to_string(getpid()));
-  std::filesystem::create_directories(folder);
-  const auto wav = folder / "speech.wav", clip = folder / "speech.clip.json";
-  write_wav(wav, speech_like_signal(kSpeechSeconds));
-  const std::string model = (options.model.empty() ? default_model_path() : options.model).string();
-  std::vector<std::string> args = {options.executable.string(), "generate", "--model", model,
-                                   "--audio", wav.string(), "--out", clip.string()};
+// Runs `args` as a child process, its stdout into `stdout_path` (empty: onto our stderr, so it
+// never mixes into `bench --json`); returns the wall seconds from fork to exit. Throws when the
+// child fails.
+double run_child(const std::vector<std::string>& args, const std::filesystem::path& stdout_path = {}) {
+  std::vector<std::string> owned = args;
   std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
+  for (auto& a : owned) argv.push_back(a.data());
   argv.push_back(nullptr);
   const auto start = Clock::now();
   const pid_t child = fork();
   if (child == 0) {
-    dup2(STDERR_FILENO, STDOUT_FILENO);  // the child's report must not mix into `bench --json` on stdout
+    const int out = stdout_path.empty() ? STDERR_FILENO : open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || dup2(out, STDOUT_FILENO) < 0) _exit(126);
     execv(argv[0], argv.data());
     _exit(127);
   }
   int status = 0;
   waitpid(child, &status, 0);
   const double wall = seconds_since(start);
-  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::exists(clip);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("bench: the child process `" + args[0] + " " + (args.size() > 1 ? args[1] : "") +
+                             " …` failed (status " + std::to_string(status) + ")");
+  return wall;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+std::filesystem::path scratch_folder() {
+  const auto folder = std::filesystem::temp_directory_path() / ("gesturegen-bench-" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+nlohmann::json end_to_end(const BenchOptions& options) {
+  constexpr double kSpeechSeconds = 60.0;
+  const auto folder = scratch_folder();
+  const auto wav = folder / "speech.wav", clip = folder / "speech.clip.json";
+  write_wav(wav, speech_like_signal(kSpeechSeconds));
+  const std::string model = (options.model.empty() ? default_model_path() : options.model).string();
+  double wall = 0;
+  try {
+    wall = run_child({options.executable.string(), "generate", "--model", model, "--audio", wav.string(), "--out",
+                      clip.string()});
+  } catch (...) {
+    std::filesystem::remove_all(folder);
+    throw;
+  }
   std::filesystem::remove_all(folder);
-  if (!ok) throw std::runtime_error("bench: the end-to-end run `" + args[0] + " generate …` failed (status " +
-                                    std::to_string(status) + ")");
   say(options, "end to end: 60 s of speech in " + std::to_string(wall) + " s (" + std::to_string(kSpeechSeconds / wall) +
                    "× real time)");
   return {{"speech_s", kSpeechSeconds}, {"wall_s", wall}, {"real_time_factor", kSpeechSeconds / wall}, {"model", model}};
+}
+
+// startup: what a subcommand that needs no network costs from process start to exit (`metrics`
+// on two short clips, and `--help`), beside what opening the networks library — libtorch's load
+// and initialisation — costs inside a fresh process (`bench --load-networks-only` times its own
+// networks() call). Medians of 5 runs each.
+nlohmann::json startup(const BenchOptions& options) {
+  constexpr int kRuns = 5;
+  const auto folder = scratch_folder();
+  const auto clip = folder / "still.clip.json", probe = folder / "probe.txt";
+  Clip still;
+  still.fps = 15.0;
+  still.frame = CoordinateFrame::Dataset;
+  still.dir_vecs = add_mean_pose(PoseSequence::Zero(45, ted10::kPoseDims));
+  write_clip(clip, still);
+  const std::string exe = options.executable.string();
+  std::vector<double> metrics, help, load, load_process;
+  try {
+    for (int run = 0; run < kRuns; ++run) {
+      metrics.push_back(run_child({exe, "metrics", "--generated", clip.string(), "--reference", clip.string(), "--json"},
+                                  folder / "metrics.json"));
+      help.push_back(run_child({exe, "--help"}, folder / "help.txt"));
+      load_process.push_back(run_child({exe, "bench", "--load-networks-only"}, probe));
+      load.push_back(std::stod(read_whole_file(probe)));
+    }
+  } catch (...) {
+    std::filesystem::remove_all(folder);
+    throw;
+  }
+  std::filesystem::remove_all(folder);
+  nlohmann::json out = {{"torch_free_subcommand_s", median(metrics)}, {"help_s", median(help)},
+                        {"libtorch_load_s", median(load)}, {"networks_process_s", median(load_process)},
+                        {"runs", kRuns}};
+  say(options, "startup: `gesturegen metrics` " + std::to_string(median(metrics)) + " s, `--help` " +
+                   std::to_string(median(help)) + " s; opening the networks library (libtorch) " +
+                   std::to_string(median(load)) + " s");
+  return out;
+}
+
+// long_form: in-process generation of 60 s of speech with the end-to-end model, warm, through
+// the sequential schedule (every unit through the whole network, one after another) and the
+// batched one (long_form_generation.h); identical = the two pose sequences are equal bit for bit.
+nlohmann::json long_form(const BenchOptions& options) {
+  constexpr double kSpeechSeconds = 60.0;
+  const std::filesystem::path model = options.model.empty() ? default_model_path() : options.model;
+  LoadedCheckpoint loaded = load_checkpoint(model);
+  GenerationInput input;
+  input.samples = speech_like_signal(kSpeechSeconds).samples;
+  const HashedTextFeaturiser featuriser;
+  PoseSequence sequential, batched;
+  const double sequential_s = seconds_per_call(
+      [&] { sequential = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Sequential); },
+      options.min_seconds);
+  const double batched_s = seconds_per_call(
+      [&] { batched = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Batched); },
+      options.min_seconds);
+  const bool identical = sequential.rows() == batched.rows() &&
+                         std::memcmp(sequential.data(), batched.data(), sizeof(float) * sequential.size()) == 0;
+  const double max_difference = sequential.rows() == batched.rows() ? (sequential - batched).cwiseAbs().maxCoeff() : -1.0;
+  say(options, "long form, 60 s of speech in process: sequential " + std::to_string(sequential_s) + " s, batched " +
+                   std::to_string(batched_s) + " s (" + std::to_string(sequential_s / batched_s) + "×), " +
+                   (identical ? "identical" : "max difference " + std::to_string(max_difference)));
+  return {{"speech_s", kSpeechSeconds}, {"sequential_s", sequential_s}, {"batched_s", batched_s},
+          {"identical", identical}, {"max_abs_difference", max_difference}, {"frames", batched.rows()},
+          {"model", model.string()}};
 }
 
 }  // namespace
@@ -180,7 +336,9 @@ nlohmann::json run_benchmarks(const BenchOptions& options) {
                        {"torch_threads", torch::get_num_threads()}};
   report["gemm"] = gemm(options);
   generator_speed(options, report);
+  report["startup"] = startup(options);
   report["lookup"] = lookup_speed(options);
+  report["long_form"] = long_form(options);
   report["end_to_end"] = end_to_end(options);
   return report;
 }

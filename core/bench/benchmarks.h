@@ -5,8 +5,15 @@
 //   segments_per_s  each backbone's preset (UNet, AST, Mixed; dynamic memory) generating
 //                   34-frame segments at batch 1 and 64, beside the generator's FLOPs per
 //                   segment and the GFLOP/s it achieves (flop_counter.h)
+//   startup         a torch-free subcommand's start-up (`gesturegen metrics`, `--help`: process
+//                   start to exit) beside the time a fresh process takes to open the networks
+//                   library, i.e. to load libtorch (core/networks/networks_library.h)
 //   lookup          the dictionary's k-NN read per query at 10 k, 199,384 (TED's training set)
-//                   and 1 M slots, batch 1 and 64 (the query encoder included)
+//                   and 1 M slots, batch 1 and 64 (the query encoder included), by exact search
+//                   and through the ANN index (dictionary_index.h), with the index's build time,
+//                   memory, recall@k and first-neighbour agreement against exact search
+//   long_form       in-process generation of 60 s of speech (warm), the sequential schedule
+//                   beside the batched one, and whether their outputs are bit for bit identical
 //   end_to_end      `gesturegen generate` on 60 s of speech in a child process: process start
 //                   to clip on disk, and the real-time factor (speech seconds per wall second)
 // Weights are the presets' initial ones (speed does not depend on trained values); the

@@ -10,13 +10,14 @@
 
 #if defined(GESTUREGEN_HAVE_MODEL)
 #include "core/bench/benchmarks.h"
+#include "core/networks/networks_library.h"
 #endif
 
 namespace gesturegen::cli {
 
 void add_bench_command(CLI::App& app) {
   struct Options {
-    bool json = false, quick = false;
+    bool json = false, quick = false, load_networks_only = false;
     std::string model, out;
     double min_seconds = 1.0;
   };
@@ -31,15 +32,22 @@ void add_bench_command(CLI::App& app) {
   sub->add_option("--min-seconds", options->min_seconds, "Repeat each measurement for at least this long (default 1)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--quick", options->quick, "Smaller sizes, no 1 M-slot lookup: a smoke run, not numbers to report");
+  // For bench's own start-up measurement: open the networks library, print the seconds it took.
+  sub->add_flag("--load-networks-only", options->load_networks_only)->group("");
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
+    if (options->load_networks_only) {
+      networks();
+      fmt::print("{:.6f}\n", networks_load_seconds());
+      return;
+    }
     BenchOptions bench;
     bench.executable = std::filesystem::read_symlink("/proc/self/exe");
     bench.model = options->model;
     bench.min_seconds = options->min_seconds;
     bench.quick = options->quick;
     bench.progress = options->json ? &std::cerr : &std::cout;
-    const nlohmann::json report = run_benchmarks(bench);
+    const nlohmann::json report = networks().run_benchmarks(bench);
     if (!options->out.empty()) write_text_atomically(options->out, report.dump(2) + "\n");
     if (options->json) fmt::print("{}\n", report.dump(2));
   });

@@ -11,6 +11,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 #include "retarget/bvh_export.h"
 #include "retarget/gltf_export.h"
 
@@ -70,9 +71,9 @@ void add_demo_command(CLI::App& app) {
     request.model = options->model;
     request.text = options->text.empty() ? bundled_sentence() : options->text;
     fmt::print("demo: speaking \"{}\"\n", *request.text);
-    GeneratedClip generated = generate_clip(request);
+    GeneratedClip generated = networks().generate_clip(request);
     const fs::path clip_path = out / "demo.clip.json";
-    const fs::path wav = save_generated_clip(clip_path, generated, request);
+    const fs::path wav = networks().save_generated_clip(clip_path, generated, request);
     fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", generated.clip.frame_count(),
                generated.clip.duration_s(), clip_path.string());
 

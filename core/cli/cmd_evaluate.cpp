@@ -8,6 +8,7 @@
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
 #include "core/train/evaluation.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -66,9 +67,9 @@ void add_evaluate_command(CLI::App& app) {
     evaluation.batch_size = options->batch_size;
     evaluation.save_clips = options->save_clips;
     evaluation.feature_model = options->feature_model;
-    const std::filesystem::path model = options->model.empty() ? default_model_path() : std::filesystem::path(options->model);
+    const std::filesystem::path model = options->model.empty() ? networks().default_model_path() : std::filesystem::path(options->model);
     auto data = Dataset::open(options->data);
-    nlohmann::json report = to_json(evaluate_model_file(model, *data, options->data, evaluation));
+    nlohmann::json report = networks().evaluation_to_json(networks().evaluate_model_file(model, *data, options->data, evaluation));
     report["model"] = model.string();
     report["data"] = options->data;
     report["split"] = options->split;

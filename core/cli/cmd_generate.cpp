@@ -6,6 +6,7 @@
 #include "core/common/input_error.h"
 #include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -33,9 +34,9 @@ void add_generate_command(CLI::App& app) {
     if (!options->transcript.empty()) request.transcript = options->transcript;
     if (!options->text.empty()) request.text = options->text;
     if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
-    GeneratedClip generated = generate_clip(request);
+    GeneratedClip generated = networks().generate_clip(request);
     const std::filesystem::path out = options->out;
-    save_generated_clip(out, generated, request);
+    networks().save_generated_clip(out, generated, request);
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),
                generated.clip.duration_s(), generated.clip.provenance["model"].get<std::string>());
   });

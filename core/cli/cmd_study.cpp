@@ -22,6 +22,7 @@
 #include "core/study/study_spec.h"
 #if defined(GESTUREGEN_HAVE_MODEL)
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 #endif
 
 namespace gesturegen::cli {
@@ -245,7 +246,7 @@ void add_plan(CLI::App& study_app) {
       request.model = options->models[i];
       request.audio = fs::path(options->audio);
       if (!options->transcript.empty()) request.transcript = fs::path(options->transcript);
-      GeneratedClip generated = generate_clip(request);
+      GeneratedClip generated = networks().generate_clip(request);
       generated.clip.audio = AudioReference{fs::absolute(options->audio).string(), 0.0};
       const fs::path clip_path = clips / (name + ".clip.json");
       write_clip(clip_path, generated.clip);

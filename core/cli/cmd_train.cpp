@@ -13,6 +13,7 @@
 #include "core/data/dataset.h"
 #include "core/model/model_config.h"
 #include "core/train/trainer.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -46,7 +47,7 @@ void add_train_command(CLI::App& app) {
                   "backbone sizes, or the encoder's tensors alone); ignored by --resume");
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
-    const ModelConfig config = read_model_config(options->config);
+    const ModelConfig config = networks().read_model_config(options->config);
     const auto data = Dataset::open(options->data);
     TrainOptions train;
     train.run_dir = options->out;
@@ -70,7 +71,7 @@ void add_train_command(CLI::App& app) {
                data->size(Split::Train), data->size(Split::Val), options->out);
     TrainResult result;
     try {
-      result = train_model(config, *data, train);
+      result = networks().train_model(config, *data, train);
     } catch (...) {
       std::signal(SIGINT, previous);
       throw;

@@ -8,6 +8,7 @@
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
 #include "core/common/input_error.h"
+#include "core/networks/networks_library.h"
 
 int main(int argc, char** argv) {
   using namespace gesturegen;
@@ -37,6 +38,10 @@ int main(int argc, char** argv) {
     return app.exit(error);
   } catch (const cli::PendingCommand& pending) {
     fmt::print(stderr, "gesturegen {}: {}\n", pending.command, pending.what());
+    return cli::kExitNotBuilt;
+  } catch (const NetworksUnavailable& error) {
+    const auto chosen = app.get_subcommands();
+    fmt::print(stderr, "gesturegen {}: {}\n", chosen.empty() ? "" : chosen.front()->get_name(), error.what());
     return cli::kExitNotBuilt;
   } catch (const InputError& error) {
     fmt::print(stderr, "gesturegen: error: {}\n", error.what());

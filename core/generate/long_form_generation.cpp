@@ -42,7 +42,67 @@ PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames) {
   return out;
 }
 
-PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input, const TextFeaturiser& featuriser) {
+namespace {
+
+// Every unit's network inputs as one batch of `units` rows: the front end, which no seed touches.
+// Seeds are zeros with mask 0 (unit 0 has none; the others' come from the unit before).
+SegmentInputs all_unit_inputs(const std::vector<float>& samples, const LogMelSpectrogram& clip_mel,
+                              const std::vector<std::string>& words, int units, int covered_frames,
+                              const TextFeaturiser& featuriser, int64_t seed_frames) {
+  SegmentInputs in;
+  in.log_mel = torch::empty({units, kMels, kSegmentMelFrames});
+  in.text_feature = torch::empty({units, kTextFeatureDims});
+  in.word_tokens = torch::empty({units, kSegmentFrames}, torch::kInt64);
+  in.audio = torch::empty({units, int64_t(kSegmentAudioSamples)});
+  in.speaker = torch::full({units}, int64_t(-1), torch::kInt64);
+  in.seed = torch::zeros({units, seed_frames, ted10::kPoseDims});
+  in.seed_mask = torch::zeros({units});
+  for (int u = 0; u < units; ++u) {
+    const int first = u * kGenerationStride;
+    const LogMelSpectrogram mel = log_mel_frames_for_segment(clip_mel, first, covered_frames, kSegmentFrames, 15.0);
+    std::memcpy(in.log_mel[u].data_ptr<float>(), mel.values.data(), sizeof(float) * kMels * kSegmentMelFrames);
+    const std::vector<std::string> unit_words(words.begin() + first, words.begin() + first + kSegmentFrames);
+    const TextFeature text = featuriser.featurise(unit_words);
+    std::memcpy(in.text_feature[u].data_ptr<float>(), text.data(), sizeof(float) * kTextFeatureDims);
+    int64_t* tokens = in.word_tokens[u].data_ptr<int64_t>();
+    for (int f = 0; f < kSegmentFrames; ++f) tokens[f] = word_token(unit_words[size_t(f)]);
+    // The same window of raw speech the dataset builder stores with a segment.
+    const size_t audio_start = size_t(std::llround(first * double(kModelSampleRate) / 15.0));
+    std::memcpy(in.audio[u].data_ptr<float>(), samples.data() + audio_start, sizeof(float) * kSegmentAudioSamples);
+  }
+  return in;
+}
+
+// Unit u's row of every input, copied into tensors of its own (batch 1, as a lone unit's are).
+SegmentInputs unit_row(const SegmentInputs& all, int u) {
+  SegmentInputs in;
+  in.log_mel = all.log_mel.narrow(0, u, 1).clone();
+  in.text_feature = all.text_feature.narrow(0, u, 1).clone();
+  in.word_tokens = all.word_tokens.narrow(0, u, 1).clone();
+  in.audio = all.audio.narrow(0, u, 1).clone();
+  in.speaker = all.speaker.narrow(0, u, 1).clone();
+  in.seed = all.seed.narrow(0, u, 1).clone();
+  in.seed_mask = all.seed_mask.narrow(0, u, 1).clone();
+  return in;
+}
+
+// Seeds unit u > 0 with the last seed_frames frames of the unit before (mask 1).
+void chain_seed(SegmentInputs& in, const torch::Tensor& previous, int64_t seed_frames) {
+  if (!previous.defined()) return;
+  in.seed = previous.narrow(1, kSegmentFrames - seed_frames, seed_frames);
+  in.seed_mask = torch::ones({1});
+}
+
+PoseSequence to_pose_sequence(const torch::Tensor& poses /* 1 × 34 × 27, contiguous */) {
+  PoseSequence unit(kSegmentFrames, ted10::kPoseDims);
+  std::memcpy(unit.data(), poses.data_ptr<float>(), sizeof(float) * unit.size());
+  return unit;
+}
+
+}  // namespace
+
+PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input, const TextFeaturiser& featuriser,
+                               UnitSchedule schedule) {
   if (input.samples.empty()) throw InputError("audio", "", "is empty: there is no speech to gesture to");
   const int frames = generated_frame_count(input.samples.size());
   const int units = unit_count(frames);
@@ -58,32 +118,30 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   torch::NoGradGuard no_grad;
   network->eval();
   const int64_t seed_frames = network->config().generator.seed_frames;
+  const SegmentInputs all = all_unit_inputs(samples, clip_mel, words, units, covered_frames, featuriser, seed_frames);
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
-  for (int u = 0; u < units; ++u) {
-    const int first = u * kGenerationStride;
-    const LogMelSpectrogram mel = log_mel_frames_for_segment(clip_mel, first, covered_frames, kSegmentFrames, 15.0);
-    SegmentInputs in;
-    in.log_mel = torch::from_blob(const_cast<float*>(mel.values.data()), {1, kMels, kSegmentMelFrames}).clone();
-    std::vector<std::string> unit_words(words.begin() + first, words.begin() + first + kSegmentFrames);
-    const TextFeature text = featuriser.featurise(unit_words);
-    in.text_feature = torch::from_blob(const_cast<float*>(text.data()), {1, kTextFeatureDims}).clone();
-    in.word_tokens = torch::empty({1, kSegmentFrames}, torch::kInt64);
-    for (int f = 0; f < kSegmentFrames; ++f) in.word_tokens[0][f] = word_token(unit_words[size_t(f)]);
-    // The same window of raw speech the dataset builder stores with a segment.
-    const size_t audio_start = size_t(std::llround(first * double(kModelSampleRate) / 15.0));
-    in.audio = torch::from_blob(samples.data() + audio_start, {1, int64_t(kSegmentAudioSamples)}).clone();
-    in.speaker = torch::full({1}, int64_t(-1), torch::kInt64);
-    in.seed = torch::zeros({1, seed_frames, ted10::kPoseDims});
-    in.seed_mask = torch::zeros({1});
-    if (previous.defined()) {
-      in.seed = previous.narrow(1, kSegmentFrames - seed_frames, seed_frames);
-      in.seed_mask = torch::ones({1});
+  if (schedule == UnitSchedule::Batched && network->generator()) {
+    // The dictionary read and the audio encoder of every unit at once; then unit by unit only
+    // what the seed reaches: the seed encoder and the decoder.
+    PoseGenerator& generator = network->generator();
+    torch::Tensor values;
+    if (network->dictionary()) values = network->dictionary()->lookup(all.text_feature).value;
+    const torch::Tensor audio_features = generator->encode_audio(all.log_mel);
+    for (int u = 0; u < units; ++u) {
+      SegmentInputs in = unit_row(all, u);
+      chain_seed(in, previous, seed_frames);
+      const torch::Tensor value = values.defined() ? values.narrow(0, u, 1) : torch::Tensor();
+      previous = generator->decode(audio_features.narrow(0, u, 1), in.seed, in.seed_mask, value).contiguous();
+      outputs.push_back(to_pose_sequence(previous));
     }
-    previous = network->generate(in).poses.contiguous();
-    PoseSequence unit(kSegmentFrames, ted10::kPoseDims);
-    std::memcpy(unit.data(), previous.data_ptr<float>(), sizeof(float) * unit.size());
-    outputs.push_back(unit);
+  } else {
+    for (int u = 0; u < units; ++u) {
+      SegmentInputs in = unit_row(all, u);
+      chain_seed(in, previous, seed_frames);
+      previous = network->generate(in).poses.contiguous();
+      outputs.push_back(to_pose_sequence(previous));
+    }
   }
   return add_mean_pose(blend_units(outputs, frames));
 }

@@ -12,6 +12,12 @@
 //   • Joins: the 4 overlapping frames are cross-faded linearly, weight (j + 1) / 5 on the new
 //     unit for overlap frame j = 0..3, so no frame jumps from one unit to the next.
 // Deterministic: the network runs in eval mode without dropout and the memory is only read.
+// Schedule: only the seed chains the units, so by default everything else — the log-Mel slices,
+// text features and words of every unit, the audio encoder and the dictionary read — runs once
+// for all units as one batch, and only the seed encoder and the decoder run unit by unit
+// (a baseline family, whose whole network reads the seed, runs each unit whole). The sequential
+// schedule (every unit through the whole network at batch 1) is the reference the batched one
+// is tested against (tests/unit/generate/test_long_form_generation.cpp) and benchmarked beside.
 #include <vector>
 
 #include "core/model/gesture_network.h"
@@ -24,6 +30,8 @@ namespace gesturegen {
 constexpr int kGenerationStride = 30;   // frames between unit starts
 constexpr int kCrossFadeFrames = 4;     // = l_seed
 
+enum class UnitSchedule { Batched, Sequential };
+
 struct GenerationInput {
   std::vector<float> samples;     // 16 kHz mono speech
   Transcript words;               // may be empty: the text side then sees pads only
@@ -34,7 +42,7 @@ int generated_frame_count(size_t sample_count);
 
 // Throws InputError("audio", …) for empty audio.
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input,
-                               const TextFeaturiser& featuriser);
+                               const TextFeaturiser& featuriser, UnitSchedule schedule = UnitSchedule::Batched);
 
 // The join rule on its own, in the model's mean-subtracted space: units (each 34 × 27) placed at
 // stride 30 with the 4-frame linear cross-fade; the result has `frames` rows.

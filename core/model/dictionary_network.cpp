@@ -20,6 +20,13 @@ DictionaryNetworkImpl::DictionaryNetworkImpl(const DictionaryConfig& config, int
 
 std::pair<torch::Tensor, torch::Tensor> DictionaryNetworkImpl::nearest(const torch::Tensor& unit_queries,
                                                                        int64_t k) const {
+  // Training reads stay exact: the memory changes after every batch (dictionary_index.h).
+  if (is_training()) return exact_nearest(unit_queries, k);
+  return index_.nearest(keys_, unit_queries, k, [&] { return exact_nearest(unit_queries, k); });
+}
+
+std::pair<torch::Tensor, torch::Tensor> DictionaryNetworkImpl::exact_nearest(const torch::Tensor& unit_queries,
+                                                                             int64_t k) const {
   torch::NoGradGuard no_grad;
   const int64_t m = keys_.size(0);
   const int64_t chunk = std::max<int64_t>(config_.lookup_chunk, k);

@@ -22,6 +22,7 @@
 
 #include <torch/torch.h>
 
+#include "core/model/dictionary_index.h"
 #include "core/model/model_config.h"
 
 namespace gesturegen {
@@ -47,10 +48,13 @@ class DictionaryNetworkImpl : public torch::nn::Module {
   torch::Tensor triplet_loss(const DictionaryLookup& lookup, const torch::Tensor& target_value) const;
   std::vector<DictionaryUpdate> update(const torch::Tensor& query, const torch::Tensor& target_value);
 
-  // The k nearest slots of unit queries (B × d) by cosine, most similar first. Scores the memory
-  // in blocks of config.lookup_chunk slots (matmul + topk per block, then a merge), so a 1 M-slot
-  // memory needs no B × m matrix.
+  // The k nearest slots of unit queries (B × d) by cosine, most similar first: in eval mode from
+  // the ANN index when it pays (dictionary_index.h), else exact_nearest.
   std::pair<torch::Tensor, torch::Tensor> nearest(const torch::Tensor& unit_queries, int64_t k) const;
+  // The exact answer, the reference: scores the memory in blocks of config.lookup_chunk slots
+  // (matmul + topk per block, then a merge), so a 1 M-slot memory needs no B × m matrix.
+  std::pair<torch::Tensor, torch::Tensor> exact_nearest(const torch::Tensor& unit_queries, int64_t k) const;
+  DictionaryIndex& index() const { return index_; }
 
   // KL(softmax(a) ‖ softmax(b)) along the last dimension.
   static torch::Tensor softmax_kl(const torch::Tensor& a, const torch::Tensor& b);
@@ -69,6 +73,7 @@ class DictionaryNetworkImpl : public torch::nn::Module {
   torch::nn::Linear query_encoder_{nullptr};
   torch::Tensor keys_, values_, ages_;
   std::mt19937_64 rng_;
+  mutable DictionaryIndex index_;   // serves eval-mode reads; rebuilds itself when keys_ change
 };
 TORCH_MODULE(DictionaryNetwork);
 

@@ -25,8 +25,16 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
 
 torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const torch::Tensor& seed,
                                          const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value) {
-  const int64_t batch = log_mel.size(0);
-  auto audio = audio_encoder_->forward(log_mel);                         // B × 34 × F
+  return decode(encode_audio(log_mel), seed, seed_mask, dictionary_value);
+}
+
+torch::Tensor PoseGeneratorImpl::encode_audio(const torch::Tensor& log_mel) {
+  return audio_encoder_->forward(log_mel);                               // B × 34 × F
+}
+
+torch::Tensor PoseGeneratorImpl::decode(const torch::Tensor& audio, const torch::Tensor& seed,
+                                        const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value) {
+  const int64_t batch = audio.size(0);
   auto mask = seed_mask.reshape({batch, 1}).to(seed.dtype());
   auto seed_in = torch::cat({seed.reshape({batch, -1}) * mask, mask}, 1);
   auto seed_features = F::leaky_relu(seed_encoder_->forward(seed_in), F::LeakyReLUFuncOptions().negative_slope(0.2));

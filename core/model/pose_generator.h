@@ -20,6 +20,13 @@ class PoseGeneratorImpl : public torch::nn::Module {
   PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */);
   torch::Tensor forward(const torch::Tensor& log_mel, const torch::Tensor& seed, const torch::Tensor& seed_mask,
                         const torch::Tensor& dictionary_value /* undefined without a dictionary */);
+  // forward() in its two halves, for long-form generation, which encodes every unit's audio in
+  // one batch and decodes unit by unit (only the seed chains the units):
+  //   encode_audio  U = E_a(log-Mel), B × 34 × audio_feature_dims
+  //   decode        D_p(V_{n1} ⊕ U ⊕ E_s(seed, mask)), B × 34 × 27
+  torch::Tensor encode_audio(const torch::Tensor& log_mel);
+  torch::Tensor decode(const torch::Tensor& audio_features, const torch::Tensor& seed, const torch::Tensor& seed_mask,
+                       const torch::Tensor& dictionary_value);
 
   std::shared_ptr<AudioEncoderImpl> audio_encoder() { return audio_encoder_; }
   torch::nn::Linear& seed_encoder() { return seed_encoder_; }

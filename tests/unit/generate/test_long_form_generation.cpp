@@ -1,8 +1,10 @@
 // Long-form generation: the join rule (stride 30, 4-frame linear cross-fade), the frame count,
-// determinism, audio-only input, unit-length output, bad input.
+// determinism, audio-only input, unit-length output, bad input, and the batched schedule giving
+// the sequential one's clip bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/common/input_error.h"
 #include "core/generate/long_form_generation.h"
@@ -68,4 +70,46 @@ TEST(LongFormGeneration, ShortAudioGivesOnlyItsFrames) {
 TEST(LongFormGeneration, EmptyAudioIsRefused) {
   GestureNetwork net(tiny());
   EXPECT_THROW(generate_gestures(net, GenerationInput{}, HashedTextFeaturiser{}), InputError);
+}
+
+namespace {
+// Both schedules on the same speech and words; returns {sequential, batched}.
+std::pair<PoseSequence, PoseSequence> both_schedules(GestureNetwork& net, double seconds) {
+  const HashedTextFeaturiser featuriser;
+  GenerationInput input;
+  input.samples = test::speechlike(seconds);
+  input.words = {{"so", 0.3, 0.5}, {"this", 0.6, 0.9}, {"is", 1.0, 1.2}, {"where", 2.4, 2.8}, {"we", 4.0, 4.2},
+                 {"start", 6.1, 6.7}, {"and", 8.8, 9.0}, {"end", 11.5, 12.0}};
+  return {generate_gestures(net, input, featuriser, UnitSchedule::Sequential),
+          generate_gestures(net, input, featuriser, UnitSchedule::Batched)};
+}
+
+// Bit for bit: the batched audio encoder and dictionary read give each unit's row exactly the
+// numbers its batch-1 pass gives (convolutions and GEMMs compute each sample's outputs alone).
+void expect_bitwise_equal(const PoseSequence& a, const PoseSequence& b, const std::string& what) {
+  ASSERT_EQ(a.rows(), b.rows()) << what;
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * size_t(a.size())), 0)
+      << what << ": largest difference " << (a - b).cwiseAbs().maxCoeff();
+}
+}  // namespace
+
+TEST(LongFormGeneration, BatchedScheduleGivesTheSequentialClipBitForBit) {
+  GestureNetwork net(tiny());
+  const auto [sequential, batched] = both_schedules(net, 13.0);  // 195 frames → 7 units
+  ASSERT_EQ(sequential.rows(), 195);
+  expect_bitwise_equal(sequential, batched, "tiny (UNet, dynamic memory)");
+}
+
+TEST(LongFormGeneration, BatchedScheduleMatchesWithoutADictionaryAndForEveryBackbone) {
+  for (AudioBackbone backbone : {AudioBackbone::UNet, AudioBackbone::AST, AudioBackbone::Mixed}) {
+    ModelConfig config = tiny();
+    config.generator.backbone = backbone;
+    GestureNetwork with_memory(config);
+    const auto [a, b] = both_schedules(with_memory, 9.0);
+    expect_bitwise_equal(a, b, to_string(backbone) + " with memory");
+    config.dictionary.enabled = false;  // the Speech2Gesture ablation
+    GestureNetwork without(config);
+    const auto [c, d] = both_schedules(without, 9.0);
+    expect_bitwise_equal(c, d, to_string(backbone) + " without memory");
+  }
 }

@@ -1,0 +1,140 @@
+#include "core/model/dictionary_index.h"
+
+#include <chrono>
+#include <cstdlib>
+
+// hnswlib defines non-inline functions in its headers: this must stay the one file including it.
+#include <hnswlib/hnswlib.h>
+
+#include "core/common/input_error.h"
+
+namespace gesturegen {
+
+DictionaryIndexMode dictionary_index_mode_from_environment() {
+  const char* value = std::getenv("GESTUREGEN_DICTIONARY_INDEX");
+  if (!value || !*value) return DictionaryIndexMode::Auto;
+  const std::string mode = value;
+  if (mode == "auto") return DictionaryIndexMode::Auto;
+  if (mode == "exact") return DictionaryIndexMode::Exact;
+  if (mode == "indexed") return DictionaryIndexMode::Indexed;
+  throw InputError("GESTUREGEN_DICTIONARY_INDEX", "", "is '" + mode + "'; use auto, exact or indexed");
+}
+
+struct DictionaryIndex::Graph {
+  Graph(int64_t dims, int64_t slots, const DictionaryIndexSettings& settings)
+      : space(size_t(dims)),
+        hnsw(&space, size_t(slots), size_t(settings.graph_degree), size_t(settings.build_candidates),
+             /*random_seed=*/1) {}
+  hnswlib::InnerProductSpace space;  // distance 1 − q·key: the closest is the most similar
+  hnswlib::HierarchicalNSW<float> hnsw;
+};
+
+DictionaryIndex::DictionaryIndex(DictionaryIndexMode mode, DictionaryIndexSettings settings)
+    : mode_(mode), settings_(settings) {}
+
+DictionaryIndex::~DictionaryIndex() = default;
+
+DictionaryIndex::DictionaryIndex(const DictionaryIndex& other) : mode_(other.mode_), settings_(other.settings_) {}
+
+DictionaryIndex& DictionaryIndex::operator=(const DictionaryIndex& other) {
+  if (this != &other) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    mode_ = other.mode_;
+    settings_ = other.settings_;
+    graph_.reset();
+    built_for_ = exact_for_ = {};
+    exact_seconds_ = 0;
+  }
+  return *this;
+}
+
+DictionaryIndex::KeysStamp DictionaryIndex::stamp_of(const torch::Tensor& keys) {
+  return {keys.data_ptr(), keys.size(0), keys.size(1), keys._version()};
+}
+
+bool DictionaryIndex::current_for(const torch::Tensor& keys) const {
+  return graph_ && built_for_ == stamp_of(keys);
+}
+
+int64_t DictionaryIndex::memory_bytes() const {
+  if (!graph_) return 0;
+  const auto& h = graph_->hnsw;
+  int64_t bytes = int64_t(h.max_elements_ * h.size_data_per_element_);     // bottom layer: links, key, label
+  for (size_t i = 0; i < h.cur_element_count; ++i)                          // upper layers' links
+    bytes += int64_t(h.element_levels_[i]) * int64_t(h.size_links_per_element_);
+  return bytes;
+}
+
+void DictionaryIndex::build(const torch::Tensor& keys) {
+  const auto start = std::chrono::steady_clock::now();
+  const torch::Tensor rows = keys.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+  const int64_t m = rows.size(0), d = rows.size(1);
+  auto graph = std::make_unique<Graph>(d, m, settings_);
+  const float* data = rows.data_ptr<float>();
+  // One thread, in slot order: the graph depends on the keys alone, so answers are reproducible.
+  for (int64_t slot = 0; slot < m; ++slot) graph->hnsw.addPoint(data + slot * d, hnswlib::labeltype(slot));
+  graph->hnsw.setEf(size_t(settings_.search_candidates));
+  graph_ = std::move(graph);
+  built_for_ = stamp_of(keys);
+  last_build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++builds_;
+}
+
+std::pair<torch::Tensor, torch::Tensor> DictionaryIndex::search(const torch::Tensor& unit_queries, int64_t k) const {
+  const torch::Tensor queries = unit_queries.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+  const int64_t batch = queries.size(0), d = queries.size(1);
+  const int64_t slots = int64_t(graph_->hnsw.cur_element_count);
+  k = std::min(k, slots);
+  torch::Tensor indices = torch::full({batch, k}, int64_t(-1), torch::kInt64);  // −1: no answer
+  torch::Tensor similarities = torch::empty({batch, k}, torch::kFloat32);
+  const float* q = queries.data_ptr<float>();
+  int64_t* out_index = indices.data_ptr<int64_t>();
+  float* out_similarity = similarities.data_ptr<float>();
+  // Searches only read the graph, so queries run in parallel (libtorch's intra-op threads).
+  at::parallel_for(0, batch, 1, [&](int64_t begin, int64_t end) {
+    for (int64_t b = begin; b < end; ++b) {
+      auto found = graph_->hnsw.searchKnn(q + b * d, size_t(k));  // a max-heap: farthest on top
+      while (int64_t(found.size()) > k) found.pop();
+      for (int64_t j = int64_t(found.size()) - 1; j >= 0; --j) {
+        out_index[b * k + j] = int64_t(found.top().second);
+        out_similarity[b * k + j] = 1.0f - found.top().first;
+        found.pop();
+      }
+    }
+  });
+  return {indices.to(unit_queries.device()), similarities.to(unit_queries.device())};
+}
+
+bool DictionaryIndex::build_pays(int64_t slots) const {
+  if (mode_ == DictionaryIndexMode::Indexed) return true;
+  if (mode_ == DictionaryIndexMode::Exact || slots < kMinIndexedSlots) return false;
+  const double per_slot = builds_ > 0 && built_for_.rows > 0 ? last_build_seconds_ / double(built_for_.rows)
+                                                             : settings_.assumed_build_seconds_per_slot;
+  return exact_seconds_ > per_slot * double(slots);
+}
+
+std::pair<torch::Tensor, torch::Tensor> DictionaryIndex::nearest(const torch::Tensor& keys,
+                                                                 const torch::Tensor& unit_queries, int64_t k,
+                                                                 const ExactSearch& exact) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const KeysStamp now = stamp_of(keys);
+  if (!(exact_for_ == now)) {  // the memory changed: the rent paid so far was for other keys
+    exact_for_ = now;
+    exact_seconds_ = 0;
+  }
+  if (mode_ != DictionaryIndexMode::Exact) {
+    if (!current_for(keys) && build_pays(keys.size(0))) build(keys);
+    if (current_for(keys)) {
+      auto answer = search(unit_queries, k);
+      // A graph walk that found fewer than k slots (never seen; possible in a disconnected
+      // graph) is not an answer: exact search gives it.
+      if (answer.first.size(1) == k && answer.first.min().item<int64_t>() >= 0) return answer;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto answer = exact();
+  exact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return answer;
+}
+
+}  // namespace gesturegen

@@ -1,0 +1,64 @@
+#pragma once
+// The neural half of gesturegen — everything that runs libtorch (core/model, train, generate,
+// bench) — is a shared library, libgesturegen_networks.so, that the CLI and the Python module
+// open on first use. Loading libtorch costs most of a second (its operator registry initialises
+// at load), so the subcommands and Python calls that never run a network (metrics, retarget,
+// export-*, rig, figure, study, reading clips) start without it.
+//
+// The library is looked for beside the binary that calls networks() (the add-on zip carries it
+// next to the Python module) and in ../lib from there (the build tree: bin/gesturegen and
+// python/gesturegen*.so beside lib/). Only the torch-free headers below cross the boundary, so
+// no caller ever sees a tensor.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "core/bench/benchmarks.h"
+#include "core/generate/clip_generation.h"
+#include "core/model/model_config.h"
+#include "core/train/evaluation.h"
+#include "core/train/trainer.h"
+
+namespace gesturegen {
+
+// Bumped whenever the table or a type that crosses it changes, so a stale library is refused.
+constexpr int kNetworksAbiVersion = 1;
+constexpr const char* kNetworksLibraryName = "libgesturegen_networks.so";
+
+// One entry per function of the torch-free headers that the CLI and the Python module call.
+struct NetworksLibrary {
+  int abi_version = 0;
+  const char* gesturegen_version = nullptr;
+  std::filesystem::path (*default_model_path)() = nullptr;
+  GeneratedClip (*generate_clip)(const ClipRequest&) = nullptr;
+  std::filesystem::path (*save_generated_clip)(const std::filesystem::path&, GeneratedClip&, const ClipRequest&) = nullptr;
+  ModelConfig (*read_model_config)(const std::filesystem::path&) = nullptr;
+  TrainResult (*train_model)(const ModelConfig&, const Dataset&, const TrainOptions&) = nullptr;
+  EvaluationReport (*evaluate_model_file)(const std::filesystem::path&, const Dataset&, const std::filesystem::path&,
+                                          const EvaluationOptions&) = nullptr;
+  nlohmann::json (*evaluation_to_json)(const EvaluationReport&) = nullptr;
+  nlohmann::json (*run_benchmarks)(const BenchOptions&) = nullptr;
+};
+
+// This build has no networks library (GESTUREGEN_WITH_TORCH=OFF), or it cannot be opened. The
+// CLI exits 3 on it, as for any subcommand the build lacks.
+class NetworksUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Opens the library on the first call (thread-safe; later calls return the same table).
+// Throws NetworksUnavailable naming the paths tried and dlopen's reason.
+const NetworksLibrary& networks();
+
+// Whether networks() has opened the library in this process.
+bool networks_loaded();
+
+// Seconds the first networks() call of this process spent opening the library (libtorch's
+// load and initialisation); 0 before it.
+double networks_load_seconds();
+
+}  // namespace gesturegen
+
+// The library's one exported symbol: the table above (the ABI check is the caller's).
+extern "C" const gesturegen::NetworksLibrary* gesturegen_networks_library();

@@ -1,0 +1,171 @@
+// The dictionary's ANN index (dictionary_index.h) against exact search: recall@k and the first
+// neighbour on random unit keys, the value the generator reads, a rebuild after the memory
+// changes, exact search for small memories, training reads and a build that has not paid yet.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "core/bench/speech_words.h"
+#include "core/common/input_error.h"
+#include "core/model/dictionary_index.h"
+#include "core/model/dictionary_network.h"
+
+using namespace gesturegen;
+
+namespace {
+
+torch::Tensor unit_rows(int64_t rows, int64_t dims, uint64_t seed) {
+  auto generator = at::detail::createCPUGenerator(seed);
+  return torch::nn::functional::normalize(torch::randn({rows, dims}, generator),
+                                          torch::nn::functional::NormalizeFuncOptions().dim(1));
+}
+
+// Exact top-k by brute force, written independently of DictionaryNetworkImpl::exact_nearest.
+torch::Tensor brute_force_top_k(const torch::Tensor& keys, const torch::Tensor& queries, int64_t k) {
+  return std::get<1>(queries.matmul(keys.t()).topk(k, 1, true, true));
+}
+
+double recall(const torch::Tensor& exact, const torch::Tensor& found) {
+  return exact.unsqueeze(2).eq(found.unsqueeze(1)).any(2).to(torch::kFloat64).mean().item<double>();
+}
+
+double first_agreement(const torch::Tensor& exact, const torch::Tensor& found) {
+  return exact.select(1, 0).eq(found.select(1, 0)).to(torch::kFloat64).mean().item<double>();
+}
+
+DictionaryNetwork memory_of(int64_t slots, int64_t key_dims = 128, int64_t top_k = 16) {
+  DictionaryConfig config;
+  config.memory_size = slots;
+  config.key_dims = key_dims;
+  config.top_k = top_k;
+  DictionaryNetwork dictionary(config, 384, 32);
+  dictionary->eval();
+  return dictionary;
+}
+
+}  // namespace
+
+TEST(DictionaryIndex, RecallAndFirstNeighbourOnRandomUnitKeys) {
+  // Random directions in 16-d. (In 128-d random directions have no neighbourhoods at all, and
+  // no index beats a full scan there: docs/model.md. The memory's real keys are tested below.)
+  const auto keys = unit_rows(20'000, 16, 3);
+  const auto queries = unit_rows(400, 16, 4);
+  DictionaryIndex index(DictionaryIndexMode::Indexed);
+  index.build(keys);
+  ASSERT_TRUE(index.current_for(keys));
+  const auto [found, similarities] = index.search(queries, 16);
+  const auto exact = brute_force_top_k(keys, queries, 16);
+  EXPECT_GE(recall(exact, found), 0.95);
+  EXPECT_GE(first_agreement(exact, found), 0.99);
+  // Answers come most similar first, with the cosine of the slot they name.
+  const auto cosines = (queries.unsqueeze(1) * keys.index_select(0, found.reshape(-1)).reshape({400, 16, 16})).sum(2);
+  EXPECT_TRUE(torch::allclose(similarities, cosines, 1e-5, 1e-5));
+  EXPECT_TRUE(similarities.slice(1, 0, 15).ge(similarities.slice(1, 1, 16)).all().item<bool>());
+  EXPECT_GT(index.memory_bytes(), 20'000 * 16 * 4);  // it holds a copy of the keys and the links
+}
+
+TEST(DictionaryIndex, TheSameKeysGiveTheSameAnswers) {
+  const auto keys = unit_rows(5'000, 64, 5);
+  const auto queries = unit_rows(100, 64, 6);
+  DictionaryIndex a(DictionaryIndexMode::Indexed), b(DictionaryIndexMode::Indexed);
+  a.build(keys);
+  b.build(keys);
+  EXPECT_TRUE(torch::equal(a.search(queries, 8).first, b.search(queries, 8).first));
+}
+
+TEST(DictionaryIndex, TheGeneratorReadsTheExactFirstNeighboursValue) {
+  // A memory of speech text (query-encoder keys of word windows), read with the text of new speech.
+  DictionaryNetwork dictionary = memory_of(6'000);
+  fill_with_speech_keys(*dictionary, 2);
+  dictionary->index() = DictionaryIndex(DictionaryIndexMode::Indexed);
+  torch::NoGradGuard no_grad;
+  const DictionaryLookup indexed = dictionary->lookup(speech_text_features(300, 30, 77));
+  EXPECT_EQ(dictionary->index().builds(), 1);
+  const auto exact = dictionary->exact_nearest(indexed.query, 16).first;
+  EXPECT_GE(recall(exact, indexed.neighbours), 0.95);
+  // The first neighbour is exact search's slot, or one holding the same key (a duplicate text).
+  const auto first = indexed.neighbours.select(1, 0), exact_first = exact.select(1, 0);
+  const auto same = first.eq(exact_first).logical_or(
+      dictionary->keys().index_select(0, first).eq(dictionary->keys().index_select(0, exact_first)).all(1));
+  EXPECT_GE(same.to(torch::kFloat64).mean().item<double>(), 0.99);
+  // V_{n1} is the value of the index's first neighbour.
+  EXPECT_TRUE(torch::equal(indexed.value, dictionary->values().index_select(0, first)));
+}
+
+TEST(DictionaryIndex, RebuildsAfterTheMemoryChanges) {
+  DictionaryNetwork dictionary = memory_of(2'000, 32, 4);
+  dictionary->index() = DictionaryIndex(DictionaryIndexMode::Indexed);
+  torch::NoGradGuard no_grad;
+  const auto text = torch::randn({1, 384}, at::detail::createCPUGenerator(9));
+  const DictionaryLookup before = dictionary->lookup(text);
+  EXPECT_EQ(dictionary->index().builds(), 1);
+  dictionary->lookup(text);
+  EXPECT_EQ(dictionary->index().builds(), 1) << "an unchanged memory is not rebuilt";
+  // An update writes the query into a slot (a negative: no random value is near a target whose
+  // softmax is one-hot), so the next read must see it as its first neighbour, at cosine 1.
+  torch::Tensor target = torch::zeros({1, 32});
+  target[0][0] = 100.0;
+  const auto updates = dictionary->update(before.query, target);
+  ASSERT_EQ(updates.size(), 1u);
+  ASSERT_FALSE(updates[0].positive);
+  EXPECT_FALSE(dictionary->index().current_for(dictionary->keys()));
+  const DictionaryLookup after = dictionary->lookup(text);
+  EXPECT_EQ(dictionary->index().builds(), 2);
+  EXPECT_EQ(after.neighbours[0][0].item<int64_t>(), updates[0].slot);
+  EXPECT_NEAR(after.similarities[0][0].item<float>(), 1.0f, 1e-5);
+  // A write from outside (as a checkpoint load does) moves the version counter too.
+  dictionary->keys().copy_(torch::nn::functional::normalize(torch::randn({2'000, 32}),
+                                                            torch::nn::functional::NormalizeFuncOptions().dim(1)));
+  EXPECT_FALSE(dictionary->index().current_for(dictionary->keys()));
+  dictionary->lookup(text);
+  EXPECT_EQ(dictionary->index().builds(), 3);
+}
+
+TEST(DictionaryIndex, SmallMemoriesAndTrainingReadsUseExactSearch) {
+  torch::NoGradGuard no_grad;
+  const auto text = torch::randn({20, 384}, at::detail::createCPUGenerator(10));
+  DictionaryNetwork small = memory_of(DictionaryIndex::kMinIndexedSlots - 1, 32, 8);
+  small->index() = DictionaryIndex(DictionaryIndexMode::Auto,
+                                   DictionaryIndexSettings{16, 200, 128, /*assumed_build_seconds_per_slot=*/0.0});
+  for (int i = 0; i < 3; ++i) {
+    const DictionaryLookup read = small->lookup(text);
+    EXPECT_TRUE(torch::equal(read.neighbours, small->exact_nearest(read.query, 8).first));
+  }
+  EXPECT_EQ(small->index().builds(), 0) << "a small memory is read exactly";
+
+  DictionaryNetwork large = memory_of(DictionaryIndex::kMinIndexedSlots, 32, 8);
+  large->index() = DictionaryIndex(DictionaryIndexMode::Indexed);
+  large->train();
+  const DictionaryLookup training = large->lookup(text);
+  EXPECT_EQ(large->index().builds(), 0) << "a training read is exact: the memory changes every batch";
+  EXPECT_TRUE(torch::equal(training.neighbours, large->exact_nearest(training.query, 8).first));
+}
+
+TEST(DictionaryIndex, AutoModeBuildsOnceTheExactReadsHaveCostABuild) {
+  torch::NoGradGuard no_grad;
+  const auto text = torch::randn({4, 384}, at::detail::createCPUGenerator(11));
+  DictionaryNetwork expensive = memory_of(DictionaryIndex::kMinIndexedSlots, 32, 8);
+  // A build assumed to cost an hour is never worth it for a few reads.
+  expensive->index() = DictionaryIndex(DictionaryIndexMode::Auto, DictionaryIndexSettings{16, 200, 128, 3600.0 / 32'768});
+  for (int i = 0; i < 3; ++i) expensive->lookup(text);
+  EXPECT_EQ(expensive->index().builds(), 0);
+  // A build assumed free pays after the first exact read.
+  DictionaryNetwork cheap = memory_of(DictionaryIndex::kMinIndexedSlots, 32, 8);
+  cheap->index() = DictionaryIndex(DictionaryIndexMode::Auto, DictionaryIndexSettings{16, 200, 128, 0.0});
+  cheap->lookup(text);
+  EXPECT_EQ(cheap->index().builds(), 0) << "the first read after a change is exact";
+  cheap->lookup(text);
+  EXPECT_EQ(cheap->index().builds(), 1);
+  EXPECT_TRUE(cheap->index().current_for(cheap->keys()));
+}
+
+TEST(DictionaryIndex, ModeComesFromTheEnvironment) {
+  ::setenv("GESTUREGEN_DICTIONARY_INDEX", "exact", 1);
+  EXPECT_EQ(dictionary_index_mode_from_environment(), DictionaryIndexMode::Exact);
+  ::setenv("GESTUREGEN_DICTIONARY_INDEX", "indexed", 1);
+  EXPECT_EQ(dictionary_index_mode_from_environment(), DictionaryIndexMode::Indexed);
+  ::setenv("GESTUREGEN_DICTIONARY_INDEX", "fast", 1);
+  EXPECT_THROW(dictionary_index_mode_from_environment(), InputError);
+  ::unsetenv("GESTUREGEN_DICTIONARY_INDEX");
+  EXPECT_EQ(dictionary_index_mode_from_environment(), DictionaryIndexMode::Auto);
+}

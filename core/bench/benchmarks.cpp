@@ -302,7 +302,8 @@ nlohmann::json startup(const BenchOptions& options) {
 
 // long_form: in-process generation of 60 s of speech with the end-to-end model, warm, through
 // the sequential schedule (every unit through the whole network, one after another) and the
-// batched one (long_form_generation.h); identical = the two pose sequences are equal bit for bit.
+// batched one (long_form_generation.h); identical = the two clips agree to kScheduleTolerance
+// (float32 rounding of batched kernels), bitwise = bit for bit.
 nlohmann::json long_form(const BenchOptions& options) {
   constexpr double kSpeechSeconds = 60.0;
   const std::filesystem::path model = options.model.empty() ? default_model_path() : options.model;
@@ -317,14 +318,16 @@ nlohmann::json long_form(const BenchOptions& options) {
   const double batched_s = seconds_per_call(
       [&] { batched = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Batched); },
       options.min_seconds);
-  const bool identical = sequential.rows() == batched.rows() &&
-                         std::memcmp(sequential.data(), batched.data(), sizeof(float) * sequential.size()) == 0;
-  const double max_difference = sequential.rows() == batched.rows() ? (sequential - batched).cwiseAbs().maxCoeff() : -1.0;
+  const bool same_length = sequential.rows() == batched.rows();
+  const bool bitwise = same_length && std::memcmp(sequential.data(), batched.data(), sizeof(float) * sequential.size()) == 0;
+  const double max_difference = same_length ? double((sequential - batched).cwiseAbs().maxCoeff()) : -1.0;
+  const bool identical = same_length && max_difference <= kScheduleTolerance;
   say(options, "long form, 60 s of speech in process: sequential " + std::to_string(sequential_s) + " s, batched " +
                    std::to_string(batched_s) + " s (" + std::to_string(sequential_s / batched_s) + "×), " +
-                   (identical ? "identical" : "max difference " + std::to_string(max_difference)));
+                   (identical ? "identical" : "NOT identical") + " (max difference " + std::to_string(max_difference) + ")");
   return {{"speech_s", kSpeechSeconds}, {"sequential_s", sequential_s}, {"batched_s", batched_s},
-          {"identical", identical}, {"max_abs_difference", max_difference}, {"frames", batched.rows()},
+          {"identical", identical}, {"bitwise", bitwise}, {"max_abs_difference", max_difference},
+          {"tolerance", kScheduleTolerance}, {"frames", batched.rows()},
           {"model", model.string()}};
 }
 

@@ -17,7 +17,10 @@
 // for all units as one batch, and only the seed encoder and the decoder run unit by unit
 // (a baseline family, whose whole network reads the seed, runs each unit whole). The sequential
 // schedule (every unit through the whole network at batch 1) is the reference the batched one
-// is tested against (tests/unit/generate/test_long_form_generation.cpp) and benchmarked beside.
+// is tested against (tests/unit/generate/test_long_form_generation.cpp) and benchmarked beside:
+// the clips agree to kScheduleTolerance, not bit for bit, because a batched convolution or GEMM
+// sums in another order than a batch-1 one, which moves the last bit or two of a float (measured
+// differences ≤ 4e-7; the tolerance is 25× that, 0.0006° on a unit vector).
 #include <vector>
 
 #include "core/model/gesture_network.h"
@@ -29,6 +32,7 @@ namespace gesturegen {
 
 constexpr int kGenerationStride = 30;   // frames between unit starts
 constexpr int kCrossFadeFrames = 4;     // = l_seed
+constexpr float kScheduleTolerance = 1e-5f;  // largest |batched − sequential| of a unit dir-vec
 
 enum class UnitSchedule { Batched, Sequential };
 

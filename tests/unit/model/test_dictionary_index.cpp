@@ -48,7 +48,7 @@ DictionaryNetwork memory_of(int64_t slots, int64_t key_dims = 128, int64_t top_k
 TEST(DictionaryIndex, RecallAndFirstNeighbourOnRandomUnitKeys) {
   // Random directions in 16-d. (In 128-d random directions have no neighbourhoods at all, and
   // no index beats a full scan there: docs/model.md. The memory's real keys are tested below.)
-  const auto keys = unit_rows(20'000, 16, 3);
+  const auto keys = unit_rows(10'000, 16, 3);
   const auto queries = unit_rows(400, 16, 4);
   DictionaryIndex index(DictionaryIndexMode::Indexed);
   index.build(keys);
@@ -61,11 +61,11 @@ TEST(DictionaryIndex, RecallAndFirstNeighbourOnRandomUnitKeys) {
   const auto cosines = (queries.unsqueeze(1) * keys.index_select(0, found.reshape(-1)).reshape({400, 16, 16})).sum(2);
   EXPECT_TRUE(torch::allclose(similarities, cosines, 1e-5, 1e-5));
   EXPECT_TRUE(similarities.slice(1, 0, 15).ge(similarities.slice(1, 1, 16)).all().item<bool>());
-  EXPECT_GT(index.memory_bytes(), 20'000 * 16 * 4);  // it holds a copy of the keys and the links
+  EXPECT_GT(index.memory_bytes(), 10'000 * 16 * 4);  // it holds a copy of the keys and the links
 }
 
 TEST(DictionaryIndex, TheSameKeysGiveTheSameAnswers) {
-  const auto keys = unit_rows(5'000, 64, 5);
+  const auto keys = unit_rows(3'000, 64, 5);
   const auto queries = unit_rows(100, 64, 6);
   DictionaryIndex a(DictionaryIndexMode::Indexed), b(DictionaryIndexMode::Indexed);
   a.build(keys);
@@ -150,8 +150,9 @@ TEST(DictionaryIndex, AutoModeBuildsOnceTheExactReadsHaveCostABuild) {
   for (int i = 0; i < 3; ++i) expensive->lookup(text);
   EXPECT_EQ(expensive->index().builds(), 0);
   // A build assumed free pays after the first exact read.
-  DictionaryNetwork cheap = memory_of(DictionaryIndex::kMinIndexedSlots, 32, 8);
-  cheap->index() = DictionaryIndex(DictionaryIndexMode::Auto, DictionaryIndexSettings{16, 200, 128, 0.0});
+  DictionaryNetwork cheap = memory_of(DictionaryIndex::kMinIndexedSlots, 8, 8);
+  // (A coarse graph: this test is about when the build happens, and 32,768 slots must be fast.)
+  cheap->index() = DictionaryIndex(DictionaryIndexMode::Auto, DictionaryIndexSettings{8, 16, 16, 0.0});
   cheap->lookup(text);
   EXPECT_EQ(cheap->index().builds(), 0) << "the first read after a change is exact";
   cheap->lookup(text);

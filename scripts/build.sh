@@ -12,10 +12,12 @@ all_venvs_made() {  # each pinned requirements file has its venv, made from that
   done
 }
 
-if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev >/dev/null 2>&1 \
+if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev libutf8proc-dev >/dev/null 2>&1 \
    || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]] \
    || ! all_venvs_made; then
   scripts/setup.sh
+elif [[ ! -f tools/models/minilm/SOURCE ]]; then
+  scripts/setup_minilm.sh   # the MiniLM weights alone (a checkout made before they were part of set-up)
 fi
 
 jobs=${GESTUREGEN_JOBS:-$(nproc)}

@@ -9,6 +9,7 @@
 // provenance. With text, the built-in voice speaks it and its WAV is written to wav_path (a
 // temporary file when None); clip["audio"] is that path. Exactly one of audio / text.
 #if defined(GESTUREGEN_HAVE_MODEL)
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -38,6 +39,20 @@ std::filesystem::path temporary_wav() {
 
 }  // namespace
 
+const NetworksLibrary& python_networks() {
+  static const NetworksLibrary& library = [] () -> const NetworksLibrary& {
+    const NetworksLibrary& opened = networks();
+    // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
+    // module; look there too (text_featuriser_choice.h).
+    Dl_info self{};
+    if (::dladdr(reinterpret_cast<void*>(&temporary_wav), &self) && self.dli_fname)
+      opened.add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" /
+                                      "minilm");
+    return opened;
+  }();
+  return library;
+}
+
 void bind_model(py::module_& m) {
   py::class_<Model>(m, "Model", "A gesture model file; generate() runs it on speech.")
       .def_property_readonly("path", [](const Model& model) { return model.path.string(); })
@@ -55,7 +70,7 @@ void bind_model(py::module_& m) {
             GeneratedClip generated;
             {
               py::gil_scoped_release release;
-              generated = networks().generate_clip(request);
+              generated = python_networks().generate_clip(request);
               if (generated.speech) {
                 const std::filesystem::path wav = wav_path ? std::filesystem::path(*wav_path) : temporary_wav();
                 write_wav(wav, *generated.speech);
@@ -75,7 +90,7 @@ void bind_model(py::module_& m) {
       [](std::optional<std::string> path) {
         // Here, not at import, the networks library (libtorch) is opened: enabling the add-on
         // and torch-free calls stay instant.
-        const NetworksLibrary& library = networks();
+        const NetworksLibrary& library = python_networks();
         Model model{path ? std::filesystem::path(*path) : library.default_model_path()};
         if (!std::filesystem::is_regular_file(model.path))
           throw InputError(model.path.string(), "", "is not a model file (does not exist)");

@@ -9,6 +9,10 @@
 #include "core/data/clip.h"
 #include "core/skeleton/pose_sequence.h"
 
+namespace gesturegen {
+struct NetworksLibrary;
+}
+
 namespace gesturegen::python {
 
 namespace py = pybind11;
@@ -32,5 +36,11 @@ py::dict clip_to_dict(Clip&& clip);
 
 // A 1-D float32 array that owns `values` (moved in; no copy).
 py::array_t<float> to_numpy(std::vector<float>&& values);
+
+#if defined(GESTUREGEN_HAVE_MODEL)
+// The networks library (core/networks/networks_library.h), opened on the first call — never at
+// import — with the MiniLM weights beside this module registered (bind_model.cpp).
+const gesturegen::NetworksLibrary& python_networks();
+#endif
 
 }  // namespace gesturegen::python

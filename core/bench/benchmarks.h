@@ -13,7 +13,10 @@
 //                   and through the ANN index (dictionary_index.h), with the index's build time,
 //                   memory, recall@k and first-neighbour agreement against exact search
 //   long_form       in-process generation of 60 s of speech (warm), the sequential schedule
-//                   beside the batched one, and whether their outputs are bit for bit identical
+//                   beside the batched one, and whether their clips agree (kScheduleTolerance)
+//   text_features   featurising a 2 s unit's words, hashed and MiniLM (when its weights are
+//                   installed), one unit at a time and 64 at once, ms per unit, beside the UNet
+//                   generator's ms per unit
 //   end_to_end      `gesturegen generate` on 60 s of speech in a child process: process start
 //                   to clip on disk, and the real-time factor (speech seconds per wall second)
 // Weights are the presets' initial ones (speed does not depend on trained values); the

@@ -10,6 +10,7 @@
 #include "core/skeleton/normalisation.h"
 #include "core/text/frame_alignment.h"
 #include "core/text/word_token.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -42,13 +43,21 @@ PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames) {
   return out;
 }
 
+const TextFeaturiser& text_featuriser_for(const GestureNetwork& network) {
+  const ModelConfig& config = network->config();
+  // The featurisers are shared and kept for the whole process (text_featuriser_choice.h).
+  return *text_featuriser_for(reads_text_features(config) ? config.text_features : TextFeatures::Hashed,
+                              "model " + config.name);
+}
+
 namespace {
 
-// Every unit's network inputs as one batch of `units` rows: the front end, which no seed touches.
+// Every unit's network inputs as one batch (a row per unit): the front end, which no seed touches.
 // Seeds are zeros with mask 0 (unit 0 has none; the others' come from the unit before).
 SegmentInputs all_unit_inputs(const std::vector<float>& samples, const LogMelSpectrogram& clip_mel,
-                              const std::vector<std::string>& words, int units, int covered_frames,
-                              const TextFeaturiser& featuriser, int64_t seed_frames) {
+                              const std::vector<std::vector<std::string>>& unit_words,
+                              const std::vector<TextFeature>& text_features, int covered_frames, int64_t seed_frames) {
+  const int64_t units = int64_t(unit_words.size());
   SegmentInputs in;
   in.log_mel = torch::empty({units, kMels, kSegmentMelFrames});
   in.text_feature = torch::empty({units, kTextFeatureDims});
@@ -57,15 +66,13 @@ SegmentInputs all_unit_inputs(const std::vector<float>& samples, const LogMelSpe
   in.speaker = torch::full({units}, int64_t(-1), torch::kInt64);
   in.seed = torch::zeros({units, seed_frames, ted10::kPoseDims});
   in.seed_mask = torch::zeros({units});
-  for (int u = 0; u < units; ++u) {
+  for (int u = 0; u < int(units); ++u) {
     const int first = u * kGenerationStride;
     const LogMelSpectrogram mel = log_mel_frames_for_segment(clip_mel, first, covered_frames, kSegmentFrames, 15.0);
     std::memcpy(in.log_mel[u].data_ptr<float>(), mel.values.data(), sizeof(float) * kMels * kSegmentMelFrames);
-    const std::vector<std::string> unit_words(words.begin() + first, words.begin() + first + kSegmentFrames);
-    const TextFeature text = featuriser.featurise(unit_words);
-    std::memcpy(in.text_feature[u].data_ptr<float>(), text.data(), sizeof(float) * kTextFeatureDims);
+    std::memcpy(in.text_feature[u].data_ptr<float>(), text_features[size_t(u)].data(), sizeof(float) * kTextFeatureDims);
     int64_t* tokens = in.word_tokens[u].data_ptr<int64_t>();
-    for (int f = 0; f < kSegmentFrames; ++f) tokens[f] = word_token(unit_words[size_t(f)]);
+    for (int f = 0; f < kSegmentFrames; ++f) tokens[f] = word_token(unit_words[size_t(u)][size_t(f)]);
     // The same window of raw speech the dataset builder stores with a segment.
     const size_t audio_start = size_t(std::llround(first * double(kModelSampleRate) / 15.0));
     std::memcpy(in.audio[u].data_ptr<float>(), samples.data() + audio_start, sizeof(float) * kSegmentAudioSamples);
@@ -115,10 +122,24 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   const LogMelSpectrogram clip_mel = log_mel(samples);
   const std::vector<std::string> words = words_per_frame(input.words, covered_frames);
 
+  // Every unit's text feature in one batch: they do not depend on the seeds chained below.
+  const ModelConfig& config = network->config();
+  std::vector<std::vector<std::string>> unit_words(static_cast<size_t>(units));
+  for (int u = 0; u < units; ++u)
+    unit_words[size_t(u)].assign(words.begin() + u * kGenerationStride, words.begin() + u * kGenerationStride + kSegmentFrames);
+  std::vector<TextFeature> text_features(static_cast<size_t>(units), TextFeature{});
+  if (reads_text_features(config)) {
+    if (to_string(config.text_features) != featuriser.name())
+      throw InputError("model", "text_features",
+                       "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
+                           featuriser.name() + "\" features");
+    text_features = featuriser.featurise_all(unit_words);
+  }
+
   torch::NoGradGuard no_grad;
   network->eval();
-  const int64_t seed_frames = network->config().generator.seed_frames;
-  const SegmentInputs all = all_unit_inputs(samples, clip_mel, words, units, covered_frames, featuriser, seed_frames);
+  const int64_t seed_frames = config.generator.seed_frames;
+  const SegmentInputs all = all_unit_inputs(samples, clip_mel, unit_words, text_features, covered_frames, seed_frames);
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
   if (schedule == UnitSchedule::Batched && network->generator()) {
@@ -156,6 +177,7 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
 #include "core/generate/clip_generation.h"
 #include "core/text/transcript_io.h"
 #include "core/train/checkpoint.h"
+#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -196,16 +218,20 @@ GeneratedClip generate_clip(const ClipRequest& request) {
     result.speech = spoken.audio;
   }
   LoadedCheckpoint loaded = load_checkpoint(model_path);
-  const HashedTextFeaturiser featuriser;
+  const ModelConfig& model_config = loaded.network->config();
+  // A model that reads no text feature needs no featuriser's weights.
+  const auto featuriser = text_featuriser_for(
+      reads_text_features(model_config) ? model_config.text_features : TextFeatures::Hashed, model_path.string());
   Clip& clip = result.clip;
   clip.fps = 15.0;
   clip.frame = CoordinateFrame::Dataset;
-  clip.dir_vecs = generate_gestures(loaded.network, input, featuriser);
+  clip.dir_vecs = generate_gestures(loaded.network, input, *featuriser);
   if (!input.words.empty()) clip.transcript = input.words;
   const ModelConfig& config = loaded.network->config();
   clip.provenance = {{"model", model_path.string()},
                      {"config", config.name},
                      {"family", to_string(config.family)},
+                     {"text_features", to_string(config.text_features)},
                      {"memory_mode", !config.dictionary.enabled ? "none"
                                      : config.dictionary.delta == 0 ? "static" : "dynamic"},
                      {"seed", config.training.seed},

@@ -17,6 +17,7 @@
 #include "core/generate/clip_generation.h"
 #include "core/model/model_config.h"
 #include "core/train/evaluation.h"
+#include "core/train/text_featuriser_choice.h"
 #include "core/train/trainer.h"
 
 namespace gesturegen {
@@ -38,6 +39,8 @@ struct NetworksLibrary {
                                           const EvaluationOptions&) = nullptr;
   nlohmann::json (*evaluation_to_json)(const EvaluationReport&) = nullptr;
   nlohmann::json (*run_benchmarks)(const BenchOptions&) = nullptr;
+  void (*add_minilm_search_folder)(const std::filesystem::path&) = nullptr;
+  std::shared_ptr<const TextFeaturiser> (*text_featuriser_for)(TextFeatures, const std::string&) = nullptr;
 };
 
 // This build has no networks library (GESTUREGEN_WITH_TORCH=OFF), or it cannot be opened. The

@@ -1,7 +1,9 @@
 #include "core/model/dictionary_index.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <stdexcept>
 
 // hnswlib defines non-inline functions in its headers: this must stay the one file including it.
 #include <hnswlib/hnswlib.h>
@@ -43,17 +45,24 @@ DictionaryIndex& DictionaryIndex::operator=(const DictionaryIndex& other) {
     settings_ = other.settings_;
     graph_.reset();
     built_for_ = exact_for_ = {};
+    held_slots_ = 0;
     exact_seconds_ = 0;
   }
   return *this;
 }
 
-DictionaryIndex::KeysStamp DictionaryIndex::stamp_of(const torch::Tensor& keys) {
-  return {keys.data_ptr(), keys.size(0), keys.size(1), keys._version()};
+DictionaryIndex::KeysStamp DictionaryIndex::stamp_of(const torch::Tensor& keys, const LeftOutSlots& left_out) {
+  KeysStamp stamp{keys.data_ptr(), keys.size(0), keys.size(1), int64_t(keys._version())};
+  if (left_out.tags.defined()) {
+    stamp.tags = left_out.tags.data_ptr();
+    stamp.tags_version = int64_t(left_out.tags._version());
+    stamp.tag = left_out.tag;
+  }
+  return stamp;
 }
 
-bool DictionaryIndex::current_for(const torch::Tensor& keys) const {
-  return graph_ && built_for_ == stamp_of(keys);
+bool DictionaryIndex::current_for(const torch::Tensor& keys, const LeftOutSlots& left_out) const {
+  return graph_ && built_for_ == stamp_of(keys, left_out);
 }
 
 int64_t DictionaryIndex::memory_bytes() const {
@@ -65,17 +74,28 @@ int64_t DictionaryIndex::memory_bytes() const {
   return bytes;
 }
 
-void DictionaryIndex::build(const torch::Tensor& keys) {
+void DictionaryIndex::build(const torch::Tensor& keys, const LeftOutSlots& left_out) {
   const auto start = std::chrono::steady_clock::now();
   const torch::Tensor rows = keys.detach().to(torch::kCPU, torch::kFloat32).contiguous();
   const int64_t m = rows.size(0), d = rows.size(1);
-  auto graph = std::make_unique<Graph>(d, m, settings_);
+  // The graph's slots: all, or those whose tag is not left_out.tag (labels stay slot indices).
+  torch::Tensor held;
+  if (left_out.tags.defined()) {
+    if (left_out.tags.numel() != m) throw std::invalid_argument("DictionaryIndex::build: one tag per slot expected");
+    held = left_out.tags.to(torch::kCPU, torch::kInt64).ne(left_out.tag).nonzero().reshape(-1).contiguous();
+  } else {
+    held = torch::arange(m, torch::kInt64);
+  }
+  const int64_t count = held.numel();
+  auto graph = std::make_unique<Graph>(d, std::max<int64_t>(count, 1), settings_);
   const float* data = rows.data_ptr<float>();
+  const int64_t* slots = held.data_ptr<int64_t>();
   // One thread, in slot order: the graph depends on the keys alone, so answers are reproducible.
-  for (int64_t slot = 0; slot < m; ++slot) graph->hnsw.addPoint(data + slot * d, hnswlib::labeltype(slot));
+  for (int64_t i = 0; i < count; ++i) graph->hnsw.addPoint(data + slots[i] * d, hnswlib::labeltype(slots[i]));
   graph->hnsw.setEf(size_t(settings_.search_candidates));
   graph_ = std::move(graph);
-  built_for_ = stamp_of(keys);
+  built_for_ = stamp_of(keys, left_out);
+  held_slots_ = count;
   last_build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++builds_;
 }
@@ -115,16 +135,16 @@ bool DictionaryIndex::build_pays(int64_t slots) const {
 
 std::pair<torch::Tensor, torch::Tensor> DictionaryIndex::nearest(const torch::Tensor& keys,
                                                                  const torch::Tensor& unit_queries, int64_t k,
-                                                                 const ExactSearch& exact) {
+                                                                 const ExactSearch& exact, const LeftOutSlots& left_out) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const KeysStamp now = stamp_of(keys);
+  const KeysStamp now = stamp_of(keys, left_out);
   if (!(exact_for_ == now)) {  // the memory changed: the rent paid so far was for other keys
     exact_for_ = now;
     exact_seconds_ = 0;
   }
   if (mode_ != DictionaryIndexMode::Exact) {
-    if (!current_for(keys) && build_pays(keys.size(0))) build(keys);
-    if (current_for(keys)) {
+    if (!current_for(keys, left_out) && build_pays(keys.size(0))) build(keys, left_out);
+    if (current_for(keys, left_out) && held_slots_ >= k) {
       auto answer = search(unit_queries, k);
       // A graph walk that found fewer than k slots (never seen; possible in a disconnected
       // graph) is not an answer: exact search gives it.

@@ -15,6 +15,12 @@
 // (the tensor's version counter moves: update(), a checkpoint load). It is built on one thread,
 // so the same keys give the same graph and the same answers, run after run.
 //
+// Same answers as exact search, exclusions included: slots that the exact ranking puts after
+// every other one (LeftOutSlots: a dictionary's never-written slots, whose value is random) are
+// not in the graph, so the index ranks the others by cosine as exact search does; while the graph
+// holds fewer than k slots, exact search answers (it fills the rest with left-out slots). A read
+// that leaves out slots per query (training's own-clip exclusion) never comes here: it is exact.
+//
 // Queries and keys are unit vectors (B × d and m × d, float, CPU); the answers are slot indices
 // (int64) and cosines (float), B × k, most similar first — the shape exact search returns.
 #include <cstdint>
@@ -46,6 +52,12 @@ struct DictionaryIndexSettings {
   double assumed_build_seconds_per_slot = 200e-6;
 };
 
+// The slots whose tag equals `tag` (tags: m int64, undefined = none is left out).
+struct LeftOutSlots {
+  torch::Tensor tags;
+  int64_t tag = 0;
+};
+
 class DictionaryIndex {
  public:
   static constexpr int64_t kMinIndexedSlots = 32'768;
@@ -61,13 +73,15 @@ class DictionaryIndex {
 
   // The k nearest keys of unit queries: from the index when it is current for `keys` (building
   // it first when the mode says so), else exact() — whose time counts toward the next build.
+  // left_out's slots are never answered by the index (see above).
   std::pair<torch::Tensor, torch::Tensor> nearest(const torch::Tensor& keys, const torch::Tensor& unit_queries,
-                                                  int64_t k, const ExactSearch& exact);
+                                                  int64_t k, const ExactSearch& exact,
+                                                  const LeftOutSlots& left_out = {});
 
-  // Builds (or rebuilds) the index over `keys` now, whatever the mode and size.
-  void build(const torch::Tensor& keys);
-  // True when the index was built over exactly these keys and they have not changed since.
-  bool current_for(const torch::Tensor& keys) const;
+  // Builds (or rebuilds) the index over `keys` now, whatever the mode and size, without left_out.
+  void build(const torch::Tensor& keys, const LeftOutSlots& left_out = {});
+  // True when the index was built over exactly these keys and left-out slots, unchanged since.
+  bool current_for(const torch::Tensor& keys, const LeftOutSlots& left_out = {}) const;
   // The index's answer alone (current_for(keys) must hold).
   std::pair<torch::Tensor, torch::Tensor> search(const torch::Tensor& unit_queries, int64_t k) const;
 
@@ -77,6 +91,7 @@ class DictionaryIndex {
   double last_build_seconds() const { return last_build_seconds_; }
   int64_t memory_bytes() const;     // the graph and its copy of the keys; 0 when unbuilt
   int64_t builds() const { return builds_; }  // how many builds this index has done
+  int64_t held_slots() const { return held_slots_; }  // slots in the graph (0 when unbuilt)
 
  private:
   struct Graph;
@@ -84,11 +99,14 @@ class DictionaryIndex {
     const void* data = nullptr;
     int64_t rows = 0, cols = 0;
     int64_t version = 0;
+    const void* tags = nullptr;  // the left-out slots' tags and tag
+    int64_t tags_version = 0, tag = 0;
     bool operator==(const KeysStamp& o) const {
-      return data == o.data && rows == o.rows && cols == o.cols && version == o.version;
+      return data == o.data && rows == o.rows && cols == o.cols && version == o.version && tags == o.tags &&
+             tags_version == o.tags_version && tag == o.tag;
     }
   };
-  static KeysStamp stamp_of(const torch::Tensor& keys);
+  static KeysStamp stamp_of(const torch::Tensor& keys, const LeftOutSlots& left_out);
   bool build_pays(int64_t slots) const;
 
   DictionaryIndexMode mode_;
@@ -99,6 +117,7 @@ class DictionaryIndex {
   double exact_seconds_ = 0;           // exact reads' time since the keys last changed
   double last_build_seconds_ = 0;
   int64_t builds_ = 0;
+  int64_t held_slots_ = 0;
   std::mutex mutex_;
 };
 

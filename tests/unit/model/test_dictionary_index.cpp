@@ -1,6 +1,7 @@
 // The dictionary's ANN index (dictionary_index.h) against exact search: recall@k and the first
-// neighbour on random unit keys, the value the generator reads, a rebuild after the memory
-// changes, exact search for small memories, training reads and a build that has not paid yet.
+// neighbour on random unit keys, left-out slots (never answered, the rest ranked as exact search
+// ranks them), the value the generator reads, a rebuild after the memory changes, exact search
+// for small memories, training reads and a build that has not paid yet.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -71,6 +72,56 @@ TEST(DictionaryIndex, TheSameKeysGiveTheSameAnswers) {
   a.build(keys);
   b.build(keys);
   EXPECT_TRUE(torch::equal(a.search(queries, 8).first, b.search(queries, 8).first));
+}
+
+TEST(DictionaryIndex, LeftOutSlotsAreNeverAnsweredAndTheRestRankAsExactSearch) {
+  // Every third slot is tagged −1 (as a dictionary tags a never-written slot): exact search
+  // ranks those after all others, so the index must answer from the other slots alone.
+  const auto keys = unit_rows(6'000, 16, 21);
+  torch::Tensor tags = torch::arange(6'000, torch::kInt64).remainder(3).eq(0).to(torch::kInt64) * -1;
+  const LeftOutSlots left_out{tags, -1};
+  const auto held = tags.ne(-1).nonzero().reshape(-1);
+  // Queries: noisy copies of left-out keys, whose own (left-out) slot would be their exact 1-NN.
+  const auto left = tags.eq(-1).nonzero().reshape(-1).narrow(0, 0, 300);
+  const auto queries = torch::nn::functional::normalize(
+      keys.index_select(0, left) + 0.05 * unit_rows(300, 16, 22),
+      torch::nn::functional::NormalizeFuncOptions().dim(1));
+  DictionaryIndex index(DictionaryIndexMode::Indexed);
+  int exact_calls = 0;
+  auto never = [&] { ++exact_calls; return std::make_pair(torch::Tensor(), torch::Tensor()); };
+  const auto found = index.nearest(keys, queries, 16, never, left_out).first;
+  EXPECT_EQ(exact_calls, 0);
+  EXPECT_EQ(index.held_slots(), held.numel());
+  EXPECT_FALSE(tags.index_select(0, found.reshape(-1)).eq(-1).any().item<bool>()) << "a left-out slot was answered";
+  // The reference: brute force over the held slots only, mapped back to slot indices.
+  const auto exact = held.index_select(0, brute_force_top_k(keys.index_select(0, held), queries, 16).reshape(-1))
+                         .reshape({300, 16});
+  EXPECT_GE(recall(exact, found), 0.95);
+  EXPECT_GE(first_agreement(exact, found), 0.99);
+  EXPECT_TRUE(index.current_for(keys, left_out));
+  EXPECT_FALSE(index.current_for(keys)) << "built without those slots: not current for all of them";
+  // Writing a tag (a slot gets written) moves the tags' version: the next read rebuilds.
+  tags[0] = 7;
+  EXPECT_FALSE(index.current_for(keys, left_out));
+  index.nearest(keys, queries, 16, never, left_out);
+  EXPECT_EQ(index.builds(), 2);
+  EXPECT_EQ(index.held_slots(), held.numel() + 1);
+}
+
+TEST(DictionaryIndex, FewerHeldSlotsThanKGoToExactSearch) {
+  // Exact search fills a read with left-out slots when fewer than k others exist: the index,
+  // which holds only the others, cannot, so exact search answers.
+  const auto keys = unit_rows(500, 8, 23);
+  const torch::Tensor tags = torch::full({500}, int64_t(-1), torch::kInt64);
+  tags.narrow(0, 0, 5).fill_(3);
+  const auto queries = unit_rows(4, 8, 24);
+  DictionaryIndex index(DictionaryIndexMode::Indexed);
+  const auto reference = std::make_pair(torch::zeros({4, 8}, torch::kInt64), torch::zeros({4, 8}));
+  int exact_calls = 0;
+  const auto answer = index.nearest(keys, queries, 8, [&] { ++exact_calls; return reference; }, LeftOutSlots{tags, -1});
+  EXPECT_EQ(exact_calls, 1);
+  EXPECT_EQ(index.held_slots(), 5);
+  EXPECT_TRUE(torch::equal(answer.first, reference.first));
 }
 
 TEST(DictionaryIndex, TheGeneratorReadsTheExactFirstNeighboursValue) {

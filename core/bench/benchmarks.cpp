@@ -8,8 +8,6 @@
 #include <random>
 #include <thread>
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <torch/torch.h>
@@ -19,6 +17,7 @@
 #include "core/bench/speech_words.h"
 #include "core/data/dataset.h"
 #include "core/common/atomic_file.h"
+#include "core/common/child_process.h"
 #include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
 #include "core/generate/long_form_generation.h"
@@ -253,28 +252,18 @@ MonoAudio speech_like_signal(double seconds) {
   return audio;
 }
 
-// Runs `args` as a child process, its stdout into `stdout_path` (empty: onto our stderr, so it
-// never mixes into `bench --json`); returns the wall seconds from fork to exit. Throws when the
-// child fails.
+// Runs `args` as a child process (core/common/child_process.h), its stdout into `stdout_path`
+// (empty: discarded, so it never mixes into `bench --json`; its stderr stays ours); returns the
+// wall seconds from start to exit. Throws when the child fails.
 double run_child(const std::vector<std::string>& args, const std::filesystem::path& stdout_path = {}) {
-  std::vector<std::string> owned = args;
-  std::vector<char*> argv;
-  for (auto& a : owned) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  ChildProcessOptions process;
+  process.stdout_to = stdout_path.empty() ? ChildOutput::discard() : ChildOutput::to_file(stdout_path);
   const auto start = Clock::now();
-  const pid_t child = fork();
-  if (child == 0) {
-    const int out = stdout_path.empty() ? STDERR_FILENO : open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out < 0 || dup2(out, STDOUT_FILENO) < 0) _exit(126);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(child, &status, 0);
+  const ChildResult result = run_child_process(args, process);
   const double wall = seconds_since(start);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (!result.succeeded())
     throw std::runtime_error("bench: the child process `" + args[0] + " " + (args.size() > 1 ? args[1] : "") +
-                             " …` failed (status " + std::to_string(status) + ")");
+                             " …` " + result.describe());
   return wall;
 }
 

@@ -10,6 +10,7 @@
 #include "core/skeleton/normalisation.h"
 #include "core/text/frame_alignment.h"
 #include "core/text/word_token.h"
+#include "core/train/frame_word_features.h"
 #include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
@@ -90,6 +91,7 @@ SegmentInputs unit_row(const SegmentInputs& all, int u) {
   in.speaker = all.speaker.narrow(0, u, 1).clone();
   in.seed = all.seed.narrow(0, u, 1).clone();
   in.seed_mask = all.seed_mask.narrow(0, u, 1).clone();
+  if (all.word_features.defined()) in.word_features = all.word_features.narrow(0, u, 1).clone();
   return in;
 }
 
@@ -139,21 +141,24 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   torch::NoGradGuard no_grad;
   network->eval();
   const int64_t seed_frames = config.generator.seed_frames;
-  const SegmentInputs all = all_unit_inputs(samples, clip_mel, unit_words, text_features, covered_frames, seed_frames);
+  SegmentInputs all = all_unit_inputs(samples, clip_mel, unit_words, text_features, covered_frames, seed_frames);
+  if (config.generator.word_feature_dims > 0) all.word_features = frame_word_features(featuriser, unit_words);
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
   if (schedule == UnitSchedule::Batched && network->generator()) {
     // The dictionary read and the audio encoder of every unit at once; then unit by unit only
     // what the seed reaches: the seed encoder and the decoder.
     PoseGenerator& generator = network->generator();
-    torch::Tensor values;
-    if (network->dictionary()) values = network->dictionary()->lookup(all.text_feature).value;
+    const MemoryRead read = network->read_memory(all);
     const torch::Tensor audio_features = generator->encode_audio(all.log_mel);
+    auto row = [](const torch::Tensor& t, int u) { return t.defined() ? t.narrow(0, u, 1) : torch::Tensor(); };
     for (int u = 0; u < units; ++u) {
       SegmentInputs in = unit_row(all, u);
       chain_seed(in, previous, seed_frames);
-      const torch::Tensor value = values.defined() ? values.narrow(0, u, 1) : torch::Tensor();
-      previous = generator->decode(audio_features.narrow(0, u, 1), in.seed, in.seed_mask, value).contiguous();
+      previous = generator
+                     ->decode(row(audio_features, u), in.seed, in.seed_mask, row(read.value, u), row(read.retrieved, u),
+                              in.word_features)
+                     .contiguous();
       outputs.push_back(to_pose_sequence(previous));
     }
   } else {

@@ -1,20 +1,32 @@
 #include "core/model/pose_generator.h"
 
+#include <cmath>
+
 #include "core/data/dataset.h"
 #include "core/skeleton/ted10.h"
+#include "core/text/text_featuriser.h"
 
 namespace gesturegen {
 
 namespace nn = torch::nn;
 namespace F = torch::nn::functional;
 
-PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims)
-    : seed_frames_(config.seed_frames), value_dims_(value_dims) {
+PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims, int64_t retrieved_dims)
+    : seed_frames_(config.seed_frames), value_dims_(value_dims), retrieved_dims_(retrieved_dims) {
+  if (config.output_smoothing > 0) {
+    const int64_t radius = int64_t(std::ceil(3.0 * config.output_smoothing));
+    auto t = torch::arange(-radius, radius + 1, torch::kFloat32);
+    auto taps = torch::exp(-0.5 * (t / config.output_smoothing).pow(2));
+    smoothing_ = (taps / taps.sum()).view({1, 1, -1}).repeat({ted10::kPoseDims, 1, 1});
+  }
   audio_encoder_ = register_module("audio_encoder", make_audio_encoder(config));
   seed_encoder_ = register_module(
       "seed_encoder", nn::Linear(config.seed_frames * ted10::kPoseDims + 1, config.seed_feature_dims));
   decoder_ = register_module("decoder", nn::Sequential());
-  int64_t channels = value_dims + config.audio_feature_dims + config.seed_feature_dims;
+  if (config.word_feature_dims > 0)
+    word_encoder_ = register_module("word_encoder", nn::Linear(kTextFeatureDims, config.word_feature_dims));
+  int64_t channels = value_dims + retrieved_dims + config.audio_feature_dims + config.seed_feature_dims +
+                     std::max<int64_t>(config.word_feature_dims, 0);
   for (int64_t i = 0; i < config.decoder_layers; ++i) {
     decoder_->push_back(nn::Conv1d(nn::Conv1dOptions(channels, config.decoder_channels, 3).padding(1)));
     decoder_->push_back(nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.2)));
@@ -24,8 +36,9 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
 }
 
 torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const torch::Tensor& seed,
-                                         const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value) {
-  return decode(encode_audio(log_mel), seed, seed_mask, dictionary_value);
+                                         const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
+                                         const torch::Tensor& retrieved, const torch::Tensor& word_features) {
+  return decode(encode_audio(log_mel), seed, seed_mask, dictionary_value, retrieved, word_features);
 }
 
 torch::Tensor PoseGeneratorImpl::encode_audio(const torch::Tensor& log_mel) {
@@ -33,17 +46,32 @@ torch::Tensor PoseGeneratorImpl::encode_audio(const torch::Tensor& log_mel) {
 }
 
 torch::Tensor PoseGeneratorImpl::decode(const torch::Tensor& audio, const torch::Tensor& seed,
-                                        const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value) {
+                                        const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
+                                        const torch::Tensor& retrieved, const torch::Tensor& word_features) {
   const int64_t batch = audio.size(0);
   auto mask = seed_mask.reshape({batch, 1}).to(seed.dtype());
   auto seed_in = torch::cat({seed.reshape({batch, -1}) * mask, mask}, 1);
   auto seed_features = F::leaky_relu(seed_encoder_->forward(seed_in), F::LeakyReLUFuncOptions().negative_slope(0.2));
   std::vector<torch::Tensor> parts;
   if (value_dims_ > 0) parts.push_back(dictionary_value.unsqueeze(1).expand({batch, kSegmentFrames, value_dims_}));
+  if (retrieved_dims_ > 0) parts.push_back(retrieved);
+  if (word_encoder_) {
+    const torch::Tensor words = word_features.defined()
+                                    ? word_features.to(audio.dtype())
+                                    : torch::zeros({batch, kSegmentFrames, kTextFeatureDims}, audio.options());
+    parts.push_back(word_encoder_->forward(words));                     // B × 34 × W
+  }
   parts.push_back(audio);
   parts.push_back(seed_features.unsqueeze(1).expand({batch, kSegmentFrames, seed_features.size(1)}));
   auto features = torch::cat(parts, 2).transpose(1, 2);                  // B × C × 34
-  return decoder_->forward(features).transpose(1, 2);                    // B × 34 × 27
+  auto out = decoder_->forward(features);                                // B × 27 × 34
+  if (smoothing_.defined()) {
+    // Replicate the end frames so the filter does not pull the segment's ends towards zero.
+    const int64_t radius = smoothing_.size(2) / 2;
+    out = F::conv1d(F::pad(out, F::PadFuncOptions({radius, radius}).mode(torch::kReplicate)), smoothing_.to(out.dtype()),
+                    F::Conv1dFuncOptions().groups(ted10::kPoseDims));
+  }
+  return out.transpose(1, 2);                                            // B × 34 × 27
 }
 
 }  // namespace gesturegen

@@ -6,8 +6,14 @@
 //                               and a mask (B: 1 = a seed is given, 0 = none, seed zeros)
 //   V_{n1}                      B × latent (the dictionary's output); absent when the config
 //                               has no dictionary (the Speech2Gesture ablation)
-// V and P are broadcast over the 34 frames and concatenated with U per frame; the decoder is a
-// 1-D conv stack that outputs B × 34 × 27 mean-subtracted dir-vecs (add_mean_pose undoes it).
+//   W                           B × 34 × 384 with generator.word_feature_dims: the text feature
+//                               of each frame's word, mapped per frame to word_feature_dims
+//   R                           B × 34 × 28 with generator.retrieved_motion: per frame the
+//                               retrieved motion moved to where its words are spoken (27) and
+//                               the matched-word flag (1), retrieval_alignment.h
+// V and P are broadcast over the 34 frames and concatenated with U (and R) per frame; the decoder
+// is a 1-D conv stack that outputs B × 34 × 27 mean-subtracted dir-vecs (add_mean_pose undoes
+// it), optionally through a fixed Gaussian along time (generator.output_smoothing).
 #include <torch/torch.h>
 
 #include "core/model/audio_encoder.h"
@@ -17,26 +23,36 @@ namespace gesturegen {
 
 class PoseGeneratorImpl : public torch::nn::Module {
  public:
-  PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */);
+  // retrieved_dims: 0, or 28 with generator.retrieved_motion and a dictionary.
+  PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */,
+                    int64_t retrieved_dims = 0);
+  // word_features: B × 34 × 384 (read when config.word_feature_dims > 0; undefined = zeros).
   torch::Tensor forward(const torch::Tensor& log_mel, const torch::Tensor& seed, const torch::Tensor& seed_mask,
-                        const torch::Tensor& dictionary_value /* undefined without a dictionary */);
+                        const torch::Tensor& dictionary_value /* undefined without a dictionary */,
+                        const torch::Tensor& retrieved = {} /* B × 34 × retrieved_dims */,
+                        const torch::Tensor& word_features = {});
+  static constexpr int64_t kRetrievedDims = 28;  // aligned motion (27) + matched flag (1)
   // forward() in its two halves, for long-form generation, which encodes every unit's audio in
   // one batch and decodes unit by unit (only the seed chains the units):
   //   encode_audio  U = E_a(log-Mel), B × 34 × audio_feature_dims
-  //   decode        D_p(V_{n1} ⊕ U ⊕ E_s(seed, mask)), B × 34 × 27
+  //   decode        the decoder on V_{n1}, the retrieved motion, the word features, U and E_s(seed, mask)
   torch::Tensor encode_audio(const torch::Tensor& log_mel);
   torch::Tensor decode(const torch::Tensor& audio_features, const torch::Tensor& seed, const torch::Tensor& seed_mask,
-                       const torch::Tensor& dictionary_value);
+                       const torch::Tensor& dictionary_value, const torch::Tensor& retrieved = {},
+                       const torch::Tensor& word_features = {});
 
   std::shared_ptr<AudioEncoderImpl> audio_encoder() { return audio_encoder_; }
   torch::nn::Linear& seed_encoder() { return seed_encoder_; }
   torch::nn::Sequential& decoder() { return decoder_; }
+  torch::nn::Linear& word_encoder() { return word_encoder_; }  // null without word features
 
  private:
-  int64_t seed_frames_, value_dims_;
+  int64_t seed_frames_, value_dims_, retrieved_dims_;
+  torch::Tensor smoothing_;  // the Gaussian taps (buffer-free: rebuilt from the config), or undefined
   std::shared_ptr<AudioEncoderImpl> audio_encoder_;
   torch::nn::Linear seed_encoder_{nullptr};
   torch::nn::Sequential decoder_{nullptr};
+  torch::nn::Linear word_encoder_{nullptr};  // 384 → word_feature_dims, per frame
 };
 TORCH_MODULE(PoseGenerator);
 

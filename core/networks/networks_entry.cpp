@@ -15,6 +15,8 @@ extern "C" __attribute__((visibility("default"))) const gesturegen::NetworksLibr
     table.train_model = &train_model;
     table.evaluate_model_file = &evaluate_model_file;
     table.evaluation_to_json = static_cast<nlohmann::json (*)(const EvaluationReport&)>(&to_json);
+    table.evaluate_corpus = &evaluate_corpus;
+    table.corpus_evaluation_to_json = static_cast<nlohmann::json (*)(const CorpusEvaluationReport&)>(&to_json);
     table.run_benchmarks = &run_benchmarks;
     table.add_minilm_search_folder = &add_minilm_search_folder;
     table.text_featuriser_for = &text_featuriser_for;

@@ -16,6 +16,7 @@
 #include "core/bench/benchmarks.h"
 #include "core/generate/clip_generation.h"
 #include "core/model/model_config.h"
+#include "core/train/corpus_evaluation.h"
 #include "core/train/evaluation.h"
 #include "core/train/text_featuriser_choice.h"
 #include "core/train/trainer.h"
@@ -23,7 +24,7 @@
 namespace gesturegen {
 
 // Bumped whenever the table or a type that crosses it changes, so a stale library is refused.
-constexpr int kNetworksAbiVersion = 1;
+constexpr int kNetworksAbiVersion = 2;
 constexpr const char* kNetworksLibraryName = "libgesturegen_networks.so";
 
 // One entry per function of the torch-free headers that the CLI and the Python module call.
@@ -38,6 +39,9 @@ struct NetworksLibrary {
   EvaluationReport (*evaluate_model_file)(const std::filesystem::path&, const Dataset&, const std::filesystem::path&,
                                           const EvaluationOptions&) = nullptr;
   nlohmann::json (*evaluation_to_json)(const EvaluationReport&) = nullptr;
+  CorpusEvaluationReport (*evaluate_corpus)(const std::filesystem::path&, const std::filesystem::path&,
+                                            const CorpusEvaluationOptions&) = nullptr;
+  nlohmann::json (*corpus_evaluation_to_json)(const CorpusEvaluationReport&) = nullptr;
   nlohmann::json (*run_benchmarks)(const BenchOptions&) = nullptr;
   void (*add_minilm_search_folder)(const std::filesystem::path&) = nullptr;
   std::shared_ptr<const TextFeaturiser> (*text_featuriser_for)(TextFeatures, const std::string&) = nullptr;

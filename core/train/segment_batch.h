@@ -1,5 +1,6 @@
 #pragma once
 // Dataset segments as tensors, for training, validation and evaluation (segment_batch.cpp).
+#include <string>
 #include <vector>
 
 #include <torch/torch.h>
@@ -14,6 +15,9 @@ namespace gesturegen {
 // `seed_frames` ground-truth frames with mask 1, as in training and the paper's evaluation.
 struct SegmentBatch {
   torch::Tensor poses;   // B × 34 × 27, mean-subtracted dir-vecs, dataset frame (the target)
+  torch::Tensor segment; // B int64: each segment's index in its split
+  torch::Tensor clip;    // B int64: each segment's source clip (Dataset::clip_names index)
+  std::vector<std::vector<std::string>> words;  // B × 34: each frame's word ("" = pad)
   SegmentInputs inputs;
 };
 SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices,

@@ -53,6 +53,8 @@ void fill_with_speech_keys(DictionaryNetworkImpl& dictionary, uint64_t seed) {
         torch::nn::functional::NormalizeFuncOptions().dim(1));
     dictionary.keys().narrow(0, start, count).copy_(keys);
   }
+  // Every slot now holds a training pair's key, written by no clip of any dataset here.
+  dictionary.slot_clip().fill_(kUnknownWriter);
 }
 
 }  // namespace gesturegen

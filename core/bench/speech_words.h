@@ -27,7 +27,8 @@ std::vector<std::string> speech_word_stream(int64_t frames, uint64_t seed);
 torch::Tensor speech_text_features(int64_t count, int64_t stride, uint64_t seed);
 
 // Fills the dictionary's keys with its own query encoder's keys of a TED-like training text
-// (stride 10, seed `seed`), as a static memory built from that text holds them.
+// (stride 10, seed `seed`), as a static memory built from that text holds them; every slot is
+// marked written (kUnknownWriter), so none is left out as never written.
 void fill_with_speech_keys(DictionaryNetworkImpl& dictionary, uint64_t seed);
 
 }  // namespace gesturegen

@@ -41,8 +41,14 @@ DictionaryNetwork memory_of(int64_t slots, int64_t key_dims = 128, int64_t top_k
   config.top_k = top_k;
   DictionaryNetwork dictionary(config, 384, 32);
   dictionary->eval();
+  // A full memory, as after training: no slot is left out as never written.
+  dictionary->slot_clip().fill_(kUnknownWriter);
   return dictionary;
 }
+
+// The slots a dictionary's eval reads leave out of its index: the never-written ones
+// (DictionaryNetworkImpl::nearest).
+LeftOutSlots left_out_of(DictionaryNetworkImpl& dictionary) { return LeftOutSlots{dictionary.slot_clip(), kNeverWritten}; }
 
 }  // namespace
 
@@ -156,10 +162,12 @@ TEST(DictionaryIndex, RebuildsAfterTheMemoryChanges) {
   // softmax is one-hot), so the next read must see it as its first neighbour, at cosine 1.
   torch::Tensor target = torch::zeros({1, 32});
   target[0][0] = 100.0;
-  const auto updates = dictionary->update(before.query, target);
+  const auto updates = dictionary->update(
+      before.query, target,
+      PairWriters{torch::zeros({1}, torch::kInt64), torch::zeros({1}, torch::kInt64), torch::zeros({1, 34}, torch::kInt64)});
   ASSERT_EQ(updates.size(), 1u);
   ASSERT_FALSE(updates[0].positive);
-  EXPECT_FALSE(dictionary->index().current_for(dictionary->keys()));
+  EXPECT_FALSE(dictionary->index().current_for(dictionary->keys(), left_out_of(*dictionary)));
   const DictionaryLookup after = dictionary->lookup(text);
   EXPECT_EQ(dictionary->index().builds(), 2);
   EXPECT_EQ(after.neighbours[0][0].item<int64_t>(), updates[0].slot);
@@ -167,7 +175,7 @@ TEST(DictionaryIndex, RebuildsAfterTheMemoryChanges) {
   // A write from outside (as a checkpoint load does) moves the version counter too.
   dictionary->keys().copy_(torch::nn::functional::normalize(torch::randn({2'000, 32}),
                                                             torch::nn::functional::NormalizeFuncOptions().dim(1)));
-  EXPECT_FALSE(dictionary->index().current_for(dictionary->keys()));
+  EXPECT_FALSE(dictionary->index().current_for(dictionary->keys(), left_out_of(*dictionary)));
   dictionary->lookup(text);
   EXPECT_EQ(dictionary->index().builds(), 3);
 }
@@ -208,7 +216,7 @@ TEST(DictionaryIndex, AutoModeBuildsOnceTheExactReadsHaveCostABuild) {
   EXPECT_EQ(cheap->index().builds(), 0) << "the first read after a change is exact";
   cheap->lookup(text);
   EXPECT_EQ(cheap->index().builds(), 1);
-  EXPECT_TRUE(cheap->index().current_for(cheap->keys()));
+  EXPECT_TRUE(cheap->index().current_for(cheap->keys(), left_out_of(*cheap)));
 }
 
 TEST(DictionaryIndex, ModeComesFromTheEnvironment) {

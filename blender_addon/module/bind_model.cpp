@@ -1,5 +1,6 @@
 // Python: the generator (core/generate/clip_generation.h), present when the module is built with
-// libtorch (GESTUREGEN_HAVE_MODEL).
+// libtorch (GESTUREGEN_HAVE_MODEL). It runs in libgesturegen_networks.so, opened by the first
+// load_model() (core/networks/networks_library.h): importing the module never loads libtorch.
 //   load_model(path=None) -> Model      None: $GESTUREGEN_MODEL, else assets/models/demo.safetensors
 //   Model.path                          the model file
 //   Model.generate(audio=None, transcript=None, text=None, wav_path=None, transcribe=True,
@@ -24,8 +25,8 @@
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 #include "core/speech/generation_transcript.h"
-#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen::python {
 
@@ -43,12 +44,21 @@ std::filesystem::path temporary_file(const std::string& suffix) {
 
 }  // namespace
 
+const NetworksLibrary& python_networks() {
+  static const NetworksLibrary& library = [] () -> const NetworksLibrary& {
+    const NetworksLibrary& opened = networks();
+    // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
+    // module; look there too (text_featuriser_choice.h).
+    Dl_info self{};
+    if (::dladdr(reinterpret_cast<void*>(&temporary_file), &self) && self.dli_fname)
+      opened.add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" /
+                                      "minilm");
+    return opened;
+  }();
+  return library;
+}
+
 void bind_model(py::module_& m) {
-  // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
-  // module; look there too (text_featuriser_choice.h).
-  Dl_info self{};
-  if (::dladdr(reinterpret_cast<void*>(&temporary_file), &self) && self.dli_fname)
-    add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" / "minilm");
   py::class_<Model>(m, "Model", "A gesture model file; generate() runs it on speech.")
       .def_property_readonly("path", [](const Model& model) { return model.path.string(); })
       .def(
@@ -73,7 +83,7 @@ void bind_model(py::module_& m) {
                     words_path ? std::filesystem::path(*words_path) : temporary_file(".words.json"));
                 if (transcribed) request.transcript = transcribed->words_path;
               }
-              generated = generate_clip(request);
+              generated = python_networks().generate_clip(request);
               if (generated.speech) {
                 const std::filesystem::path wav = wav_path ? std::filesystem::path(*wav_path) : temporary_file(".wav");
                 write_wav(wav, *generated.speech);
@@ -102,14 +112,18 @@ void bind_model(py::module_& m) {
   m.def(
       "load_model",
       [](std::optional<std::string> path) {
-        Model model{path ? std::filesystem::path(*path) : default_model_path()};
+        // Here, not at import, the networks library (libtorch) is opened: enabling the add-on
+        // and torch-free calls stay instant.
+        const NetworksLibrary& library = python_networks();
+        Model model{path ? std::filesystem::path(*path) : library.default_model_path()};
         if (!std::filesystem::is_regular_file(model.path))
           throw InputError(model.path.string(), "", "is not a model file (does not exist)");
         return model;
       },
       py::arg("path") = py::none(),
       "A model by path (None: $GESTUREGEN_MODEL, else the bundled assets/models/demo.safetensors). "
-      "The file is checked (format version, architecture) when generate() loads it.");
+      "Opens the networks library (libtorch) on its first call; the file is checked (format version, "
+      "architecture) when generate() loads it.");
 }
 
 }  // namespace gesturegen::python

@@ -10,7 +10,7 @@
 #include "core/text/text_featuriser.h"
 #include "core/text/transcript_io.h"
 #if defined(GESTUREGEN_HAVE_MODEL)
-#include "core/train/text_featuriser_choice.h"
+#include "core/networks/networks_library.h"
 #endif
 
 namespace gesturegen::python {
@@ -112,7 +112,7 @@ void bind_text(py::module_& m) {
         } else if (featuriser == "minilm") {
 #if defined(GESTUREGEN_HAVE_MODEL)
           py::gil_scoped_release release;
-          feature = text_featuriser_for(TextFeatures::MiniLM, "text_feature")->featurise(frames);
+          feature = python_networks().text_featuriser_for(TextFeatures::MiniLM, "text_feature")->featurise(frames);
 #else
           throw InputError("text_feature", "featuriser", "\"minilm\" needs a gesturegen built with libtorch");
 #endif

@@ -10,6 +10,10 @@
 #include "core/skeleton/pose_sequence.h"
 #include "core/text/timed_word.h"
 
+namespace gesturegen {
+struct NetworksLibrary;
+}
+
 namespace gesturegen::python {
 
 namespace py = pybind11;
@@ -34,6 +38,12 @@ py::dict clip_to_dict(Clip&& clip);
 
 // A 1-D float32 array that owns `values` (moved in; no copy).
 py::array_t<float> to_numpy(std::vector<float>&& values);
+
+#if defined(GESTUREGEN_HAVE_MODEL)
+// The networks library (core/networks/networks_library.h), opened on the first call — never at
+// import — with the MiniLM weights beside this module registered (bind_model.cpp).
+const gesturegen::NetworksLibrary& python_networks();
+#endif
 
 // A 1-D array of samples (any numeric dtype, converted to float32); `what` names it in errors.
 std::vector<float> samples_from_numpy(const py::handle& object, const char* what);

@@ -12,6 +12,7 @@
 #include "core/common/child_process.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 #include "retarget/bvh_export.h"
 #include "retarget/gltf_export.h"
 
@@ -91,8 +92,8 @@ void add_demo_command(CLI::App& app) {
       request.text = options->text.empty() ? bundled_sentence() : options->text;
       fmt::print("demo: speaking \"{}\"\n", *request.text);
     }
-    GeneratedClip generated = generate_clip(request);
-    fs::path wav = save_generated_clip(clip_path, generated, request);
+    GeneratedClip generated = networks().generate_clip(request);
+    fs::path wav = networks().save_generated_clip(clip_path, generated, request);
     if (request.audio) wav = fs::absolute(*request.audio);
     fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", generated.clip.frame_count(),
                generated.clip.duration_s(), clip_path.string());

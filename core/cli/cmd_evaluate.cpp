@@ -11,6 +11,7 @@
 #include "core/generate/clip_generation.h"
 #include "core/train/corpus_evaluation.h"
 #include "core/train/evaluation.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -114,14 +115,14 @@ void add_evaluate_command(CLI::App& app) {
   sub->callback([options] {
     if (options->data.empty() == options->corpus.empty())
       throw InputError("arguments", "--data/--corpus", "give exactly one: a dataset folder or a corpus folder");
-    const std::filesystem::path model = options->model.empty() ? default_model_path() : std::filesystem::path(options->model);
+    const std::filesystem::path model = options->model.empty() ? networks().default_model_path() : std::filesystem::path(options->model);
     nlohmann::json report;
     if (!options->corpus.empty()) {
       CorpusEvaluationOptions evaluation;
       if (!options->thresholds.empty()) evaluation.thresholds_deg = options->thresholds;
       evaluation.save_clips = options->save_clips;
       evaluation.max_clips = options->max_clips;
-      report = to_json(evaluate_corpus(model, options->corpus, evaluation));
+      report = networks().corpus_evaluation_to_json(networks().evaluate_corpus(model, options->corpus, evaluation));
       report["corpus"] = options->corpus;
     } else {
       EvaluationOptions evaluation;
@@ -133,7 +134,7 @@ void add_evaluate_command(CLI::App& app) {
       evaluation.memory = parse_memory(options->memory);
       evaluation.provenance_folder = options->provenance;
       auto data = Dataset::open(options->data);
-      report = to_json(evaluate_model_file(model, *data, options->data, evaluation));
+      report = networks().evaluation_to_json(networks().evaluate_model_file(model, *data, options->data, evaluation));
       report["data"] = options->data;
       report["split"] = options->split;
       if (!options->feature_model.empty()) report["feature_model"] = options->feature_model;

@@ -7,6 +7,7 @@
 #include "core/common/input_error.h"
 #include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -43,8 +44,8 @@ void add_generate_command(CLI::App& app) {
     if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
     const std::filesystem::path out = options->out;
     transcribe_request(request, out, options->no_transcribe, "generate");
-    GeneratedClip generated = generate_clip(request);
-    save_generated_clip(out, generated, request);
+    GeneratedClip generated = networks().generate_clip(request);
+    networks().save_generated_clip(out, generated, request);
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),
                generated.clip.duration_s(), generated.clip.provenance["model"].get<std::string>());
   });

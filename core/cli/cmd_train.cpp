@@ -13,6 +13,7 @@
 #include "core/data/dataset.h"
 #include "core/model/model_config.h"
 #include "core/train/trainer.h"
+#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -49,7 +50,7 @@ void add_train_command(CLI::App& app) {
                   "the same network for every system) and skip the pose-ae stage; ignored by --resume");
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
-    const ModelConfig config = read_model_config(options->config);
+    const ModelConfig config = networks().read_model_config(options->config);
     const auto data = Dataset::open(options->data);
     TrainOptions train;
     train.run_dir = options->out;
@@ -75,7 +76,7 @@ void add_train_command(CLI::App& app) {
                data->size(Split::Train), data->size(Split::Val), options->out);
     TrainResult result;
     try {
-      result = train_model(config, *data, train);
+      result = networks().train_model(config, *data, train);
     } catch (...) {
       std::signal(SIGINT, previous);
       throw;

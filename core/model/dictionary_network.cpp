@@ -60,6 +60,15 @@ int64_t DictionaryNetworkImpl::written_slots() const { return slot_clip_.ne(kNev
 
 std::pair<torch::Tensor, torch::Tensor> DictionaryNetworkImpl::nearest(const torch::Tensor& unit_queries, int64_t k,
                                                                        const torch::Tensor& reader_clips) const {
+  // Training reads stay exact (the memory changes after every batch), and so do reads that leave
+  // out their own clip's slots: the index cannot leave out slots per query (dictionary_index.h).
+  if (is_training() || reader_clips.defined()) return exact_nearest(unit_queries, k, reader_clips);
+  return index_.nearest(keys_, unit_queries, k, [&] { return exact_nearest(unit_queries, k); },
+                        LeftOutSlots{slot_clip_, kNeverWritten});
+}
+
+std::pair<torch::Tensor, torch::Tensor> DictionaryNetworkImpl::exact_nearest(const torch::Tensor& unit_queries, int64_t k,
+                                                                             const torch::Tensor& reader_clips) const {
   torch::NoGradGuard no_grad;
   const int64_t m = keys_.size(0);
   const int64_t chunk = std::max<int64_t>(config_.lookup_chunk, k);

@@ -38,6 +38,7 @@
 
 #include <torch/torch.h>
 
+#include "core/model/dictionary_index.h"
 #include "core/model/model_config.h"
 
 namespace gesturegen {
@@ -98,10 +99,16 @@ class DictionaryNetworkImpl : public torch::nn::Module {
                                        const PairWriters& writers);
 
   // The k best slots of unit queries (B × d) in the ranking of lookup() (reader_clips as
-  // there), with their true cosines. Exact: scores the memory in blocks of config.lookup_chunk
-  // slots (matmul + topk per block, then a merge), so a 1 M-slot memory needs no B × m matrix.
+  // there), with their true cosines: in eval mode without reader_clips from the ANN index when
+  // it pays (dictionary_index.h, never-written slots left out as the exact ranking puts them
+  // last), else exact_nearest.
   std::pair<torch::Tensor, torch::Tensor> nearest(const torch::Tensor& unit_queries, int64_t k,
                                                   const torch::Tensor& reader_clips = {}) const;
+  // The exact answer, the reference: scores the memory in blocks of config.lookup_chunk slots
+  // (matmul + topk per block, then a merge), so a 1 M-slot memory needs no B × m matrix.
+  std::pair<torch::Tensor, torch::Tensor> exact_nearest(const torch::Tensor& unit_queries, int64_t k,
+                                                        const torch::Tensor& reader_clips = {}) const;
+  DictionaryIndex& index() const { return index_; }
 
   // KL(softmax(a) ‖ softmax(b)) along the last dimension (eq. 6 on softmax distributions).
   static torch::Tensor softmax_kl(const torch::Tensor& a, const torch::Tensor& b);
@@ -126,6 +133,7 @@ class DictionaryNetworkImpl : public torch::nn::Module {
   torch::nn::Linear query_encoder_{nullptr};
   torch::Tensor keys_, values_, ages_, slot_segment_, slot_clip_, slot_words_;
   std::mt19937_64 rng_;
+  mutable DictionaryIndex index_;   // serves eval-mode reads; rebuilds itself when keys_ change
 };
 TORCH_MODULE(DictionaryNetwork);
 

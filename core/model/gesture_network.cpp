@@ -36,32 +36,38 @@ std::vector<torch::Tensor> GestureNetworkImpl::generator_parameters() {
   return params;
 }
 
+MemoryRead GestureNetworkImpl::read_memory(const SegmentInputs& inputs) {
+  MemoryRead read;
+  if (!dictionary_) return read;
+  read.lookup = dictionary_->lookup(inputs.text_feature, inputs.reader_clip);
+  const bool overridden = inputs.value_override.defined();
+  read.value = overridden ? inputs.value_override : read.lookup->value;
+  if (config_.generator.retrieved_motion) {
+    // The retrieved value's motion, moved to where its words are spoken here.
+    torch::Tensor motion;
+    {
+      torch::NoGradGuard no_grad;
+      motion = pose_autoencoder_->decode(read.value);
+    }
+    const torch::Tensor words = overridden ? (inputs.value_words_override.defined() ? inputs.value_words_override
+                                                                                     : torch::zeros_like(read.lookup->words))
+                                           : read.lookup->words;
+    const AlignedMotion aligned = align_by_words(motion, inputs.word_tokens, words);
+    read.retrieved = torch::cat({aligned.motion, aligned.matched.unsqueeze(2)}, 2);
+  }
+  return read;
+}
+
 GeneratedSegments GestureNetworkImpl::generate(const SegmentInputs& inputs) {
   GeneratedSegments out;
   if (baseline_) {
     out.poses = baseline_->forward(inputs);
     return out;
   }
-  torch::Tensor value, retrieved;
-  if (dictionary_) {
-    out.lookup = dictionary_->lookup(inputs.text_feature, inputs.reader_clip);
-    const bool overridden = inputs.value_override.defined();
-    value = overridden ? inputs.value_override : out.lookup->value;
-    if (config_.generator.retrieved_motion) {
-      // The retrieved value's motion, moved to where its words are spoken here.
-      torch::Tensor motion;
-      {
-        torch::NoGradGuard no_grad;
-        motion = pose_autoencoder_->decode(value);
-      }
-      const torch::Tensor words = overridden ? (inputs.value_words_override.defined() ? inputs.value_words_override
-                                                                                       : torch::zeros_like(out.lookup->words))
-                                             : out.lookup->words;
-      const AlignedMotion aligned = align_by_words(motion, inputs.word_tokens, words);
-      retrieved = torch::cat({aligned.motion, aligned.matched.unsqueeze(2)}, 2);
-    }
-  }
-  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, value, retrieved, inputs.word_features);
+  MemoryRead read = read_memory(inputs);
+  out.lookup = read.lookup;
+  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, read.value, read.retrieved,
+                                 inputs.word_features);
   return out;
 }
 

@@ -26,6 +26,14 @@
 
 namespace gesturegen {
 
+// What the dictionary hands the generator for a batch: the value read (or the override) and, with
+// generator.retrieved_motion, that value's motion moved to where its words are spoken here.
+struct MemoryRead {
+  std::optional<DictionaryLookup> lookup;  // absent without a dictionary
+  torch::Tensor value;                      // B × value_dims, undefined without a dictionary
+  torch::Tensor retrieved;                  // B × 34 × 28, undefined without retrieved_motion
+};
+
 struct GeneratedSegments {
   torch::Tensor poses;                    // B × 34 × 27, mean-subtracted
   std::optional<DictionaryLookup> lookup; // what the dictionary returned (read before any update)
@@ -37,6 +45,9 @@ class GestureNetworkImpl : public torch::nn::Module {
 
   // Reads the memory (never changes it) and runs the generator, or runs the baseline.
   GeneratedSegments generate(const SegmentInputs& inputs);
+  // The dictionary's half of generate() (memory-gan only; empty without a dictionary). No seed
+  // reaches it, so long-form generation reads it for every unit at once.
+  MemoryRead read_memory(const SegmentInputs& inputs);
 
   const ModelConfig& config() const { return config_; }
   PoseAutoencoder& pose_autoencoder() { return pose_autoencoder_; }

@@ -38,8 +38,17 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
 torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const torch::Tensor& seed,
                                          const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
                                          const torch::Tensor& retrieved, const torch::Tensor& word_features) {
-  const int64_t batch = log_mel.size(0);
-  auto audio = audio_encoder_->forward(log_mel);                         // B × 34 × F
+  return decode(encode_audio(log_mel), seed, seed_mask, dictionary_value, retrieved, word_features);
+}
+
+torch::Tensor PoseGeneratorImpl::encode_audio(const torch::Tensor& log_mel) {
+  return audio_encoder_->forward(log_mel);                               // B × 34 × F
+}
+
+torch::Tensor PoseGeneratorImpl::decode(const torch::Tensor& audio, const torch::Tensor& seed,
+                                        const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
+                                        const torch::Tensor& retrieved, const torch::Tensor& word_features) {
+  const int64_t batch = audio.size(0);
   auto mask = seed_mask.reshape({batch, 1}).to(seed.dtype());
   auto seed_in = torch::cat({seed.reshape({batch, -1}) * mask, mask}, 1);
   auto seed_features = F::leaky_relu(seed_encoder_->forward(seed_in), F::LeakyReLUFuncOptions().negative_slope(0.2));
@@ -48,8 +57,8 @@ torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const tor
   if (retrieved_dims_ > 0) parts.push_back(retrieved);
   if (word_encoder_) {
     const torch::Tensor words = word_features.defined()
-                                    ? word_features.to(log_mel.dtype())
-                                    : torch::zeros({batch, kSegmentFrames, kTextFeatureDims}, log_mel.options());
+                                    ? word_features.to(audio.dtype())
+                                    : torch::zeros({batch, kSegmentFrames, kTextFeatureDims}, audio.options());
     parts.push_back(word_encoder_->forward(words));                     // B × 34 × W
   }
   parts.push_back(audio);

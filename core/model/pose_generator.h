@@ -32,6 +32,14 @@ class PoseGeneratorImpl : public torch::nn::Module {
                         const torch::Tensor& retrieved = {} /* B × 34 × retrieved_dims */,
                         const torch::Tensor& word_features = {});
   static constexpr int64_t kRetrievedDims = 28;  // aligned motion (27) + matched flag (1)
+  // forward() in its two halves, for long-form generation, which encodes every unit's audio in
+  // one batch and decodes unit by unit (only the seed chains the units):
+  //   encode_audio  U = E_a(log-Mel), B × 34 × audio_feature_dims
+  //   decode        the decoder on V_{n1}, the retrieved motion, the word features, U and E_s(seed, mask)
+  torch::Tensor encode_audio(const torch::Tensor& log_mel);
+  torch::Tensor decode(const torch::Tensor& audio_features, const torch::Tensor& seed, const torch::Tensor& seed_mask,
+                       const torch::Tensor& dictionary_value, const torch::Tensor& retrieved = {},
+                       const torch::Tensor& word_features = {});
 
   std::shared_ptr<AudioEncoderImpl> audio_encoder() { return audio_encoder_; }
   torch::nn::Linear& seed_encoder() { return seed_encoder_; }

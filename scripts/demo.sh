@@ -8,7 +8,12 @@ cd "$(dirname "$0")/.."
 scripts/build.sh
 out=out/demo
 args=("$@")
-for ((i = 0; i < ${#args[@]}; ++i)); do [[ ${args[i]} == --out ]] && out=${args[i+1]}; done
-build/bin/gesturegen demo --out "$out" "$@"
+given_out=false
+for ((i = 0; i < ${#args[@]}; ++i)); do
+  [[ ${args[i]} == --out ]] && out=${args[i+1]} && given_out=true
+done
+# `gesturegen demo` takes --out once: add the default only when the caller gave none.
+$given_out || set -- --out "$out" "$@"
+build/bin/gesturegen demo "$@"
 echo "demo: files are in $out/"
 ls -l "$out"

@@ -286,8 +286,10 @@ nlohmann::json end_to_end(const BenchOptions& options) {
   const std::string model = (options.model.empty() ? default_model_path() : options.model).string();
   double wall = 0;
   try {
+    // --no-transcribe: the signal only sounds like speech, and recognising its "words" (which
+    // `generate` does for a WAV without a transcript, docs/transcription.md) is not generation.
     wall = run_child({options.executable.string(), "generate", "--model", model, "--audio", wav.string(), "--out",
-                      clip.string()});
+                      clip.string(), "--no-transcribe"});
   } catch (...) {
     std::filesystem::remove_all(folder);
     throw;

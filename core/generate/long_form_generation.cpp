@@ -146,21 +146,28 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
   if (schedule == UnitSchedule::Batched && network->generator()) {
-    // The dictionary read and the audio encoder of every unit at once; then unit by unit only
-    // what the seed reaches: the seed encoder and the decoder.
+    // Everything but the seed, for every unit at once: the dictionary read, the audio encoder and
+    // the decoder's unseeded input channels.
     PoseGenerator& generator = network->generator();
     const MemoryRead read = network->read_memory(all);
-    const torch::Tensor audio_features = generator->encode_audio(all.log_mel);
-    auto row = [](const torch::Tensor& t, int u) { return t.defined() ? t.narrow(0, u, 1) : torch::Tensor(); };
-    for (int u = 0; u < units; ++u) {
-      SegmentInputs in = unit_row(all, u);
-      chain_seed(in, previous, seed_frames);
-      previous = generator
-                     ->decode(row(audio_features, u), in.seed, in.seed_mask, row(read.value, u), row(read.retrieved, u),
-                              in.word_features)
-                     .contiguous();
-      outputs.push_back(to_pose_sequence(previous));
+    const torch::Tensor unseeded =
+        generator->unseeded_input(generator->encode_audio(all.log_mel), read.value, read.retrieved, all.word_features);
+    // The chain: unit u's seed is the last seed_frames frames of unit u − 1, and the decoder
+    // gives those from the unit's last decoder_reach(seed_frames) frames alone, so only that
+    // window runs unit by unit.
+    const int64_t window = std::min<int64_t>(generator->decoder_reach(seed_frames), kSegmentFrames);
+    const torch::Tensor tails = unseeded.narrow(2, kSegmentFrames - window, window);
+    torch::Tensor seeds = all.seed.clone(), masks = all.seed_mask.clone();
+    for (int u = 1; u < units; ++u) {
+      const torch::Tensor previous_tail =
+          generator->decode_input(tails.narrow(0, u - 1, 1),
+                                  generator->seed_features(seeds.narrow(0, u - 1, 1), masks.narrow(0, u - 1, 1)));
+      seeds[u].copy_(previous_tail[0].narrow(0, window - seed_frames, seed_frames));
+      masks[u] = 1.0f;
     }
+    // Then every unit whole, with its seed, in one batch.
+    const torch::Tensor poses = generator->decode_input(unseeded, generator->seed_features(seeds, masks)).contiguous();
+    for (int u = 0; u < units; ++u) outputs.push_back(to_pose_sequence(poses.narrow(0, u, 1)));
   } else {
     for (int u = 0; u < units; ++u) {
       SegmentInputs in = unit_row(all, u);

@@ -13,9 +13,12 @@
 //     unit for overlap frame j = 0..3, so no frame jumps from one unit to the next.
 // Deterministic: the network runs in eval mode without dropout and the memory is only read.
 // Schedule: only the seed chains the units, so by default everything else — the log-Mel slices,
-// text features and words of every unit, the audio encoder and the dictionary read — runs once
-// for all units as one batch, and only the seed encoder and the decoder run unit by unit
-// (a baseline family, whose whole network reads the seed, runs each unit whole). The sequential
+// text features and words of every unit, the audio encoder, the dictionary read and the decoder
+// input the seed does not reach — runs once for all units as one batch. The chain itself needs
+// only the last seed_frames frames of each unit, which the decoder gives from the unit's last
+// decoder_reach frames alone (7 of 34 for the presets): that window runs unit by unit, and then
+// the decoder runs on every unit whole, with its seed, in one batch (a baseline family, whose
+// whole network reads the seed, runs each unit whole). The sequential
 // schedule (every unit through the whole network at batch 1) is the reference the batched one
 // is tested against (tests/unit/generate/test_long_form_generation.cpp) and benchmarked beside:
 // the clips agree to kScheduleTolerance, not bit for bit, because a batched convolution or GEMM

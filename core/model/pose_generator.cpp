@@ -33,6 +33,8 @@ PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t valu
     channels = config.decoder_channels;
   }
   decoder_->push_back(nn::Conv1d(nn::Conv1dOptions(channels, ted10::kPoseDims, 1)));
+  // Each 3-tap convolution reaches one frame to each side; the 1-tap output layer none.
+  decoder_reach_ = config.decoder_layers + (smoothing_.defined() ? smoothing_.size(2) / 2 : 0);
 }
 
 torch::Tensor PoseGeneratorImpl::forward(const torch::Tensor& log_mel, const torch::Tensor& seed,
@@ -48,10 +50,19 @@ torch::Tensor PoseGeneratorImpl::encode_audio(const torch::Tensor& log_mel) {
 torch::Tensor PoseGeneratorImpl::decode(const torch::Tensor& audio, const torch::Tensor& seed,
                                         const torch::Tensor& seed_mask, const torch::Tensor& dictionary_value,
                                         const torch::Tensor& retrieved, const torch::Tensor& word_features) {
-  const int64_t batch = audio.size(0);
+  return decode_input(unseeded_input(audio, dictionary_value, retrieved, word_features), seed_features(seed, seed_mask));
+}
+
+torch::Tensor PoseGeneratorImpl::seed_features(const torch::Tensor& seed, const torch::Tensor& seed_mask) {
+  const int64_t batch = seed.size(0);
   auto mask = seed_mask.reshape({batch, 1}).to(seed.dtype());
   auto seed_in = torch::cat({seed.reshape({batch, -1}) * mask, mask}, 1);
-  auto seed_features = F::leaky_relu(seed_encoder_->forward(seed_in), F::LeakyReLUFuncOptions().negative_slope(0.2));
+  return F::leaky_relu(seed_encoder_->forward(seed_in), F::LeakyReLUFuncOptions().negative_slope(0.2));
+}
+
+torch::Tensor PoseGeneratorImpl::unseeded_input(const torch::Tensor& audio, const torch::Tensor& dictionary_value,
+                                                const torch::Tensor& retrieved, const torch::Tensor& word_features) {
+  const int64_t batch = audio.size(0);
   std::vector<torch::Tensor> parts;
   if (value_dims_ > 0) parts.push_back(dictionary_value.unsqueeze(1).expand({batch, kSegmentFrames, value_dims_}));
   if (retrieved_dims_ > 0) parts.push_back(retrieved);
@@ -62,16 +73,20 @@ torch::Tensor PoseGeneratorImpl::decode(const torch::Tensor& audio, const torch:
     parts.push_back(word_encoder_->forward(words));                     // B × 34 × W
   }
   parts.push_back(audio);
-  parts.push_back(seed_features.unsqueeze(1).expand({batch, kSegmentFrames, seed_features.size(1)}));
-  auto features = torch::cat(parts, 2).transpose(1, 2);                  // B × C × 34
-  auto out = decoder_->forward(features);                                // B × 27 × 34
+  return torch::cat(parts, 2).transpose(1, 2);                           // B × C' × 34
+}
+
+torch::Tensor PoseGeneratorImpl::decode_input(const torch::Tensor& unseeded, const torch::Tensor& seed_features) {
+  // P is the decoder's last input channels, the same in every frame.
+  const auto seed = seed_features.unsqueeze(2).expand({unseeded.size(0), seed_features.size(1), unseeded.size(2)});
+  auto out = decoder_->forward(torch::cat({unseeded, seed}, 1));          // B × 27 × T
   if (smoothing_.defined()) {
     // Replicate the end frames so the filter does not pull the segment's ends towards zero.
     const int64_t radius = smoothing_.size(2) / 2;
     out = F::conv1d(F::pad(out, F::PadFuncOptions({radius, radius}).mode(torch::kReplicate)), smoothing_.to(out.dtype()),
                     F::Conv1dFuncOptions().groups(ted10::kPoseDims));
   }
-  return out.transpose(1, 2);                                            // B × 34 × 27
+  return out.transpose(1, 2);                                            // B × T × 27
 }
 
 }  // namespace gesturegen

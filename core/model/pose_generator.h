@@ -40,6 +40,21 @@ class PoseGeneratorImpl : public torch::nn::Module {
   torch::Tensor decode(const torch::Tensor& audio_features, const torch::Tensor& seed, const torch::Tensor& seed_mask,
                        const torch::Tensor& dictionary_value, const torch::Tensor& retrieved = {},
                        const torch::Tensor& word_features = {});
+  // decode() in its parts, for long-form generation, which chains the seeds through the last
+  // frames of each unit alone and then decodes every unit at once:
+  //   unseeded_input  the decoder's input channels that no seed reaches (V, R, W, U), B × C' × 34
+  //   seed_features   P = E_s(seed, mask), B × seed_feature_dims
+  //   decode_input    the decoder (and the smoothing) on [unseeded ⊕ P broadcast], B × T × 27 for
+  //                   T input frames
+  //   decoder_reach   how many frames of a unit's end decode_input needs to give its last n
+  //                   frames exactly as decode() does on all 34: n + one per 3-tap convolution
+  //                   + the smoothing's radius (the frames before are off: their left edge is
+  //                   the window's, not the unit's)
+  torch::Tensor unseeded_input(const torch::Tensor& audio_features, const torch::Tensor& dictionary_value,
+                               const torch::Tensor& retrieved = {}, const torch::Tensor& word_features = {});
+  torch::Tensor seed_features(const torch::Tensor& seed, const torch::Tensor& seed_mask);
+  torch::Tensor decode_input(const torch::Tensor& unseeded, const torch::Tensor& seed_features);
+  int64_t decoder_reach(int64_t last_frames) const { return last_frames + decoder_reach_; }
 
   std::shared_ptr<AudioEncoderImpl> audio_encoder() { return audio_encoder_; }
   torch::nn::Linear& seed_encoder() { return seed_encoder_; }
@@ -48,6 +63,7 @@ class PoseGeneratorImpl : public torch::nn::Module {
 
  private:
   int64_t seed_frames_, value_dims_, retrieved_dims_;
+  int64_t decoder_reach_ = 0;  // frames the decoder and smoothing see past each side (decoder_reach)
   torch::Tensor smoothing_;  // the Gaussian taps (buffer-free: rebuilt from the config), or undefined
   std::shared_ptr<AudioEncoderImpl> audio_encoder_;
   torch::nn::Linear seed_encoder_{nullptr};

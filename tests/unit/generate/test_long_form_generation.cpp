@@ -110,3 +110,42 @@ TEST(LongFormGeneration, BatchedScheduleMatchesWithoutADictionaryAndForEveryBack
     expect_same_clip(c, d, to_string(backbone) + " without memory");
   }
 }
+
+TEST(LongFormGeneration, BatchedScheduleMatchesWithEveryDecoderInputAndSmoothing) {
+  // The batched schedule chains the seeds through each unit's last decoder_reach frames alone:
+  // a deeper decoder, the output smoothing (which reaches further) and every optional decoder
+  // input must still give the sequential clip.
+  ModelConfig config = tiny();
+  config.generator.decoder_layers = 4;
+  config.generator.output_smoothing = 1.5;
+  config.generator.word_feature_dims = 8;
+  config.generator.retrieved_motion = true;
+  GestureNetwork net(config);
+  const auto [sequential, batched] = both_schedules(net, 9.0);
+  expect_same_clip(sequential, batched, "4 decoder layers, smoothing σ 1.5, word features, retrieved motion");
+}
+
+TEST(LongFormGeneration, TheDecodersLastFramesComeFromItsReachAlone) {
+  // decode_input on a unit's last decoder_reach(n) frames gives its last n frames as on all 34,
+  // and one frame fewer does not (the reach is not larger than it needs to be).
+  ModelConfig config = tiny();
+  config.generator.output_smoothing = 1.0;
+  GestureNetwork net(config);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  PoseGenerator& generator = net->generator();
+  torch::manual_seed(3);
+  const auto audio = torch::randn({2, 34, config.generator.audio_feature_dims});
+  const auto value = torch::randn({2, net->dictionary()->values().size(1)});
+  const auto seed = torch::randn({2, config.generator.seed_frames, 27}) * 0.1;
+  const auto unseeded = generator->unseeded_input(audio, value);
+  const auto seed_features = generator->seed_features(seed, torch::ones({2}));
+  const auto whole = generator->decode_input(unseeded, seed_features);
+  const int64_t n = config.generator.seed_frames, reach = generator->decoder_reach(n);
+  ASSERT_LT(reach, 34);
+  auto last_frames = [&](int64_t window) {
+    return generator->decode_input(unseeded.narrow(2, 34 - window, window), seed_features).narrow(1, window - n, n);
+  };
+  EXPECT_TRUE(torch::allclose(last_frames(reach), whole.narrow(1, 34 - n, n), 1e-6, 1e-6));
+  EXPECT_FALSE(torch::allclose(last_frames(reach - 1), whole.narrow(1, 34 - n, n), 1e-6, 1e-6));
+}

@@ -132,6 +132,7 @@ IndexQuality index_quality(DictionaryNetworkImpl& dictionary, const torch::Tenso
 nlohmann::json lookup_speed(const BenchOptions& options) {
   nlohmann::json out;
   std::vector<int64_t> sizes = {10'000, 199'384, 1'000'000};
+  if (options.skip_million_lookup) sizes.pop_back();
   if (options.quick) sizes = {10'000};
   const DictionaryConfig defaults;
   for (int64_t slots : sizes) {
@@ -378,6 +379,7 @@ nlohmann::json run_benchmarks(const BenchOptions& options) {
   generator_speed(options, report);
   report["startup"] = startup(options);
   report["lookup"] = lookup_speed(options);
+  if (options.skip_million_lookup && !options.quick) report["lookup_skipped"] = {"1000000"};
   report["long_form"] = long_form(options);
   report["text_features"] = text_feature_speed(options, report);
   report["end_to_end"] = end_to_end(options);

@@ -33,6 +33,8 @@ struct BenchOptions {
   std::filesystem::path model;        // end-to-end model (empty: default_model_path())
   double min_seconds = 1.0;           // each measurement repeats until it took this long
   bool quick = false;                 // smaller sizes (1 M lookup skipped): a smoke run
+  bool skip_million_lookup = false;   // leave out the 1 M-slot lookup (its index build alone takes
+                                      // over 10 minutes on a 2-core machine)
   std::ostream* progress = nullptr;
 };
 

@@ -17,7 +17,7 @@ namespace gesturegen::cli {
 
 void add_bench_command(CLI::App& app) {
   struct Options {
-    bool json = false, quick = false, load_networks_only = false;
+    bool json = false, quick = false, skip_million_lookup = false, load_networks_only = false;
     std::string model, out;
     double min_seconds = 1.0;
   };
@@ -33,6 +33,8 @@ void add_bench_command(CLI::App& app) {
   sub->add_option("--min-seconds", options->min_seconds, "Repeat each measurement for at least this long (default 1)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--quick", options->quick, "Smaller sizes, no 1 M-slot lookup: a smoke run, not numbers to report");
+  sub->add_flag("--skip-1m-lookup", options->skip_million_lookup,
+                "Leave out the 1 M-slot lookup (its index build takes over 10 minutes on 2 cores)");
   // For bench's own start-up measurement: open the networks library, print the seconds it took.
   sub->add_flag("--load-networks-only", options->load_networks_only)->group("");
 #if defined(GESTUREGEN_HAVE_MODEL)
@@ -47,6 +49,7 @@ void add_bench_command(CLI::App& app) {
     bench.model = options->model;
     bench.min_seconds = options->min_seconds;
     bench.quick = options->quick;
+    bench.skip_million_lookup = options->skip_million_lookup;
     bench.progress = options->json ? &std::cerr : &std::cout;
     const nlohmann::json report = networks().run_benchmarks(bench);
     if (!options->out.empty()) write_text_atomically(options->out, report.dump(2) + "\n");

@@ -125,6 +125,12 @@ std::pair<torch::Tensor, torch::Tensor> DictionaryIndex::search(const torch::Ten
   return {indices.to(unit_queries.device()), similarities.to(unit_queries.device())};
 }
 
+void DictionaryIndex::set_search_candidates(int64_t candidates) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  settings_.search_candidates = candidates;
+  if (graph_) graph_->hnsw.setEf(size_t(candidates));
+}
+
 bool DictionaryIndex::build_pays(int64_t slots) const {
   if (mode_ == DictionaryIndexMode::Indexed) return true;
   if (mode_ == DictionaryIndexMode::Exact || slots < kMinIndexedSlots) return false;

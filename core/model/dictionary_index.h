@@ -88,6 +88,8 @@ class DictionaryIndex {
   DictionaryIndexMode mode() const { return mode_; }
   void set_mode(DictionaryIndexMode mode) { mode_ = mode; }
   const DictionaryIndexSettings& settings() const { return settings_; }
+  // ef at search time, for the built graph too (the graph itself does not depend on it).
+  void set_search_candidates(int64_t candidates);
   double last_build_seconds() const { return last_build_seconds_; }
   int64_t memory_bytes() const;     // the graph and its copy of the keys; 0 when unbuilt
   int64_t builds() const { return builds_; }  // how many builds this index has done

@@ -142,7 +142,7 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   network->eval();
   const int64_t seed_frames = config.generator.seed_frames;
   SegmentInputs all = all_unit_inputs(samples, clip_mel, unit_words, text_features, covered_frames, seed_frames);
-  if (config.generator.word_feature_dims > 0) all.word_features = frame_word_features(featuriser, unit_words);
+  if (config.generator.word_feature_dims > 0) all.word_features = frame_word_features(featuriser, unit_words, word_retrieval_of(config));
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
   if (schedule == UnitSchedule::Batched && network->generator()) {

@@ -64,6 +64,21 @@ class ObjectReader {
       target.push_back(c.get<int64_t>());
     }
   }
+  // A list of words (strings, none empty), at most kMaxVocabularyWords of them.
+  void word_list(const std::string& key, std::vector<std::string>& target) {
+    constexpr size_t kMaxVocabularyWords = 1000000;
+    known_.insert(key);
+    if (!object_.contains(key)) return;
+    const auto& value = object_.at(key);
+    if (!value.is_array() || value.size() > kMaxVocabularyWords)
+      throw InputError(source_, field(key), "must be a list of at most " + std::to_string(kMaxVocabularyWords) + " words");
+    target.clear();
+    for (const auto& word : value) {
+      if (!word.is_string() || word.get<std::string>().empty())
+        throw InputError(source_, field(key), "must hold non-empty strings only, got " + word.dump());
+      target.push_back(word.get<std::string>());
+    }
+  }
   // A slot count, or "dataset" (kMemorySizedFromDataset: one slot per training segment).
   void memory_size(const std::string& key, int64_t& target) {
     if (object_.contains(key) && object_.at(key).is_string()) {
@@ -240,10 +255,14 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.boolean("retrieved_motion", g.retrieved_motion);
     s.number("output_smoothing", g.output_smoothing, 0.0, 16.0);
     s.number("word_feature_dims", g.word_feature_dims, 0, 4096);
+    s.number("word_retrieval_similarity", g.word_retrieval_similarity, 0.0, 1.0);
+    s.word_list("word_vocabulary", g.word_vocabulary);
     s.object("unet", [&](ObjectReader& u) { read_unet(u, g.unet); });
     s.object("ast", [&](ObjectReader& u) { read_transformer(u, g.ast); });
     s.object("mixed_unet", [&](ObjectReader& u) { read_unet(u, g.mixed_unet); });
     s.object("mixed_transformer", [&](ObjectReader& u) { read_transformer(u, g.mixed_transformer); });
+    if (g.word_retrieval_similarity > 0 && g.word_feature_dims == 0)
+      throw InputError(source, s.field("word_retrieval_similarity"), "needs word_feature_dims > 0 (it acts on the per-frame word features)");
   });
   r.object("discriminator", [&](ObjectReader& s) {
     s.number("channels", c.discriminator.channels, 1, 4096);
@@ -319,6 +338,9 @@ nlohmann::json model_config_to_json(const ModelConfig& c) {
   j["name"] = c.name;
   j["baseline"].update(baseline_loss_weights_json(c.baseline));
   if (!c.description.empty()) j["description"] = c.description;
+  // Word retrieval acts on the inputs only (no weights), so it is not architecture.
+  j["generator"]["word_retrieval_similarity"] = c.generator.word_retrieval_similarity;
+  if (!c.generator.word_vocabulary.empty()) j["generator"]["word_vocabulary"] = c.generator.word_vocabulary;
   const auto& t = c.training;
   j["training"] = {{"batch_size", t.batch_size}, {"pose_ae_epochs", t.pose_ae_epochs},
                    {"gan_epochs", t.gan_epochs}, {"pose_ae_learning_rate", t.pose_ae_learning_rate},

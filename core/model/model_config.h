@@ -85,6 +85,15 @@ struct GeneratorConfig {
   // word is said, which the one-per-segment dictionary value cannot say (docs/model.md). 0: the
   // paper's decoder input only.
   int64_t word_feature_dims = 0;
+  // > 0 (with word features): a word the model was never trained on takes, at generation and
+  // evaluation, the feature of the most similar word it was trained on — when their cosine is at
+  // least this — so "gigantic" is gestured like "enormous" (docs/model.md "Words the model never
+  // heard"). Below it, or with 0, the word keeps its own feature. Training never changes: every
+  // training word is in the vocabulary.
+  double word_retrieval_similarity = 0.0;
+  // The words of the training split, recorded by `gesturegen train` (sized_for) when
+  // word_retrieval_similarity > 0; a config written by hand leaves it out.
+  std::vector<std::string> word_vocabulary;
   UNetConfig unet;
   TransformerConfig ast;                 // the AST backbone
   UNetConfig mixed_unet{256, 1, {128, 256}};  // the "further simplified" UNet of Mixed

@@ -17,13 +17,28 @@
 
 namespace gesturegen {
 
+// Retrieval of a known word by meaning (generator.word_retrieval_similarity, docs/model.md
+// "Words the model never heard"): a word outside `vocabulary` takes the feature of the
+// vocabulary word whose feature is most similar to its own (cosine; the first in vocabulary
+// order on a tie), when that cosine is at least `min_similarity`; otherwise it keeps its own.
+// An empty vocabulary or min_similarity 0 turns it off.
+struct WordRetrieval {
+  std::vector<std::string> vocabulary;
+  double min_similarity = 0.0;
+  bool enabled() const { return !vocabulary.empty() && min_similarity > 0.0; }
+};
+WordRetrieval word_retrieval_of(const ModelConfig& config);
+
 // B × T × 384 float: row [b][t] = featuriser.featurise({frame_words[b][t]}) (zeros for a pad,
-// kPadToken or ""). Every distinct word is featurised once per process and featuriser.
+// kPadToken or ""), or, with `retrieval` enabled and a word outside its vocabulary, the
+// feature of the vocabulary word it retrieves. Every distinct word is featurised once per
+// process and featuriser.
 torch::Tensor frame_word_features(const TextFeaturiser& featuriser,
-                                  const std::vector<std::vector<std::string>>& frame_words);
+                                  const std::vector<std::vector<std::string>>& frame_words,
+                                  const WordRetrieval& retrieval = {});
 
 // Sets inputs.word_features from frame_words when `config` reads them (word_feature_dims > 0),
-// with the featuriser of config.text_features; does nothing otherwise. Throws InputError (naming
+// with the featuriser of config.text_features and the config's word retrieval; does nothing otherwise. Throws InputError (naming
 // `who`) for a MiniLM model without MiniLM weights (text_featuriser_choice.h).
 void attach_word_features(SegmentInputs& inputs, const std::vector<std::vector<std::string>>& frame_words,
                           const ModelConfig& config, const std::string& who);

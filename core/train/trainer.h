@@ -71,7 +71,9 @@ struct TrainResult {
 TrainResult train_model(const ModelConfig& config, const Dataset& data, const TrainOptions& options);
 
 // The config as train_model builds it: "memory_size": "dataset" (kMemorySizedFromDataset)
-// becomes one slot per training segment (at least top_k), so every training pair has a slot.
+// becomes one slot per training segment (at least top_k), so every training pair has a slot;
+// with generator.word_retrieval_similarity > 0 and no word_vocabulary yet, the words of the
+// training segments become the vocabulary (frame_word_features.h, WordRetrieval).
 ModelConfig sized_for(const ModelConfig& config, const Dataset& data);
 
 }  // namespace gesturegen

@@ -54,6 +54,29 @@ TEST(ModelConfig, RoundTripsThroughJson) {
   EXPECT_EQ(architecture_json(back), architecture_json(c));
 }
 
+TEST(ModelConfig, WordRetrievalRoundTripsButIsNotArchitecture) {
+  ModelConfig c = preset("tiny");
+  c.generator.word_feature_dims = 8;
+  const nlohmann::json without = architecture_json(c);
+  c.generator.word_retrieval_similarity = 0.5;
+  c.generator.word_vocabulary = {"big", "you", "no"};
+  const ModelConfig back = parse_model_config(model_config_to_json(c), "round trip");
+  EXPECT_EQ(back.generator.word_retrieval_similarity, 0.5);
+  EXPECT_EQ(back.generator.word_vocabulary, c.generator.word_vocabulary);
+  // A model with and without it holds the same weights.
+  EXPECT_EQ(architecture_json(back), without);
+}
+
+TEST(ModelConfig, RefusesBadWordRetrievalNamingTheField) {
+  EXPECT_NE(error_of({{"generator", {{"word_retrieval_similarity", 0.5}}}}).find("generator.word_retrieval_similarity: needs word_feature_dims"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"generator", {{"word_feature_dims", 8}, {"word_retrieval_similarity", 1.5}}}}).find("generator.word_retrieval_similarity"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"generator", {{"word_feature_dims", 8}, {"word_vocabulary", {"big", 3}}}}}).find("generator.word_vocabulary: must hold non-empty strings"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"generator", {{"word_vocabulary", "big"}}}}).find("generator.word_vocabulary: must be a list"), std::string::npos);
+}
+
 TEST(ModelConfig, RefusesBadFieldsNamingThem) {
   EXPECT_NE(error_of({{"dictionary", {{"delta", -1}}}}).find("c.json: dictionary.delta"), std::string::npos);
   EXPECT_NE(error_of({{"dictionary", {{"memroy_size", 10}}}}).find("dictionary.memroy_size: is not a known setting"), std::string::npos);

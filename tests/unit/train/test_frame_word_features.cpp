@@ -5,6 +5,8 @@
 // lets a model say WHEN a gesture's word is spoken.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/model/gesture_network.h"
 #include "core/text/text_featuriser.h"
 #include "core/train/frame_word_features.h"
@@ -30,6 +32,42 @@ TEST(FrameWordFeatures, EachFrameHoldsItsOwnWordsFeatureAndPadsAreZero) {
   for (auto [b, t] : {std::pair{0, 0}, {0, 3}, {1, 1}, {1, 4}}) EXPECT_EQ(f[b][t].abs().sum().item<float>(), 0.f);
   // A word's feature is unit length (the featuriser's L2 normalisation).
   EXPECT_NEAR(f[0][1].norm().item<float>(), 1.f, 1e-5);
+}
+
+namespace {
+// Features chosen by hand: "big" and "small" are axes, "gigantic" has cosine 0.9 with "big",
+// "zebra" cosine 0.3 with it, "tiny" is "small" itself seen from another word.
+class HandMadeFeaturiser : public TextFeaturiser {
+ public:
+  TextFeature featurise(const std::vector<std::string>& words) const override {
+    TextFeature f{};
+    const std::string& w = words.at(0);
+    if (w == "big") f[0] = 1.f;
+    if (w == "small" || w == "tiny") f[1] = 1.f;
+    if (w == "gigantic") { f[0] = 0.9f; f[2] = std::sqrt(1.f - 0.81f); }
+    if (w == "zebra") { f[0] = 0.3f; f[3] = std::sqrt(1.f - 0.09f); }
+    return f;
+  }
+  const char* name() const override { return "hand-made"; }
+};
+}  // namespace
+
+TEST(FrameWordFeatures, AnUnknownWordRetrievesTheMostSimilarKnownWordAboveTheThreshold) {
+  const HandMadeFeaturiser featuriser;
+  const std::vector<std::vector<std::string>> words = {{"gigantic", "zebra", "big", "", "small"}};
+  const WordRetrieval retrieval{{"small", "big"}, 0.5};
+  const torch::Tensor plain = frame_word_features(featuriser, words);
+  const torch::Tensor retrieved = frame_word_features(featuriser, words, retrieval);
+  // "gigantic" (cosine 0.9 with "big", 0 with "small") is gestured exactly like "big".
+  EXPECT_TRUE(torch::equal(retrieved[0][0], plain[0][2]));
+  EXPECT_FALSE(torch::equal(plain[0][0], plain[0][2]));
+  // "zebra" is nearest to "big" too, but at 0.3 < 0.5 it keeps its own feature.
+  EXPECT_TRUE(torch::equal(retrieved[0][1], plain[0][1]));
+  // Known words and pads are untouched.
+  for (int t : {2, 3, 4}) EXPECT_TRUE(torch::equal(retrieved[0][t], plain[0][t])) << "frame " << t;
+  // A lower threshold lets "zebra" retrieve "big"; retrieval off (no vocabulary) changes nothing.
+  EXPECT_TRUE(torch::equal(frame_word_features(featuriser, words, {{"small", "big"}, 0.25})[0][1], plain[0][2]));
+  EXPECT_TRUE(torch::equal(frame_word_features(featuriser, words, {{}, 0.5}), plain));
 }
 
 TEST(FrameWordFeatures, AWordMovesTheOutputOnlyNearItsOwnFrames) {

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <numeric>
+#include <set>
 
 #include "core/common/input_error.h"
 #include "core/train/checkpoint.h"
@@ -136,6 +137,26 @@ std::vector<nlohmann::json> validation_lines(const std::filesystem::path& run) {
   return lines;
 }
 }  // namespace
+
+TEST(Trainer, SizingRecordsTheTrainingWordsOnlyWhenWordRetrievalIsOn) {
+  const test::InMemoryDataset data(12, test::InMemoryDataset::Inputs{true, 1});
+  ModelConfig config = read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json");
+  config.generator.word_feature_dims = 8;
+  EXPECT_TRUE(sized_for(config, data).generator.word_vocabulary.empty());
+  config.generator.word_retrieval_similarity = 0.5;
+  // The words the training split says, found here by reading it directly.
+  std::set<std::string> said;
+  for (int64_t i = 0; i < data.size(Split::Train); ++i)
+    for (int t = 0; t < kSegmentFrames; ++t)
+      if (const int32_t id = data.segment(Split::Train, i).word_ids[t]; id > 0) said.insert(data.vocabulary().at(size_t(id)));
+  ASSERT_FALSE(said.empty());
+  const std::vector<std::string> recorded = sized_for(config, data).generator.word_vocabulary;
+  EXPECT_EQ(std::set<std::string>(recorded.begin(), recorded.end()), said);
+  EXPECT_EQ(recorded.size(), said.size());
+  // A vocabulary the config already holds (a model's own) is kept.
+  config.generator.word_vocabulary = {"loud"};
+  EXPECT_EQ(sized_for(config, data).generator.word_vocabulary, std::vector<std::string>{"loud"});
+}
 
 TEST(Trainer, StaticMemorySizedFromTheDataHoldsEveryPairAndNoReadSeesItsOwnClip) {
   torch::set_num_threads(1);

@@ -3,8 +3,8 @@
 #   1. the synthetic corpus: 300 clips, 4 speakers, seed 1 (docs/synthetic_corpus.md)
 #   2. a dataset of it (34-frame segments at stride 10, split by clip, seed 1)
 #   3. `gesturegen train` with assets/configs/demo.json (docs/model.md "The bundled demo model":
-#      the paper's UNet + static memory with MiniLM text features, per-frame word features,
-#      smoothness terms and a small late adversarial term)
+#      the paper's UNet + static memory with MiniLM text features, per-frame word features with
+#      word retrieval, smoothness terms and an adversarial term in the last 20 GAN epochs)
 # The config reads MiniLM features, so the MiniLM weights must be there (scripts/setup.sh fetches
 # them); without them this script stops rather than make a hashed model under the demo's name.
 # Work files go to ${GESTUREGEN_WORK:-out/demo-model}. GESTUREGEN_NO_BUILD=1 skips scripts/build.sh

@@ -78,6 +78,43 @@ class Generate(unittest.TestCase):
                 self.assertIn(named, result.stderr)
                 self.assertFalse((self.dir / "x.clip.json").exists())
 
+    def test_a_transcript_nested_100000_deep_is_refused_by_name_not_a_crash(self):
+        """Regression (issue #18): this transcript crashed generate with a segmentation fault."""
+        wav = self.dir / "speech.wav"
+        gesturegen.write_wav(str(wav), gesturegen.speak("Deep down.")["samples"])
+        deep = self.dir / "deep.json"
+        deep.write_text("[" * 100000 + "]" * 100000)
+        out = self.dir / "deep.clip.json"
+        result = run_cli("generate", "--audio", wav, "--transcript", deep, "--out", out, check=False)
+        self.assertEqual(result.returncode, 2, result.stderr)  # a crash is a negative code (a signal)
+        self.assertIn(f"gesturegen: error: {deep}: byte 65: nests arrays and objects more than 64 deep",
+                      result.stderr)
+        self.assertFalse(out.exists())
+
+    def test_a_wav_cut_short_of_its_header_is_generated_to_with_a_warning(self):
+        """Regression (issue #18): the header's data chunk claims ~4 GB, the file holds 64 bytes
+        (2 ms); generate used it without a word. It still uses what is there (docs/robustness.md),
+        and says once that the file is cut short."""
+        wav = self.dir / "cut.wav"
+        with wave.open(str(wav), "wb") as w:
+            w.setnchannels(1), w.setsampwidth(2), w.setframerate(16000)
+            w.writeframes(np.arange(0, 32000, 1000, dtype="<i2").tobytes())
+        raw = bytearray(wav.read_bytes())
+        self.assertEqual((raw[36:40], len(raw)), (b"data", 44 + 64))
+        raw[40:44] = (0xFFFFFFF0).to_bytes(4, "little")
+        wav.write_bytes(bytes(raw))
+        out = self.dir / "cut.clip.json"
+        result = run_cli("generate", "--audio", wav, "--no-transcribe", "--out", out, check=False)
+        warnings = [line for line in result.stderr.splitlines() if line.startswith("gesturegen: warning:")]
+        self.assertEqual(len(warnings), 1, result.stderr)
+        self.assertIn(f"{wav}: data: the header declares 134217.728 s of audio", warnings[0])
+        self.assertIn("0.002 s (64 bytes)", warnings[0])
+        self.assertIn("cut short", warnings[0])
+        self.assertEqual(result.returncode, 0, result.stderr)
+        clip = gesturegen.read_clip(str(out))
+        self.assertEqual(clip["audio"], str(wav))
+        self.assertEqual(len(clip["dir_vecs"]), 1, "2 ms of speech is one frame at 15 fps")
+
 
 @unittest.skipUnless(DEMO_MODEL.exists(), "no bundled demo model")
 class Demo(unittest.TestCase):
@@ -101,18 +138,26 @@ class Demo(unittest.TestCase):
     @unittest.skipUnless(shutil.which("blender") and shutil.which("ffprobe"), "needs blender and ffprobe")
     def test_demo_renders_its_video_into_a_folder_with_a_hostile_name(self):
         """Blender starts from an argument vector, so quotes, $( ), ';', '%', '#' and non-ASCII
-        in the output folder reach the render script as they are, and run nothing."""
+        in the input files' and the output folder's names reach the readers and the render script
+        as they are, and run nothing."""
         if not has_generator():
             self.skipTest("gesturegen was built without libtorch")
-        out = hostile_scratch(self) / "demo out"
-        run_cli("demo", "--out", out, "--text", "Look here.")
-        for name in ("demo.wav", "demo.clip.json", "demo.glb", "demo.bvh", "demo.mp4"):
+        inputs = hostile_scratch(self)
+        speech = gesturegen.speak("Look here.")
+        wav, words, rig = inputs / "speech 'in'.wav", inputs / "words \"in\".json", inputs / "rig $(touch pwned).glb"
+        gesturegen.write_wav(str(wav), speech["samples"])
+        words.write_text(json.dumps(speech["transcript"]))
+        shutil.copy(SOURCE_DIR / "assets" / "rigs" / "default.glb", rig)
+        out = inputs / "demo out"
+        run_cli("demo", "--out", out, "--audio", wav, "--transcript", words, "--rig", rig)
+        for name in ("demo.clip.json", "demo.glb", "demo.bvh", "demo.mp4"):
             self.assertTrue((out / name).stat().st_size > 0, name)
+        self.assertEqual(gesturegen.read_clip(str(out / "demo.clip.json"))["audio"], str(wav))
         probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "stream=codec_type,codec_name,duration",
                                 "-of", "json", str(out / "demo.mp4")], capture_output=True, text=True, check=True)
         streams = {s["codec_type"]: s for s in json.loads(probe.stdout)["streams"]}
         self.assertEqual((streams["video"]["codec_name"], streams["audio"]["codec_name"]), ("h264", "aac"))
-        with wave.open(str(out / "demo.wav")) as w:
+        with wave.open(str(wav)) as w:
             seconds = w.getnframes() / w.getframerate()
         self.assertAlmostEqual(float(streams["video"]["duration"]), seconds, delta=0.12)
         for folder in (out, out.parent, out.parent.parent, pathlib.Path.cwd()):

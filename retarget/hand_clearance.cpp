@@ -127,8 +127,10 @@ float HandClearance::clear_arm(int side, const TorsoVolume::Posed& torso, std::v
   // by Gauss–Newton from the last frame's correction, so consecutive frames take the same branch.
   const Vector3f s0 = world[shoulder].translation(), e0 = world[elbow].translation(), w0 = world[wrist].translation();
   const Vector3f upper0 = (e0 - s0).normalized(), fore0 = (w0 - e0).normalized();
-  const auto [u0, u1] = perpendicular_basis(upper0);
-  const auto [f0, f1] = perpendicular_basis(fore0);
+  // Named variables, not structured bindings: the lambdas below capture them, which C++17 allows
+  // only for variables (g++ accepts bindings anyway; clang, which builds the fuzzers, does not).
+  const std::pair<Vector3f, Vector3f> upper_axes = perpendicular_basis(upper0), fore_axes = perpendicular_basis(fore0);
+  const Vector3f u0 = upper_axes.first, u1 = upper_axes.second, f0 = fore_axes.first, f1 = fore_axes.second;
   const Eigen::Vector4f last(previous.upper.dot(u0), previous.upper.dot(u1), previous.fore.dot(f0), previous.fore.dot(f1));
   Eigen::Vector4f x = last;
   const float width = torso_.shoulder_width();

@@ -22,6 +22,8 @@ echo "sanitized build: $((SECONDS - started)) s"
 started=$SECONDS
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+# Leaks inside third-party libraries we cannot fix, each argued in the file.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
 echo "sanitized tests: $((SECONDS - started)) s"
 

@@ -73,7 +73,7 @@ json parse_json(const std::string& text, const std::string& source) {
   check_json_limits(text, source);
   try {
     return json::parse(text);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {  // parse_error, or out_of_range for 1e999
     throw InputError(source, "", std::string("is not valid glTF JSON: ") + error.what());
   }
 }

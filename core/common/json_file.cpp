@@ -44,6 +44,8 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
       throw InputError(source, "byte " + std::to_string(error.byte),
                        "holds NaN or Infinity; the file's numbers must be finite");
     throw InputError(source, "", std::string("is not valid JSON (") + error.what() + ")");
+  } catch (const nlohmann::json::out_of_range& error) {  // a number beyond double's range, 1e999
+    throw InputError(source, "", std::string("is not valid JSON (") + error.what() + ")");
   }
 }
 

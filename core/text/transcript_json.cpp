@@ -50,6 +50,8 @@ Transcript parse_transcript_json(const std::string& text, const std::string& sou
     if (const size_t bracket = message.find("] "); message.rfind("[json.", 0) == 0 && bracket != std::string::npos)
       message = message.substr(bracket + 2);
     throw InputError(source, "line " + std::to_string(line), "is not valid JSON: " + message);
+  } catch (const json::out_of_range& error) {  // a number beyond double's range, 1e999
+    throw InputError(source, "", std::string("is not valid JSON: ") + error.what());
   }
   std::string prefix;
   const json* entries = &document;

@@ -55,7 +55,7 @@ nlohmann::json checkpoint_metadata_json(const CheckpointMetadata& metadata, cons
   check_json_limits(text, source + " (__metadata__." + key + ")");
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e999
     throw InputError(source, "__metadata__." + key, std::string("is not valid JSON: ") + error.what());
   }
 }

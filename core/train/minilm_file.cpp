@@ -19,7 +19,7 @@ const std::string& metadata(const SafetensorsFile& file, const std::string& sour
 nlohmann::json metadata_json(const SafetensorsFile& file, const std::string& source, const std::string& key) {
   try {
     return nlohmann::json::parse(metadata(file, source, key));
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e999
     throw InputError(source, "__metadata__." + key, std::string("is not valid JSON: ") + error.what());
   }
 }

@@ -55,7 +55,7 @@ SafetensorsLayout parse_safetensors_layout(std::string_view file, const std::str
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(header_text);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e999
     throw InputError(source, "header", std::string("is not valid JSON: ") + error.what());
   }
   if (!header.is_object()) throw InputError(source, "header", "must be a JSON object");

@@ -105,25 +105,27 @@ void generator_speed(const BenchOptions& options, nlohmann::json& report) {
 }
 
 // Recall@k and first-neighbour agreement of the index against exact search. The first
-// neighbour agrees when the index names the exact search's slot, or a slot holding the very same
-// key (speech repeats itself, so a memory holds duplicate keys; exact search breaks such a tie
-// by its block order, no better a choice); first_slot_agreement counts the slot alone.
+// neighbour agrees when the index names the exact search's slot, or a slot whose key is as similar
+// to the query within float rounding (kTieCosine): speech repeats itself, so a memory holds keys
+// equal to the last bit or to a few ulps (the same words through other batches), and which of
+// them exact search returns first depends on its block and summation order, no better a choice.
+// first_slot_agreement counts the slot alone.
+constexpr double kTieCosine = 1e-6;
 struct IndexQuality {
   double recall_at_k = 0, first_neighbour_agreement = 0, first_slot_agreement = 0;
 };
 IndexQuality index_quality(DictionaryNetworkImpl& dictionary, const torch::Tensor& unit_queries, int64_t k) {
-  const auto exact = dictionary.exact_nearest(unit_queries, k).first;
+  const auto [exact, exact_cosines] = dictionary.exact_nearest(unit_queries, k);
   const auto indexed = dictionary.index().search(unit_queries, k).first;
   // A slot of the exact top k counts as found when it is anywhere in the index's top k.
   const auto found = exact.unsqueeze(2).eq(indexed.unsqueeze(1)).any(2);
   const auto same_slot = exact.select(1, 0).eq(indexed.select(1, 0));
-  const auto same_key = dictionary.keys().index_select(0, exact.select(1, 0))
-                            .eq(dictionary.keys().index_select(0, indexed.select(1, 0)))
-                            .all(1);
+  const auto index_first_cosine = (unit_queries * dictionary.keys().index_select(0, indexed.select(1, 0))).sum(1);
+  const auto tie = (exact_cosines.select(1, 0) - index_first_cosine).le(kTieCosine);
   IndexQuality quality;
   quality.recall_at_k = found.to(torch::kFloat64).mean().item<double>();
   quality.first_slot_agreement = same_slot.to(torch::kFloat64).mean().item<double>();
-  quality.first_neighbour_agreement = same_slot.logical_or(same_key).to(torch::kFloat64).mean().item<double>();
+  quality.first_neighbour_agreement = same_slot.logical_or(tie).to(torch::kFloat64).mean().item<double>();
   return quality;
 }
 
@@ -170,6 +172,21 @@ nlohmann::json lookup_speed(const BenchOptions& options) {
     entry["first_neighbour_agreement"] = quality.first_neighbour_agreement;
     entry["first_slot_agreement"] = quality.first_slot_agreement;
     entry["quality_queries"] = queries.size(0);
+    entry["first_neighbour_tie_cosine"] = kTieCosine;
+    // The search breadth trades speed for agreement with exact search: each ef on the same graph.
+    const int64_t chosen_candidates = index.settings().search_candidates;
+    for (int64_t candidates : {int64_t(64), int64_t(128), int64_t(256), int64_t(512), int64_t(1024)}) {
+      index.set_search_candidates(candidates);
+      int64_t call = 0;
+      const double s = seconds_per_call([&] { (void)dictionary->lookup(text_batch(1, call++)); }, options.min_seconds);
+      const IndexQuality at = index_quality(*dictionary, queries, config.top_k);
+      entry["search_candidates_sweep"][std::to_string(candidates)] = {
+          {"indexed_ms_per_query", s * 1e3}, {"recall_at_k", at.recall_at_k},
+          {"first_neighbour_agreement", at.first_neighbour_agreement}, {"first_slot_agreement", at.first_slot_agreement}};
+      say(options, "  ef " + std::to_string(candidates) + ": " + std::to_string(s * 1e3) + " ms per query at batch 1, recall " +
+                       std::to_string(at.recall_at_k) + ", first neighbour " + std::to_string(at.first_neighbour_agreement));
+    }
+    index.set_search_candidates(chosen_candidates);
     say(options, "lookup " + std::to_string(slots) + " slots, ms per query at batch 1 / 64: exact " +
                      entry["exact_ms_per_query"]["1"].dump() + " / " + entry["exact_ms_per_query"]["64"].dump() +
                      ", indexed " + entry["indexed_ms_per_query"]["1"].dump() + " / " +

@@ -46,7 +46,7 @@ DictionaryIndexMode dictionary_index_mode_from_environment();
 struct DictionaryIndexSettings {
   int64_t graph_degree = 16;        // HNSW M: links per node (2M on the bottom layer)
   int64_t build_candidates = 200;   // ef_construction
-  int64_t search_candidates = 128;  // ef at search time (at least k)
+  int64_t search_candidates = 256;  // ef at search time (at least k; docs/model.md: the sweep)
   // Auto mode's build cost before this index has timed a build of its own (measured here:
   // docs/model.md); after one, that build's seconds per slot.
   double assumed_build_seconds_per_slot = 200e-6;

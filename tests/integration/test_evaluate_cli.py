@@ -228,6 +228,14 @@ class Bench(unittest.TestCase):
         flops = report["generator_gflop_per_segment"]
         self.assertLess(flops["unet"], flops["mixed"])
         self.assertGreater(report["lookup"]["10000"]["ms_per_query"]["1"], 0)
+        # The search breadth sweep: each ef's speed and agreement on the same graph.
+        sweep = report["lookup"]["10000"]["search_candidates_sweep"]
+        self.assertEqual(sorted(sweep, key=int), ["64", "128", "256", "512", "1024"])
+        for at in sweep.values():
+            self.assertGreater(at["indexed_ms_per_query"], 0)
+            self.assertTrue(0 <= at["recall_at_k"] <= 1)
+            # A tie within float rounding counts as agreement, so never below the same-slot rate.
+            self.assertGreaterEqual(at["first_neighbour_agreement"], at["first_slot_agreement"])
         self.assertAlmostEqual(report["end_to_end"]["speech_s"], 60.0)
         self.assertAlmostEqual(report["end_to_end"]["real_time_factor"],
                                60.0 / report["end_to_end"]["wall_s"], places=6)

@@ -71,6 +71,33 @@ TEST(DictionaryIndex, RecallAndFirstNeighbourOnRandomUnitKeys) {
   EXPECT_GT(index.memory_bytes(), 10'000 * 16 * 4);  // it holds a copy of the keys and the links
 }
 
+TEST(DictionaryIndex, EqualKeysAreOnePointAndAnswerEverySlotThatHoldsThem) {
+  // 2,000 distinct 16-d keys, each held by three slots far apart (slot i, i + 2,000, i + 4,000).
+  const auto distinct = unit_rows(2'000, 16, 11);
+  const auto keys = torch::cat({distinct, distinct, distinct});
+  const auto queries = unit_rows(200, 16, 12);
+  DictionaryIndex index(DictionaryIndexMode::Indexed);
+  index.build(keys);
+  EXPECT_EQ(index.held_slots(), 6'000);
+  const auto [found, similarities] = index.search(queries, 6);
+  const auto exact = brute_force_top_k(distinct, queries, 2);
+  int64_t both_first_keys = 0;
+  for (int64_t q = 0; q < 200; ++q) {
+    // The nearest key's three slots come first, in slot order, with that key's cosine.
+    const int64_t nearest = exact[q][0].item<int64_t>();
+    for (int64_t c = 0; c < 3; ++c) EXPECT_EQ(found[q][c].item<int64_t>(), nearest + 2'000 * c) << "query " << q;
+    both_first_keys += found[q][3].item<int64_t>() == exact[q][1].item<int64_t>();
+  }
+  EXPECT_GE(both_first_keys, 196);  // and then, nearly always, the second key's first slot
+  const auto cosines = (queries.unsqueeze(1) * keys.index_select(0, found.reshape(-1)).reshape({200, 6, 16})).sum(2);
+  EXPECT_TRUE(torch::allclose(similarities, cosines, 1e-5, 1e-5));
+  // A memory of nothing but copies of one key answers k slots of it, none invented.
+  const auto same = distinct.narrow(0, 0, 1).expand({50, 16}).contiguous();
+  index.build(same);
+  const auto all = index.search(queries.narrow(0, 0, 3), 16).first;
+  EXPECT_TRUE(torch::equal(all[0], torch::arange(16, torch::kInt64)));
+}
+
 TEST(DictionaryIndex, TheSameKeysGiveTheSameAnswers) {
   const auto keys = unit_rows(3'000, 64, 5);
   const auto queries = unit_rows(100, 64, 6);

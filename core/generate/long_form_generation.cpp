@@ -28,13 +28,18 @@ int unit_count(int frames) {
 }
 }  // namespace
 
+float cross_fade_weight(int overlap_frame) {
+  const float x = float(overlap_frame + 1) / float(kCrossFadeFrames + 1);
+  return x * x * (3.f - 2.f * x);
+}
+
 PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames) {
   PoseSequence out = PoseSequence::Zero(frames, ted10::kPoseDims);
   for (size_t u = 0; u < units.size(); ++u) {
     const int start = int(u) * kGenerationStride;
     for (int f = 0; f < kSegmentFrames && start + f < frames; ++f) {
       if (u > 0 && f < kCrossFadeFrames) {
-        const float w = float(f + 1) / float(kCrossFadeFrames + 1);
+        const float w = cross_fade_weight(f);
         out.row(start + f) = (1.f - w) * out.row(start + f) + w * units[u].row(f);
       } else {
         out.row(start + f) = units[u].row(f);

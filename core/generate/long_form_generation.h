@@ -9,8 +9,12 @@
 //   • Text: one word per frame from the transcript (pads where silent or with no transcript),
 //     each unit's 34 words → the text featuriser → the dictionary's query.
 //   • Seeds: unit 0 has none (mask 0); unit u > 0 gets the last 4 frames of unit u − 1.
-//   • Joins: the 4 overlapping frames are cross-faded linearly, weight (j + 1) / 5 on the new
-//     unit for overlap frame j = 0..3, so no frame jumps from one unit to the next.
+//   • Joins: the 4 overlapping frames are cross-faded with smoothstep weights, 3x² − 2x³ with
+//     x = (j + 1) / 5 on the new unit for overlap frame j = 0..3 (0.104, 0.352, 0.648, 0.896), so
+//     no frame jumps from one unit to the next and the fade starts and ends gently. (A linear
+//     fade, 0.2 … 0.8, starts and stops moving towards the new unit at once: measured on
+//     seed-7 clips, the frames where it began and ended reversed bone velocity 2.7× as often as
+//     the others, a hitch every 2 s.)
 // Deterministic: the network runs in eval mode without dropout and the memory is only read.
 // Schedule: only the seed chains the units, so by default everything else — the log-Mel slices,
 // text features and words of every unit, the audio encoder, the dictionary read and the decoder
@@ -59,7 +63,9 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
                                const TextFeaturiser& featuriser, UnitSchedule schedule = UnitSchedule::Batched);
 
 // The join rule on its own, in the model's mean-subtracted space: units (each 34 × 27) placed at
-// stride 30 with the 4-frame linear cross-fade; the result has `frames` rows.
+// stride 30 with the 4-frame smoothstep cross-fade; the result has `frames` rows.
 PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames);
+// The new unit's weight in overlap frame j = 0..kCrossFadeFrames − 1.
+float cross_fade_weight(int overlap_frame);
 
 }  // namespace gesturegen

@@ -20,18 +20,22 @@ PoseSequence constant_unit(float value) {
 }
 }  // namespace
 
-TEST(LongFormGeneration, JoinsCrossFadeLinearlyOverTheFourSeedFrames) {
-  // Unit 0 holds 0, unit 1 holds 1, unit 2 holds −1: frames 30..33 go 0.2, 0.4, 0.6, 0.8; frames
-  // 60..63 go from 1 towards −1 by the same weights.
+TEST(LongFormGeneration, JoinsCrossFadeWithSmoothstepWeightsOverTheFourSeedFrames) {
+  // Unit 0 holds 0, unit 1 holds 1, unit 2 holds −1: frames 30..33 go 0.104, 0.352, 0.648,
+  // 0.896 (3x² − 2x³ at x = 1/5 … 4/5, worked by hand); frames 60..63 go from 1 towards −1 by
+  // the same weights.
+  const float weights[4] = {0.104f, 0.352f, 0.648f, 0.896f};
   const PoseSequence out = blend_units({constant_unit(0), constant_unit(1), constant_unit(-1)}, 94);
   ASSERT_EQ(out.rows(), 94);
   for (int f = 0; f < 30; ++f) EXPECT_EQ(out(f, 5), 0.f) << f;
-  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out(30 + j, 5), 0.2f * (j + 1), 1e-6) << j;
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out(30 + j, 5), weights[j], 1e-6) << j;
   for (int f = 34; f < 60; ++f) EXPECT_EQ(out(f, 5), 1.f) << f;
-  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out(60 + j, 5), 1.f - 2.f * 0.2f * (j + 1), 1e-6) << j;
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out(60 + j, 5), 1.f - 2.f * weights[j], 1e-6) << j;
   EXPECT_EQ(out(93, 5), -1.f);
-  // No frame-to-frame step is larger than a fifth of the jump between the units.
-  for (int f = 1; f < 94; ++f) EXPECT_LE(std::abs(out(f, 5) - out(f - 1, 5)), 0.4f + 1e-6) << f;
+  // No step is larger than 0.3 of the jump between the units, and the fade's first and last
+  // steps are about a tenth of it: it leaves one unit and reaches the next without a kick.
+  for (int f = 1; f < 94; ++f) EXPECT_LE(std::abs(out(f, 5) - out(f - 1, 5)), 2.f * 0.3f) << f;
+  for (int f : {30, 34, 60, 64}) EXPECT_LE(std::abs(out(f, 5) - out(f - 1, 5)), 2.f * 0.105f) << f;
 }
 
 TEST(LongFormGeneration, FrameCountFollowsTheAudioLength) {

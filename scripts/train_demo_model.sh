@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Makes the bundled demo model, assets/models/demo.safetensors, from scratch with our own code:
-#   1. the synthetic corpus: 300 clips, 4 speakers, seed 1 (docs/synthetic_corpus.md)
+#   1. the synthetic corpus: 600 clips, 4 speakers, seed 1 (docs/synthetic_corpus.md)
 #   2. a dataset of it (34-frame segments at stride 10, split by clip, seed 1)
 #   3. `gesturegen train` with assets/configs/demo.json (docs/model.md "The bundled demo model":
 #      the paper's UNet + static memory with MiniLM text features, per-frame word features with
-#      word retrieval, smoothness terms and an adversarial term in the last 20 GAN epochs)
+#      word retrieval, smoothness terms and an adversarial term in the last 27 of 37 GAN epochs)
 # The config reads MiniLM features, so the MiniLM weights must be there (scripts/setup.sh fetches
 # them); without them this script stops rather than make a hashed model under the demo's name.
 # Work files go to ${GESTUREGEN_WORK:-out/demo-model}. GESTUREGEN_NO_BUILD=1 skips scripts/build.sh
@@ -24,7 +24,7 @@ if [[ -z "${GESTUREGEN_MINILM:-}" && ! -f tools/models/minilm/minilm.safetensors
 fi
 
 start=$(date +%s)
-[[ -f "$work/corpus/corpus.json" ]] || "$cli" corpus synth --out "$work/corpus" --clips 300 --speakers 4 --seed 1
+[[ -f "$work/corpus/corpus.json" ]] || "$cli" corpus synth --out "$work/corpus" --clips 600 --speakers 4 --seed 1
 [[ -f "$work/dataset/manifest.json" ]] || "$cli" dataset build --source "$work/corpus" --out "$work/dataset" --seed 1
 resume=()
 [[ -f "$work/run/checkpoint.safetensors" ]] && resume=(--resume)

@@ -24,7 +24,13 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 # Leaks inside third-party libraries we cannot fix, each argued in the file.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
-ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+# Left out here (the normal suite runs it): the voice test that calls espeak-ng from several
+# threads at once. The voice forks a child per call (core/audio/espeak_process.cpp), and under
+# ASan a child hung: seen once, asleep in futex_do_wait after 7 minutes, where the same test had
+# passed in an earlier sanitized run. Most likely a lock another thread held at the fork (such as
+# the sanitizer's allocator lock, which clang 14's runtime does not take across fork); not proven. A per-test timeout turns any other hang into a failure, not a stuck CI.
+ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900 \
+      -E '^audio\.Voice\.ConcurrentCallsGiveTheSameAudioAsOneCall$' "$@"
 echo "sanitized tests: $((SECONDS - started)) s"
 
 started=$SECONDS

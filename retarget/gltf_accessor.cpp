@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
@@ -50,44 +51,59 @@ double component_value(const uint8_t* at, int component_type, bool normalized) {
 
 }  // namespace
 
+int accessor_index(const JsonFields& object, const std::string& key) {
+  return int(object.required_integer(key, 0, INT32_MAX));
+}
+
 AccessorValues read_accessor(const GltfDocument& document, int index, int expected_components) {
-  const json& root = document.json;
+  const JsonFields root(document.json, document.source, "");
+  const json& accessors = root.array("accessors");
   const std::string field = "accessors[" + std::to_string(index) + "]";
-  if (!root.contains("accessors") || index < 0 || static_cast<size_t>(index) >= root["accessors"].size())
-    throw InputError(document.source, field, "does not exist");
-  const json& accessor = root["accessors"][index];
+  if (index < 0 || static_cast<size_t>(index) >= accessors.size()) throw InputError(document.source, field, "does not exist");
+  const JsonFields accessor(accessors[size_t(index)], document.source, field);
   AccessorValues out;
-  out.components = component_count(accessor.value("type", std::string()));
-  const int component_type = accessor.value("componentType", 0);
+  out.components = component_count(accessor.text("type", ""));
+  const int component_type = int(accessor.integer("componentType", 0, 0, 1 << 16));
   const int bytes = component_bytes(component_type);
   if (!out.components || !bytes) throw InputError(document.source, field, "has an unknown type or componentType");
   if (expected_components > 0 && out.components != expected_components)
     throw InputError(document.source, field + ".type",
                      "has " + std::to_string(out.components) + " components, expected " +
                          std::to_string(expected_components));
-  if (accessor.contains("sparse")) throw InputError(document.source, field, "is sparse, which is not read here");
-  const size_t count = accessor.value("count", size_t{0});
-  out.values.assign(count * static_cast<size_t>(out.components), 0.0);
-  if (!accessor.contains("bufferView")) return out;  // all zeros, as glTF says
-  const int view_index = accessor.value("bufferView", -1);
-  if (!root.contains("bufferViews") || view_index < 0 || static_cast<size_t>(view_index) >= root["bufferViews"].size())
+  if (accessor.has("sparse")) throw InputError(document.source, field, "is sparse, which is not read here");
+  // Every size below is bounded by a buffer's real length, so none of the sums can overflow.
+  constexpr int64_t kMaxBytes = int64_t(1) << 40;
+  const size_t count = size_t(accessor.integer("count", 0, 0, kMaxBytes));
+  if (!accessor.has("bufferView")) {  // all zeros, as glTF says; a rig's accessors hold far fewer
+    constexpr size_t kMaxZeroElements = size_t(1) << 24;
+    if (count > kMaxZeroElements)
+      throw InputError(document.source, field + ".count", "is " + std::to_string(count) + " with no bufferView behind it");
+    out.values.assign(count * static_cast<size_t>(out.components), 0.0);
+    return out;
+  }
+  const json& views = root.array("bufferViews");
+  const int64_t view_index = accessor.integer("bufferView", -1, -1, kMaxBytes);
+  const std::string view_field = "bufferViews[" + std::to_string(view_index) + "]";
+  if (view_index < 0 || static_cast<size_t>(view_index) >= views.size())
     throw InputError(document.source, field + ".bufferView", "does not exist");
-  const json& view = root["bufferViews"][view_index];
-  const int buffer = view.value("buffer", -1);
+  const JsonFields view(views[size_t(view_index)], document.source, view_field);
+  const int64_t buffer = view.integer("buffer", -1, -1, kMaxBytes);
   if (buffer < 0 || static_cast<size_t>(buffer) >= document.buffers.size())
-    throw InputError(document.source, "bufferViews[" + std::to_string(view_index) + "].buffer", "does not exist");
-  const std::vector<uint8_t>& data = document.buffers[buffer];
-  const size_t view_offset = view.value("byteOffset", size_t{0}), view_length = view.value("byteLength", size_t{0});
-  if (view_offset + view_length > data.size())
-    throw InputError(document.source, "bufferViews[" + std::to_string(view_index) + "]", "runs past its buffer");
+    throw InputError(document.source, view.field("buffer"), "does not exist");
+  const std::vector<uint8_t>& data = document.buffers[size_t(buffer)];
+  const size_t view_offset = size_t(view.integer("byteOffset", 0, 0, kMaxBytes));
+  const size_t view_length = size_t(view.integer("byteLength", 0, 0, kMaxBytes));
+  if (view_offset + view_length > data.size()) throw InputError(document.source, view_field, "runs past its buffer");
   // Matrix columns of 1- and 2-byte components are 4-byte aligned; MAT4 of floats, the only
   // matrix read here, has no padding.
   const size_t element = static_cast<size_t>(bytes) * out.components;
-  const size_t stride = view.value("byteStride", size_t{0}) ? view.value("byteStride", size_t{0}) : element;
-  const size_t offset = accessor.value("byteOffset", size_t{0});
-  if (count > 0 && offset + stride * (count - 1) + element > view_length)
+  const size_t byte_stride = size_t(view.integer("byteStride", 0, 0, 252));  // glTF's own maximum
+  const size_t stride = byte_stride ? byte_stride : element;
+  const size_t offset = size_t(accessor.integer("byteOffset", 0, 0, kMaxBytes));
+  if (count > 0 && (count > view_length || offset + stride * (count - 1) + element > view_length))
     throw InputError(document.source, field, "runs past its buffer view");
-  const bool normalized = accessor.value("normalized", false);
+  const bool normalized = accessor.boolean("normalized", false);
+  out.values.assign(count * static_cast<size_t>(out.components), 0.0);
   const uint8_t* base = data.data() + view_offset + offset;
   for (size_t i = 0; i < count; ++i)
     for (int c = 0; c < out.components; ++c)

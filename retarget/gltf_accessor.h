@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/json_fields.h"
 #include "retarget/gltf_document.h"
 
 namespace gesturegen {
@@ -20,5 +21,9 @@ struct AccessorValues {
 // type or component type, a sparse accessor (not read here), or data running past its buffer view
 // or buffer. `expected_components` (when > 0) must match the accessor's type.
 AccessorValues read_accessor(const GltfDocument& document, int index, int expected_components = 0);
+
+// The accessor index a field holds ("POSITION": 3); InputError when it is missing or not a
+// whole number (read_accessor then checks that the accessor exists).
+int accessor_index(const JsonFields& object, const std::string& key);
 
 }  // namespace gesturegen

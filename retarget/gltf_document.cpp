@@ -7,6 +7,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/input_limits.h"
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 
 namespace gesturegen {
@@ -69,13 +70,24 @@ std::vector<uint8_t> decode_data_uri(const std::string& uri, const std::string& 
   return base64_decode(uri.substr(comma + 1), source, field);
 }
 
-json parse_json(const std::string& text, const std::string& source) {
-  check_json_limits(text, source);
-  try {
-    return json::parse(text);
-  } catch (const json::exception& error) {  // parse_error, or out_of_range for 1e999
-    throw InputError(source, "", std::string("is not valid glTF JSON: ") + error.what());
+// Every buffer view inside its buffer and every image URI a string, so that whatever reads or
+// rewrites them later (accessors, the GLB writer) can trust their types and ranges.
+void check_views_and_images(const GltfDocument& document) {
+  const JsonFields root(document.json, document.source, "");
+  const json& views = root.array("bufferViews");
+  for (size_t v = 0; v < views.size(); ++v) {
+    const JsonFields view(views[v], document.source, "bufferViews[" + std::to_string(v) + "]");
+    const int64_t buffer = view.required_integer("buffer", 0, INT32_MAX);
+    if (size_t(buffer) >= document.buffers.size()) throw InputError(document.source, view.field("buffer"), "does not exist");
+    const uint64_t size = document.buffers[size_t(buffer)].size();
+    const auto offset = uint64_t(view.integer("byteOffset", 0, 0, INT64_MAX));
+    const auto length = uint64_t(view.required_integer("byteLength", 0, INT64_MAX));
+    if (offset > size || length > size - offset)
+      throw InputError(document.source, view.field("byteLength"), "runs past the end of buffer " + std::to_string(buffer));
   }
+  const json& images = root.array("images");
+  for (size_t i = 0; i < images.size(); ++i)
+    JsonFields(images[i], document.source, "images[" + std::to_string(i) + "]").text("uri", "");
 }
 
 // The first `length` bytes of the file a buffer's relative URI names. An asset refers to its
@@ -186,7 +198,7 @@ GltfDocument read_gltf_document(const fs::path& path) {
       const uint32_t length = read_u32(bytes, at), type = read_u32(bytes, at + 4);
       if (at + 8 + length > total) throw InputError(source, "GLB chunk", "runs past the end of the file");
       if (type == kChunkJson && !has_json) {
-        document.json = parse_json(bytes.substr(at + 8, length), source);
+        document.json = parse_json_text(std::string_view(bytes).substr(at + 8, length), source, "GLB JSON chunk");
         has_json = true;
       } else if (type == kChunkBin && !has_bin) {
         bin_chunk.assign(bytes.begin() + at + 8, bytes.begin() + at + 8 + length);
@@ -196,7 +208,7 @@ GltfDocument read_gltf_document(const fs::path& path) {
     }
     if (!has_json) throw InputError(source, "GLB chunk", "has no JSON chunk");
   } else {
-    document.json = parse_json(bytes, source);
+    document.json = parse_json_text(bytes, source);
   }
   const json& asset = document.json.contains("asset") ? document.json["asset"] : json();
   if (!asset.is_object() || !asset.contains("version") || !asset["version"].is_string() ||
@@ -234,6 +246,7 @@ GltfDocument read_gltf_document(const fs::path& path) {
       document.buffers.push_back(std::move(data));
     }
   }
+  check_views_and_images(document);
   return document;
 }
 
@@ -284,7 +297,7 @@ void write_gltf_document(const GltfDocument& document, const fs::path& path) {
         const size_t index = view["buffer"].get<size_t>();
         if (index == i) {
           view["buffer"] = 0;
-          view["byteOffset"] = view.value("byteOffset", size_t{0}) + offset;
+          view["byteOffset"] = (view.contains("byteOffset") ? view["byteOffset"].get<size_t>() : 0) + offset;
         } else if (index > i) {
           view["buffer"] = index - 1;
         }

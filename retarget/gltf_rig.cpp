@@ -4,6 +4,8 @@
 #include <set>
 
 #include "core/common/input_error.h"
+#include "core/common/input_limits.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
@@ -41,43 +43,87 @@ void read_node_transform(const json& node, const std::string& source, const std:
   if (numbers("scale", 3, s)) joint.rest_scale = Eigen::Vector3f(s[0], s[1], s[2]);
 }
 
+// The node hierarchy as glTF requires it: every child a valid node index, no node with two
+// parents, no cycle. A file that breaks it would make the walks below loop or recurse for ever.
+struct NodeTree {
+  std::vector<int> parent;
+  std::vector<std::vector<int>> children;
+};
+
+NodeTree node_tree(const json& nodes, const std::string& source) {
+  NodeTree tree{std::vector<int>(nodes.size(), -1), std::vector<std::vector<int>>(nodes.size())};
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    const JsonFields node(nodes[n], source, "nodes[" + std::to_string(n) + "]");
+    const json& children = node.array("children");
+    for (size_t c = 0; c < children.size(); ++c) {
+      const std::string field = node.field("children") + "[" + std::to_string(c) + "]";
+      if (!children[c].is_number_integer() || children[c].get<int64_t>() < 0 ||
+          children[c].get<int64_t>() >= int64_t(nodes.size()))
+        throw InputError(source, field, "is not a node index");
+      const int child = children[c].get<int>();
+      if (tree.parent[child] >= 0)
+        throw InputError(source, field, "node " + std::to_string(child) + " already has a parent, node " +
+                                            std::to_string(tree.parent[child]) + "; a glTF node has at most one");
+      tree.parent[child] = int(n);
+      tree.children[n].push_back(child);
+    }
+  }
+  // Each node's depth, found walking up to the first node whose depth is known: every node is
+  // walked over once, and meeting a node of the walk in progress is a cycle.
+  constexpr int kUnknown = -1, kOnWalk = -2;
+  std::vector<int> depth(nodes.size(), kUnknown), walk;
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    walk.clear();
+    int p = int(n);
+    for (; p >= 0 && depth[p] == kUnknown; p = tree.parent[p]) {
+      depth[p] = kOnWalk;
+      walk.push_back(p);
+    }
+    if (p >= 0 && depth[p] == kOnWalk)
+      throw InputError(source, "nodes[" + std::to_string(p) + "]", "is its own ancestor: the node hierarchy has a cycle");
+    int d = p >= 0 ? depth[p] : -1;
+    for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+      depth[*it] = ++d;
+      if (d > limits::kMaxJointDepth)
+        throw InputError(source, "nodes[" + std::to_string(*it) + "]",
+                         "lies more than " + std::to_string(limits::kMaxJointDepth) + " levels deep in the node hierarchy");
+    }
+  }
+  return tree;
+}
+
 }  // namespace
 
 size_t rig_skin_index(const GltfDocument& document) {
-  const json& root = document.json;
-  if (!root.contains("skins") || !root["skins"].is_array() || root["skins"].empty())
-    throw InputError(document.source, "skins", "the asset has no skin, so it has no rig to animate");
-  size_t best = 0;
-  for (size_t s = 0; s < root["skins"].size(); ++s)
-    if (root["skins"][s].value("joints", json::array()).size() >
-        root["skins"][best].value("joints", json::array()).size())
-      best = s;
+  const json& skins = JsonFields(document.json, document.source, "").array("skins");
+  if (skins.empty()) throw InputError(document.source, "skins", "the asset has no skin, so it has no rig to animate");
+  size_t best = 0, most = 0;
+  for (size_t s = 0; s < skins.size(); ++s) {
+    const size_t joints = JsonFields(skins[s], document.source, "skins[" + std::to_string(s) + "]").array("joints").size();
+    if (joints > most) best = s, most = joints;
+  }
   return best;
 }
 
 Rig rig_from_gltf(const GltfDocument& document) {
-  const json& root = document.json;
+  const JsonFields root(document.json, document.source, "");
   const std::string& source = document.source;
   const size_t best = rig_skin_index(document);
-  const json& nodes = root.contains("nodes") ? root["nodes"] : json::array();
-  const json& joints = root["skins"][best].value("joints", json::array());
+  const json& nodes = root.array("nodes");
+  const json& joints = JsonFields(root.array("skins")[best], source, "skins[" + std::to_string(best) + "]").array("joints");
   std::set<int> members;
   for (size_t i = 0; i < joints.size(); ++i) {
-    if (!joints[i].is_number_integer() || joints[i].get<int>() < 0 ||
-        joints[i].get<size_t>() >= nodes.size())
+    if (!joints[i].is_number_integer() || joints[i].get<int64_t>() < 0 || joints[i].get<int64_t>() >= int64_t(nodes.size()))
       throw InputError(source, "skins[" + std::to_string(best) + "].joints[" + std::to_string(i) + "]",
                        "is not a node index");
     members.insert(joints[i].get<int>());
   }
-  std::vector<int> parent(nodes.size(), -1);
-  for (size_t n = 0; n < nodes.size(); ++n)
-    for (const json& child : nodes[n].value("children", json::array()))
-      if (child.is_number_integer() && child.get<size_t>() < nodes.size()) parent[child.get<int>()] = static_cast<int>(n);
+  const NodeTree tree = node_tree(nodes, source);
   // Non-joint nodes between two joints carry transforms of the chain: take them in too.
   const std::set<int> skin_joints = members;
   for (int joint : skin_joints) {
     std::vector<int> path;
-    for (int p = parent[joint]; p >= 0; p = parent[p]) {
+    for (int p = tree.parent[joint]; p >= 0; p = tree.parent[p]) {
       if (skin_joints.count(p)) {
         members.insert(path.begin(), path.end());
         break;
@@ -88,18 +134,19 @@ Rig rig_from_gltf(const GltfDocument& document) {
   Rig rig;
   std::vector<int> rig_index(nodes.size(), -1);
   std::function<void(int, int)> visit = [&](int node, int rig_parent) {
+    const std::string field = "nodes[" + std::to_string(node) + "]";
     RigJoint joint;
-    joint.name = nodes[node].value("name", std::string());
+    joint.name = JsonFields(nodes[size_t(node)], source, field).text("name", "");
     joint.parent = rig_parent;
     joint.source_index = node;
-    read_node_transform(nodes[node], source, "nodes[" + std::to_string(node) + "]", joint);
+    read_node_transform(nodes[size_t(node)], source, field, joint);
     rig_index[node] = static_cast<int>(rig.joints.size());
     rig.joints.push_back(joint);
-    for (const json& child : nodes[node].value("children", json::array()))
-      if (members.count(child.get<int>())) visit(child.get<int>(), rig_index[node]);
+    for (int child : tree.children[node])
+      if (members.count(child)) visit(child, rig_index[node]);
   };
   for (int node : members)
-    if (parent[node] < 0 || !members.count(parent[node])) visit(node, -1);
+    if (tree.parent[node] < 0 || !members.count(tree.parent[node])) visit(node, -1);
   return rig;
 }
 

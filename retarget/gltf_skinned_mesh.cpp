@@ -1,6 +1,7 @@
 #include "retarget/gltf_skinned_mesh.h"
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "retarget/gltf_accessor.h"
 #include "retarget/gltf_rig.h"
 
@@ -9,15 +10,16 @@ namespace gesturegen {
 using nlohmann::json;
 
 SkinnedMesh read_gltf_skinned_mesh(const GltfDocument& document, const Rig& rig) {
-  const json& root = document.json;
+  const JsonFields root(document.json, document.source, "");
   const size_t skin_index = rig_skin_index(document);
-  const json& skin = root["skins"][skin_index];
   const std::string skin_field = "skins[" + std::to_string(skin_index) + "]";
-  // Skin joint k → rig joint, and its world · inverse-bind transform (the bind-pose skinning matrix).
-  const json& skin_joints = skin.value("joints", json::array());
+  const JsonFields skin(root.array("skins")[skin_index], document.source, skin_field);
+  // Skin joint k → rig joint, and its world · inverse-bind transform (the bind-pose skinning
+  // matrix). rig_from_gltf has checked that every joint is a node index.
+  const json& skin_joints = skin.array("joints");
   std::vector<Eigen::Matrix4f> inverse_bind(skin_joints.size(), Eigen::Matrix4f::Identity());
-  if (skin.contains("inverseBindMatrices")) {
-    const AccessorValues matrices = read_accessor(document, skin["inverseBindMatrices"].get<int>(), 16);
+  if (skin.has("inverseBindMatrices")) {
+    const AccessorValues matrices = read_accessor(document, accessor_index(skin, "inverseBindMatrices"), 16);
     if (matrices.count() < skin_joints.size())
       throw InputError(document.source, skin_field + ".inverseBindMatrices", "has fewer matrices than the skin has joints");
     for (size_t k = 0; k < skin_joints.size(); ++k)
@@ -32,24 +34,26 @@ SkinnedMesh read_gltf_skinned_mesh(const GltfDocument& document, const Rig& rig)
   }
 
   SkinnedMesh mesh;
-  const json& nodes = root.value("nodes", json::array());
+  const json& nodes = root.array("nodes");
+  const json& meshes = root.array("meshes");
   for (size_t n = 0; n < nodes.size(); ++n) {
-    const json& node = nodes[n];
-    if (!node.contains("mesh") || !node.contains("skin") || node["skin"] != skin_index) continue;
-    const int mesh_index = node["mesh"].get<int>();
-    if (!root.contains("meshes") || mesh_index < 0 || static_cast<size_t>(mesh_index) >= root["meshes"].size())
-      throw InputError(document.source, "nodes[" + std::to_string(n) + "].mesh", "does not exist");
-    const json& primitives = root["meshes"][mesh_index].value("primitives", json::array());
+    const JsonFields node(nodes[n], document.source, "nodes[" + std::to_string(n) + "]");
+    if (!node.has("mesh") || !node.has("skin") || node.integer("skin", -1, -1, INT32_MAX) != int64_t(skin_index)) continue;
+    const int64_t mesh_index = node.integer("mesh", -1, -1, INT32_MAX);
+    if (mesh_index < 0 || static_cast<size_t>(mesh_index) >= meshes.size())
+      throw InputError(document.source, node.field("mesh"), "does not exist");
+    const std::string mesh_field = "meshes[" + std::to_string(mesh_index) + "]";
+    const json& primitives = JsonFields(meshes[size_t(mesh_index)], document.source, mesh_field).array("primitives");
     for (size_t p = 0; p < primitives.size(); ++p) {
-      const json& primitive = primitives[p];
-      const std::string field = "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(p) + "]";
-      const json& attributes = primitive.value("attributes", json::object());
-      if (primitive.value("mode", 4) != 4 || !attributes.contains("POSITION") || !attributes.contains("JOINTS_0") ||
-          !attributes.contains("WEIGHTS_0"))
+      const std::string field = mesh_field + ".primitives[" + std::to_string(p) + "]";
+      const JsonFields primitive(primitives[p], document.source, field);
+      const JsonFields attributes = primitive.fields("attributes");
+      if (primitive.integer("mode", 4, 0, 6) != 4 || !attributes.has("POSITION") || !attributes.has("JOINTS_0") ||
+          !attributes.has("WEIGHTS_0"))
         continue;  // only skinned triangles make a body surface
-      const AccessorValues positions = read_accessor(document, attributes["POSITION"].get<int>(), 3);
-      const AccessorValues joints = read_accessor(document, attributes["JOINTS_0"].get<int>(), 4);
-      const AccessorValues weights = read_accessor(document, attributes["WEIGHTS_0"].get<int>(), 4);
+      const AccessorValues positions = read_accessor(document, accessor_index(attributes, "POSITION"), 3);
+      const AccessorValues joints = read_accessor(document, accessor_index(attributes, "JOINTS_0"), 4);
+      const AccessorValues weights = read_accessor(document, accessor_index(attributes, "WEIGHTS_0"), 4);
       const size_t count = positions.count();
       if (joints.count() != count || weights.count() != count)
         throw InputError(document.source, field + ".attributes", "POSITION, JOINTS_0 and WEIGHTS_0 differ in count");
@@ -79,8 +83,12 @@ SkinnedMesh read_gltf_skinned_mesh(const GltfDocument& document, const Rig& rig)
         mesh.joints.push_back(influence);
         mesh.weights.push_back(weight);
       }
-      if (primitive.contains("indices")) {
-        const AccessorValues indices = read_accessor(document, primitive["indices"].get<int>(), 1);
+      if (primitive.has("indices")) {
+        const AccessorValues indices = read_accessor(document, accessor_index(primitive, "indices"), 1);
+        for (double index : indices.values)
+          if (index >= double(count))
+            throw InputError(document.source, field + ".indices", "names vertex " + std::to_string(size_t(index)) +
+                                                                      " of a primitive with " + std::to_string(count));
         for (size_t i = 0; i + 2 < indices.values.size(); i += 3)
           mesh.triangles.push_back({base + static_cast<int>(indices.values[i]), base + static_cast<int>(indices.values[i + 1]),
                                     base + static_cast<int>(indices.values[i + 2])});

@@ -3,29 +3,29 @@
 #include <map>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
 using nlohmann::json;
 
 std::optional<BoneMap> vrm_bone_map(const GltfDocument& document, const Rig& rig) {
-  const json& extensions = document.json.value("extensions", json::object());
-  if (!extensions.is_object()) return std::nullopt;
+  const JsonFields extensions = JsonFields(document.json, document.source, "").fields("extensions");
   std::map<std::string, json> bones;  // VRM bone name → its node index (as JSON, checked below)
   std::string field;
-  if (extensions.contains("VRMC_vrm")) {
+  if (extensions.has("VRMC_vrm")) {
     field = "extensions.VRMC_vrm.humanoid.humanBones";
-    const json& table = extensions["VRMC_vrm"].value("humanoid", json::object()).value("humanBones", json());
-    if (!table.is_object()) throw InputError(document.source, field, "is missing or not an object");
-    for (auto it = table.begin(); it != table.end(); ++it)
-      bones[it.key()] = it.value().is_object() ? it.value().value("node", json()) : json();
-  } else if (extensions.contains("VRM")) {
+    const JsonFields humanoid = extensions.fields("VRMC_vrm").fields("humanoid");
+    if (!humanoid.has("humanBones")) throw InputError(document.source, field, "is missing");
+    for (const auto& [bone, entry] : humanoid.object("humanBones").items())
+      bones[bone] = entry.is_object() && entry.contains("node") ? entry["node"] : json();
+  } else if (extensions.has("VRM")) {
     field = "extensions.VRM.humanoid.humanBones";
-    const json& table = extensions["VRM"].value("humanoid", json::object()).value("humanBones", json());
-    if (!table.is_array()) throw InputError(document.source, field, "is missing or not an array");
-    for (const json& entry : table)
+    const JsonFields humanoid = extensions.fields("VRM").fields("humanoid");
+    if (!humanoid.has("humanBones")) throw InputError(document.source, field, "is missing");
+    for (const json& entry : humanoid.array("humanBones"))
       if (entry.is_object() && entry.contains("bone") && entry["bone"].is_string())
-        bones[entry["bone"].get<std::string>()] = entry.value("node", json());
+        bones[entry["bone"].get<std::string>()] = entry.contains("node") ? entry["node"] : json();
   } else {
     return std::nullopt;
   }

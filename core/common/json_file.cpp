@@ -33,19 +33,37 @@ void check_json_limits(std::string_view text, const std::string& source) {
   }
 }
 
-nlohmann::json parse_json_text(std::string_view text, const std::string& source) {
-  check_json_limits(text, source);
+namespace {
+
+// "line N" of the byte offset, after `where` when given.
+std::string line_of(std::string_view text, size_t byte, const std::string& where) {
+  const size_t end = std::min(byte, text.size());
+  const std::string line = "line " + std::to_string(1 + std::count(text.begin(), text.begin() + long(end), '\n'));
+  return where.empty() ? line : where + ", " + line;
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string reason_of(const nlohmann::json::exception& error) {
+  std::string message = error.what();
+  if (const size_t bracket = message.find("] "); message.rfind("[json.", 0) == 0 && bracket != std::string::npos)
+    message = message.substr(bracket + 2);
+  return message;
+}
+
+}  // namespace
+
+nlohmann::json parse_json_text(std::string_view text, const std::string& source, const std::string& where) {
+  check_json_limits(text, where.empty() ? source : source + " (" + where + ")");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& error) {
     const size_t at = error.byte > 0 ? error.byte - 1 : 0;
     const std::string_view around = text.substr(std::min(at >= 8 ? at - 8 : 0, text.size()), 16);
     if (around.find("NaN") != std::string::npos || around.find("Infinity") != std::string::npos)
-      throw InputError(source, "byte " + std::to_string(error.byte),
-                       "holds NaN or Infinity; the file's numbers must be finite");
-    throw InputError(source, "", std::string("is not valid JSON (") + error.what() + ")");
+      throw InputError(source, line_of(text, at, where), "holds NaN or Infinity; the file's numbers must be finite");
+    throw InputError(source, line_of(text, at, where), "is not valid JSON: " + reason_of(error));
   } catch (const nlohmann::json::out_of_range& error) {  // a number beyond double's range, 1e999
-    throw InputError(source, "", std::string("is not valid JSON (") + error.what() + ")");
+    throw InputError(source, where, "is not valid JSON: " + reason_of(error));
   }
 }
 

@@ -15,12 +15,13 @@ namespace gesturegen {
 // 100,000 levels deep recurses that deep and overflows the stack.
 void check_json_limits(std::string_view text, const std::string& source);
 
-// check_json_limits, then the parse, with read_json_file's messages.
-nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+// check_json_limits, then the parse. Every error is an InputError naming `source` and the line of
+// the fault, after `where` when the text is one field of a larger file (a safetensors header,
+// "__metadata__.config"): NaN/Infinity literals (which Python's json module writes but JSON does
+// not allow), numbers beyond double's range (1e999) and any other syntax error (nlohmann's reason).
+nlohmann::json parse_json_text(std::string_view text, const std::string& source, const std::string& where = "");
 
-// Throws InputError naming the file for a missing or unreadable file, for NaN/Infinity literals
-// (which Python's json module writes but JSON does not allow), and for any other syntax error
-// (with nlohmann's position and reason).
+// read_whole_file (an InputError for a missing or unreadable file), then parse_json_text.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
 }  // namespace gesturegen

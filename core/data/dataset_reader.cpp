@@ -6,6 +6,7 @@
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/common/mapped_file.h"
 #include "core/data/dataset.h"
 #include "core/data/dataset_build.h"
@@ -46,32 +47,38 @@ class MappedDataset : public Dataset {
     if (!fs::exists(manifest_path)) throw InputError(where, "manifest.json", "is missing: not a gesturegen dataset");
     manifest_ = read_json_file(manifest_path);
     const std::string source = manifest_path.string();
-    if (manifest_.value("format", std::string()) != kDatasetFormat)
+    const JsonFields fields(manifest_, source, "");
+    if (fields.text("format", "") != kDatasetFormat)
       throw InputError(source, "format", std::string("must be \"") + kDatasetFormat + "\"");
-    if (manifest_.value("version", -1) != kDatasetFormatVersion)
+    if (fields.integer("version", -1, INT64_MIN, INT64_MAX) != kDatasetFormatVersion)
       throw InputError(source, "version", "is not " + std::to_string(kDatasetFormatVersion) + ", the version this gesturegen reads");
     auto expect_int = [&](const char* key, int64_t value) {
-      if (!manifest_.contains(key) || !manifest_[key].is_number_integer() || manifest_[key].get<int64_t>() != value)
-        throw InputError(source, key, "must be " + std::to_string(value));
+      if (fields.required_integer(key, INT64_MIN, INT64_MAX) != value) throw InputError(source, key, "must be " + std::to_string(value));
     };
     expect_int("segment_frames", kSegmentFrames);
     expect_int("mels", kMels);
     expect_int("mel_frames", kSegmentMelFrames);
     expect_int("text_dims", kTextFeatureDims);
-    try {
-      segments_ = manifest_.at("segments").get<int64_t>();
-      audio_samples_ = manifest_.at("audio_samples").get<int>();
-      for (const char* split : {"train", "val", "test"}) {
-        const auto& entry = manifest_.at("splits").at(split);
-        split_first_.push_back(entry.at("first").get<int64_t>());
-        split_size_.push_back(entry.at("segments").get<int64_t>());
-      }
-      vocabulary_ = manifest_.at("vocabulary").get<std::vector<std::string>>();
-      speaker_count_ = static_cast<int>(manifest_.at("speakers").size());
-      for (const auto& clip : manifest_.at("clips")) clip_names_.push_back(clip.at("name").get<std::string>());
-    } catch (const nlohmann::json::exception& error) {
-      throw InputError(source, "", std::string("is missing a field or has one of the wrong type (") + error.what() + ")");
+    // Bounds that keep every byte size below computed from them far from overflow.
+    constexpr int64_t kMaxSegments = int64_t(1) << 32, kMaxSamples = int64_t(1) << 32;
+    segments_ = fields.required_integer("segments", 0, kMaxSegments);
+    audio_samples_ = int(fields.required_integer("audio_samples", 1, 1 << 24));
+    const JsonFields splits = fields.fields("splits");
+    for (const char* split : {"train", "val", "test"}) {
+      splits.require(split);
+      const JsonFields entry = splits.fields(split);
+      split_first_.push_back(entry.required_integer("first", 0, kMaxSegments));
+      split_size_.push_back(entry.required_integer("segments", 0, kMaxSegments));
     }
+    for (const char* key : {"splits", "vocabulary", "speakers", "clips", "arrays"}) fields.require(key);
+    for (const auto& word : fields.array("vocabulary")) {
+      if (!word.is_string()) throw InputError(source, "vocabulary", "must hold strings only, not " + std::string(word.type_name()));
+      vocabulary_.push_back(word.get<std::string>());
+    }
+    speaker_count_ = static_cast<int>(fields.array("speakers").size());
+    const nlohmann::json& clips = fields.array("clips");
+    for (size_t c = 0; c < clips.size(); ++c)
+      clip_names_.push_back(JsonFields(clips[c], source, "clips[" + std::to_string(c) + "]").required_text("name"));
     for (size_t s = 0; s < 3; ++s)
       if (split_first_[s] < 0 || split_size_[s] < 0 || split_first_[s] + split_size_[s] > segments_)
         throw InputError(source, "splits", "ranges run outside the segments");
@@ -81,20 +88,22 @@ class MappedDataset : public Dataset {
         {"text_feature", {"float32", kTextFeatureDims}},      {"word_ids", {"int32", kSegmentFrames}},
         {"speaker", {"int32", 1}},                            {"clip", {"int32", 1}},
         {"first_frame", {"int32", 1}},                        {"audio_offset", {"int64", 1}}};
-    const auto& arrays = manifest_.value("arrays", nlohmann::json::object());
+    const JsonFields arrays = fields.fields("arrays");
     for (const auto& [name, spec] : expected) {
-      if (!arrays.contains(name)) throw InputError(source, "arrays." + name, "is missing");
-      const auto& array = arrays[name];
-      if (array.value("dtype", std::string()) != spec.first)
-        throw InputError(source, "arrays." + name + ".dtype", "must be " + spec.first);
-      maps_[name] = map_array(folder / array.value("file", std::string()),
-                                                 static_cast<size_t>(segments_ * spec.second) * dtype_size(spec.first), where,
-                                                 "arrays." + name);
+      if (!arrays.has(name)) throw InputError(source, "arrays." + name, "is missing");
+      const JsonFields array = arrays.fields(name);
+      if (array.text("dtype", "") != spec.first) throw InputError(source, array.field("dtype"), "must be " + spec.first);
+      maps_[name] = map_array(folder / array.text("file", ""),
+                              static_cast<size_t>(segments_ * spec.second) * dtype_size(spec.first), where, array.field("file"));
     }
-    if (!arrays.contains("audio")) throw InputError(source, "arrays.audio", "is missing");
-    const int64_t audio_total = arrays["audio"].at("shape").at(0).get<int64_t>();
-    maps_["audio"] = map_array(folder / arrays["audio"].value("file", std::string()),
-                                                  static_cast<size_t>(audio_total) * 4, where, "arrays.audio");
+    if (!arrays.has("audio")) throw InputError(source, "arrays.audio", "is missing");
+    const JsonFields audio = arrays.fields("audio");
+    const nlohmann::json& shape = audio.array("shape");
+    if (shape.size() != 1 || !shape[0].is_number_integer() || shape[0].get<int64_t>() < 0 ||
+        shape[0].get<int64_t>() > kMaxSamples * 64)
+      throw InputError(source, audio.field("shape"), "must be [samples], a whole number of samples");
+    const int64_t audio_total = shape[0].get<int64_t>();
+    maps_["audio"] = map_array(folder / audio.text("file", ""), static_cast<size_t>(audio_total) * 4, where, audio.field("file"));
     // Each segment's audio window must lie inside the audio array (checked once, not per batch).
     const int64_t* offsets = maps_["audio_offset"]->as<int64_t>();
     for (int64_t i = 0; i < segments_; ++i)

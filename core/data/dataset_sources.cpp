@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
@@ -47,7 +48,7 @@ void check_every_wav_has_a_transcript(const fs::path& folder) {
 // The clip list of an index file (corpus.json / ted_export.json): {"clips": [{"name", "speaker"}]}.
 std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char* expected_format) {
   const nlohmann::json index = read_json_file(index_path);
-  if (!index.is_object() || index.value("format", std::string()) != expected_format)
+  if (JsonFields(index, index_path.string(), "").text("format", "") != expected_format)
     throw InputError(index_path.string(), "format", std::string("must be \"") + expected_format + "\"");
   if (!index.contains("clips") || !index["clips"].is_array())
     throw InputError(index_path.string(), "clips", "must be a list of {\"name\", \"speaker\"}");
@@ -57,7 +58,7 @@ std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char
     const std::string field = "clips[" + std::to_string(i) + "]";
     if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
       throw InputError(index_path.string(), field, "must have a \"name\" string");
-    const nlohmann::json speaker = entry.value("speaker", nlohmann::json("unknown"));
+    const nlohmann::json speaker = entry.contains("speaker") ? entry["speaker"] : nlohmann::json("unknown");
     clips.push_back({entry["name"].get<std::string>(),
                      speaker.is_string() ? speaker.get<std::string>() : speaker.dump()});
   }

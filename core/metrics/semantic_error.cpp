@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
@@ -21,10 +22,15 @@ double angle_between_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-double seconds_field(const nlohmann::json& entry, const char* key, const std::string& where) {
-  if (!entry.contains(key) || !entry[key].is_number() || !std::isfinite(entry[key].get<double>()))
-    throw InputError(where, key, "must be a number of seconds");
-  return entry[key].get<double>();
+// A time of the gesture phrase, as a frame index clamped to [0, frames - 1] before any cast to int.
+double seconds_field(const JsonFields& g, const char* key) {
+  if (!g.has(key)) throw InputError(g.source(), g.field(key), "is missing: a number of seconds is needed");
+  return g.number(key, 0.0);
+}
+
+int frame_at(double seconds, double fps, int frames, bool round_up) {
+  const double frame = round_up ? std::ceil(seconds * fps - 1e-9) : std::floor(seconds * fps + 1e-9);
+  return int(std::clamp(frame, -1.0, double(frames)));
 }
 
 }  // namespace
@@ -36,22 +42,20 @@ std::vector<HoldWindow> hold_windows(const nlohmann::json& provenance, int frame
   const nlohmann::json& gestures = provenance["gestures"];
   if (!gestures.is_array()) throw InputError(source, "provenance.gestures", "must be an array of gesture phrases");
   for (size_t i = 0; i < gestures.size(); ++i) {
-    const nlohmann::json& g = gestures[i];
-    const std::string where = source + ": provenance.gestures[" + std::to_string(i) + "]";
-    if (!g.is_object() || !g.contains("gesture") || !g["gesture"].is_string())
-      throw InputError(where, "gesture", "must be the gesture's class name");
-    const std::string gesture = g["gesture"].get<std::string>();
+    const JsonFields g(gestures[i], source, "provenance.gestures[" + std::to_string(i) + "]");
+    const std::string gesture = g.text("gesture", "");
+    if (gesture.empty()) throw InputError(source, g.field("gesture"), "must be the gesture's class name");
     if (gesture == "beat") continue;
-    const std::string arms = g.value("arms", std::string("both"));
+    const std::string arms = g.text("arms", "both");
     if (arms != "left" && arms != "right" && arms != "both")
-      throw InputError(where, "arms", "is '" + arms + "'; use left, right or both");
-    const double start = seconds_field(g, "stroke_end", where), end = seconds_field(g, "hold_end", where);
-    if (end < start) throw InputError(where, "hold_end", "is before stroke_end");
+      throw InputError(source, g.field("arms"), "is '" + arms + "'; use left, right or both");
+    const double start = seconds_field(g, "stroke_end"), end = seconds_field(g, "hold_end");
+    if (end < start) throw InputError(source, g.field("hold_end"), "is before stroke_end");
     HoldWindow w;
     w.gesture = gesture;
     w.one_handed = arms != "both";
-    w.first_frame = std::max(0, int(std::ceil(start * fps - 1e-9)));
-    w.last_frame = std::min(frames - 1, int(std::floor(end * fps + 1e-9)));
+    w.first_frame = std::max(0, frame_at(start, fps, frames, true));
+    w.last_frame = std::min(frames - 1, frame_at(end, fps, frames, false));
     if (w.first_frame <= w.last_frame) windows.push_back(w);
   }
   return windows;

@@ -4,15 +4,16 @@
 #include <limits>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
 namespace nn = torch::nn;
 
 MiniLmConfig MiniLmConfig::from_json(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) throw InputError(source, "config", "must be a JSON object");
+  const JsonFields fields(j, source, "config");
   auto text = [&](const char* key, const char* expected) {
-    const std::string value = j.value(key, std::string(expected));
+    const std::string value = fields.text(key, expected);
     if (value != expected)
       throw InputError(source, std::string("config.") + key, "is \"" + value + "\"; the encoder implements \"" + expected + "\"");
   };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
@@ -77,9 +78,9 @@ json study_key_to_json(const StudyKey& key) {
 }
 
 StudyKey parse_study_key(const json& document, const std::string& source) {
-  if (!document.is_object() || document.value("format", "") != "gesturegen-study-key")
-    throw InputError(source, "format", "must be \"gesturegen-study-key\"");
-  if (document.value("version", 0) != 1) throw InputError(source, "version", "must be 1");
+  const JsonFields fields(document, source, "");
+  if (fields.text("format", "") != "gesturegen-study-key") throw InputError(source, "format", "must be \"gesturegen-study-key\"");
+  if (fields.integer("version", 0, INT64_MIN, INT64_MAX) != 1) throw InputError(source, "version", "must be 1");
   StudyKey key;
   if (document.contains("seed") && document["seed"].is_number_unsigned()) key.seed = document["seed"].get<std::uint64_t>();
   if (!document.contains("conditions") || !document["conditions"].is_array())

@@ -39,20 +39,7 @@ double time_field(const json& entry, const char* key, const std::string& source,
 }  // namespace
 
 Transcript parse_transcript_json(const std::string& text, const std::string& source) {
-  check_json_limits(text, source);
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    const size_t byte = std::min<size_t>(error.byte, text.size());
-    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(byte), '\n');
-    std::string message = error.what();
-    if (const size_t bracket = message.find("] "); message.rfind("[json.", 0) == 0 && bracket != std::string::npos)
-      message = message.substr(bracket + 2);
-    throw InputError(source, "line " + std::to_string(line), "is not valid JSON: " + message);
-  } catch (const json::out_of_range& error) {  // a number beyond double's range, 1e999
-    throw InputError(source, "", std::string("is not valid JSON: ") + error.what());
-  }
+  const json document = parse_json_text(text, source);
   std::string prefix;
   const json* entries = &document;
   if (document.is_object()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/text/utf8_text.h"
 
 namespace gesturegen {
@@ -53,7 +54,7 @@ WordPieceSettings WordPieceTokenizer::settings_from_config(const nlohmann::json&
       return value.at("content").get<std::string>();
     throw InputError(source, field(key), "must be a token string");
   };
-  const std::string tokenizer_class = config.value("tokenizer_class", std::string("BertTokenizer"));
+  const std::string tokenizer_class = JsonFields(config, source, "tokenizer_config").text("tokenizer_class", "BertTokenizer");
   if (tokenizer_class != "BertTokenizer" && tokenizer_class != "BertTokenizerFast")
     throw InputError(source, field("tokenizer_class"), "is \"" + tokenizer_class + "\"; only BERT's WordPiece is implemented");
   if (!flag("do_basic_tokenize", true))

@@ -52,12 +52,7 @@ CheckpointMetadata checkpoint_identity_metadata() {
 nlohmann::json checkpoint_metadata_json(const CheckpointMetadata& metadata, const std::string& source,
                                         const std::string& key) {
   const std::string& text = required(metadata, source, key);
-  check_json_limits(text, source + " (__metadata__." + key + ")");
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e999
-    throw InputError(source, "__metadata__." + key, std::string("is not valid JSON: ") + error.what());
-  }
+  return parse_json_text(text, source, "__metadata__." + key);
 }
 
 ModelConfig check_checkpoint_metadata(const CheckpointMetadata& metadata, const std::string& source) {

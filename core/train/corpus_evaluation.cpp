@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/data/clip.h"
 #include "core/data/dataset_sources.h"
@@ -52,7 +53,7 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
     const auto motion = source.folder / (ref.name + ".clip.json");
     if (std::filesystem::exists(motion)) {
       const nlohmann::json document = read_json_file(motion);
-      scored.windows = hold_windows(document.value("provenance", nlohmann::json::object()), int(frames), 15.0,
+      scored.windows = hold_windows(JsonFields(document, motion.string(), "").object("provenance"), int(frames), 15.0,
                                     motion.string());
     }
     if (!options.save_clips.empty()) {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/data/clip.h"
 #include "core/metrics/frechet_distance.h"
@@ -75,8 +76,8 @@ class ClipWindows {
       const nlohmann::json document = read_json_file(path);
       const int frames = document.contains("dir_vecs") && document["dir_vecs"].is_array()
                              ? int(document["dir_vecs"].size()) : 0;
-      windows = hold_windows(document.value("provenance", nlohmann::json::object()), frames,
-                             document.value("fps", 15.0), path.string());
+      const JsonFields fields(document, path.string(), "");
+      windows = hold_windows(fields.object("provenance"), frames, fields.number("fps", 15.0), path.string());
     }
     return cache_.emplace(clip, std::move(windows)).first->second;
   }

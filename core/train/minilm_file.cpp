@@ -3,6 +3,7 @@
 #include <set>
 
 #include "core/common/input_error.h"
+#include "core/common/json_file.h"
 #include "core/train/safetensors.h"
 
 namespace gesturegen {
@@ -17,11 +18,7 @@ const std::string& metadata(const SafetensorsFile& file, const std::string& sour
 }
 
 nlohmann::json metadata_json(const SafetensorsFile& file, const std::string& source, const std::string& key) {
-  try {
-    return nlohmann::json::parse(metadata(file, source, key));
-  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e999
-    throw InputError(source, "__metadata__." + key, std::string("is not valid JSON: ") + error.what());
-  }
+  return parse_json_text(metadata(file, source, key), source, "__metadata__." + key);
 }
 
 int metadata_count(const SafetensorsFile& file, const std::string& source, const std::string& key) {

@@ -51,13 +51,7 @@ SafetensorsLayout parse_safetensors_layout(std::string_view file, const std::str
     throw InputError(source, "header length", "says " + std::to_string(header_size) + " bytes but the file has " +
                                                   std::to_string(file.size()) + ": truncated or not a safetensors file");
   const std::string_view header_text = file.substr(8, header_size);
-  check_json_limits(header_text, source + " (header)");
-  nlohmann::json header;
-  try {
-    header = nlohmann::json::parse(header_text);
-  } catch (const nlohmann::json::exception& error) {  // parse_error, or out_of_range for 1e999
-    throw InputError(source, "header", std::string("is not valid JSON: ") + error.what());
-  }
+  const nlohmann::json header = parse_json_text(header_text, source, "header");
   if (!header.is_object()) throw InputError(source, "header", "must be a JSON object");
 
   SafetensorsLayout layout;

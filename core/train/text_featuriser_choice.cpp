@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/data/text_featured_dataset.h"
 #include "core/train/minilm_file.h"
 
@@ -96,7 +97,7 @@ const Dataset& dataset_for_model(const Dataset& data, const ModelConfig& config,
                                  std::unique_ptr<Dataset>& holder, std::ostream* progress) {
   if (!reads_text_features(config)) return data;
   const std::string wanted = to_string(config.text_features);
-  if (data.manifest().value("text_featuriser", std::string("hashed")) == wanted) return data;
+  if (JsonFields(data.manifest(), "manifest.json", "").text("text_featuriser", "hashed") == wanted) return data;
   const auto featuriser = text_featuriser_for(config.text_features, who);
   holder = std::make_unique<TextFeaturedDataset>(data, *featuriser, progress);
   return *holder;

@@ -12,6 +12,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
@@ -258,13 +259,14 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
       throw InputError(checkpoint_path.string(), "", options.resume ? "does not exist: nothing to resume"
                                                                     : "does not exist: --stage gan needs a run whose pose-ae stage is done");
     CheckpointExtras extras = load_checkpoint_into(checkpoint_path, network);
-    const auto& s = extras.training_state;
-    pos.pose_ae_done = s.value("pose_ae_done", false);
+    const JsonFields s(extras.training_state, checkpoint_path.string(), "__metadata__.training_state");
+    constexpr int64_t kMaxCount = int64_t(1) << 40;
+    pos.pose_ae_done = s.boolean("pose_ae_done", false);
     if (options.resume) {
-      pos.stage = s.value("stage", std::string("pose-ae")) == "gan" ? TrainingStage::Gan : TrainingStage::PoseAutoencoder;
-      pos.epoch = s.value("epoch", int64_t(0));
-      pos.batch = s.value("batch", int64_t(0));
-      pos.step = s.value("step", int64_t(0));
+      pos.stage = s.text("stage", "pose-ae") == "gan" ? TrainingStage::Gan : TrainingStage::PoseAutoencoder;
+      pos.epoch = s.integer("epoch", 0, 0, kMaxCount);
+      pos.batch = s.integer("batch", 0, 0, kMaxCount);
+      pos.step = s.integer("step", 0, 0, kMaxCount);
       take_adam(extras.training_tensors, ae_opt, "training.adam.pose_ae.");
       take_adam(extras.training_tensors, g_opt, "training.adam.generator.");
       if (d_opt) take_adam(extras.training_tensors, *d_opt, "training.adam.discriminator.");

@@ -84,6 +84,26 @@ TEST(SemanticError, MalformedProvenanceIsAnInputErrorNamingTheEntry) {
   }
 }
 
+TEST(SemanticError, TimesFarOutsideTheClipGiveNoWindowAndNoUndefinedCast) {
+  // 1e300 s · 15 fps does not fit an int: the frame is clamped to the clip before the cast.
+  const nlohmann::json provenance = {
+      {"gestures",
+       {{{"gesture", "deixis"}, {"stroke_end", 1e300}, {"hold_end", 1e301}},
+        {{"gesture", "size_big"}, {"stroke_end", -1e300}, {"hold_end", 1.0}}}}};
+  const auto windows = hold_windows(provenance, 100, 15.0, "test");
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_EQ(windows[0].gesture, "size_big");
+  EXPECT_EQ(windows[0].first_frame, 0);
+  EXPECT_EQ(windows[0].last_frame, 15);
+  const nlohmann::json typed = {{"gestures", {{{"gesture", "deixis"}, {"arms", 2}, {"stroke_end", 1}, {"hold_end", 2}}}}};
+  try {
+    hold_windows(typed, 50, 15.0, "clip.json");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "clip.json: provenance.gestures[0].arms: must be a string, not number");
+  }
+}
+
 TEST(SemanticError, OneHandedGesturesMayUseEitherHand) {
   // The truth points with the right arm; the model points with the left in the mirror image.
   const PoseFrame truth = frame_with_arms(kDown, kDown, direction(40, 60), direction(40, 70));

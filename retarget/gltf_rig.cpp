@@ -1,5 +1,6 @@
 #include "retarget/gltf_rig.h"
 
+#include <cmath>
 #include <functional>
 #include <set>
 
@@ -21,9 +22,9 @@ void read_node_transform(const json& node, const std::string& source, const std:
     if (!values.is_array() || values.size() != count)
       throw InputError(source, field + "." + key, "must be " + std::to_string(count) + " numbers");
     for (size_t i = 0; i < count; ++i) {
-      if (!values[i].is_number() || !std::isfinite(values[i].get<double>()))
-        throw InputError(source, field + "." + key, "has a value that is not a finite number");
-      out[i] = values[i].get<float>();
+      // Checked as the float it is stored as: 1e300 is a finite double but no finite float.
+      out[i] = values[i].is_number() ? static_cast<float>(values[i].get<double>()) : NAN;
+      if (!std::isfinite(out[i])) throw InputError(source, field + "." + key, "has a value that is not a finite float");
     }
     return true;
   };

@@ -88,9 +88,10 @@ Clip parse_clip(const json& document, const std::string& source) {
       if (!vector.is_array() || vector.size() != 3)
         throw InputError(source, frame_field(f, b), "must be [x, y, z]");
       for (int c = 0; c < 3; ++c) {
-        if (!vector[c].is_number() || !std::isfinite(vector[c].get<double>()))
+        // Checked as the float it is stored as: 1e300 is a finite double but no finite float.
+        if (!vector[c].is_number() || !std::isfinite(static_cast<float>(vector[c].get<double>())))
           throw InputError(source, frame_field(f, b), "is not a finite number");
-        clip.dir_vecs(static_cast<Eigen::Index>(f), 3 * b + c) = vector[c].get<float>();
+        clip.dir_vecs(static_cast<Eigen::Index>(f), 3 * b + c) = static_cast<float>(vector[c].get<double>());
       }
     }
   }

@@ -101,6 +101,10 @@ TEST(Clip, BadDocumentsAreRefusedNamingTheField) {
   EXPECT_NE(error_of(doc).find("dir_vecs[1][4]: is not a unit"), std::string::npos);
 
   doc = minimal_clip(2);
+  doc["dir_vecs"][0][2] = {1e300, 0.0, 0.0};  // a finite double that no float holds
+  EXPECT_NE(error_of(doc).find("dir_vecs[0][2]: is not a finite number"), std::string::npos) << error_of(doc);
+
+  doc = minimal_clip(2);
   doc["fps"] = 0;
   EXPECT_NE(error_of(doc).find("fps"), std::string::npos);
 

@@ -356,50 +356,69 @@ nlohmann::json startup(const BenchOptions& options) {
 }
 
 // long_form: in-process generation of 60 s of speech with the end-to-end model, warm, through
-// the sequential schedule (every unit through the whole network, one after another) and the
-// batched one (long_form_generation.h); identical = the two clips agree to kScheduleTolerance
-// (float32 rounding of batched kernels), bitwise = bit for bit.
+// the sequential schedule (every unit through the whole network and its text featuriser, one
+// after another) and the batched one (long_form_generation.h); identical = the two clips agree to
+// kScheduleTolerance (float32 rounding of batched kernels), bitwise = bit for bit. The top-level
+// numbers are for speech with a timed transcript (speech_transcript: the words a user's
+// transcript gives the dictionary); `without_transcript` repeats them for audio alone.
 nlohmann::json long_form(const BenchOptions& options) {
   constexpr double kSpeechSeconds = 60.0;
   const std::filesystem::path model = options.model.empty() ? default_model_path() : options.model;
   LoadedCheckpoint loaded = load_checkpoint(model);
+  const TextFeaturiser& featuriser = text_featuriser_for(loaded.network);
+  // Both schedules on one input; with a transcript (what a user gives the dictionary) and without.
+  auto compare = [&](const GenerationInput& input, const std::string& what) {
+    PoseSequence sequential, batched;
+    const double sequential_s = seconds_per_call(
+        [&] { sequential = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Sequential); },
+        options.min_seconds);
+    const double batched_s = seconds_per_call(
+        [&] { batched = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Batched); },
+        options.min_seconds);
+    const bool same_length = sequential.rows() == batched.rows();
+    const bool bitwise = same_length && std::memcmp(sequential.data(), batched.data(), sizeof(float) * sequential.size()) == 0;
+    const double max_difference = same_length ? double((sequential - batched).cwiseAbs().maxCoeff()) : -1.0;
+    const bool identical = same_length && max_difference <= kScheduleTolerance;
+    say(options, "long form, 60 s of speech " + what + " in process: sequential " + std::to_string(sequential_s) +
+                     " s, batched " + std::to_string(batched_s) + " s (" + std::to_string(sequential_s / batched_s) + "×), " +
+                     (identical ? "identical" : "NOT identical") + " (max difference " + std::to_string(max_difference) + ")");
+    return nlohmann::json{{"sequential_s", sequential_s}, {"batched_s", batched_s}, {"identical", identical},
+                          {"bitwise", bitwise}, {"max_abs_difference", max_difference}, {"frames", batched.rows()}};
+  };
   GenerationInput input;
   input.samples = speech_like_signal(kSpeechSeconds).samples;
-  const TextFeaturiser& featuriser = text_featuriser_for(loaded.network);
-  PoseSequence sequential, batched;
-  const double sequential_s = seconds_per_call(
-      [&] { sequential = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Sequential); },
-      options.min_seconds);
-  const double batched_s = seconds_per_call(
-      [&] { batched = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Batched); },
-      options.min_seconds);
-  const bool same_length = sequential.rows() == batched.rows();
-  const bool bitwise = same_length && std::memcmp(sequential.data(), batched.data(), sizeof(float) * sequential.size()) == 0;
-  const double max_difference = same_length ? double((sequential - batched).cwiseAbs().maxCoeff()) : -1.0;
-  const bool identical = same_length && max_difference <= kScheduleTolerance;
-  say(options, "long form, 60 s of speech in process: sequential " + std::to_string(sequential_s) + " s, batched " +
-                   std::to_string(batched_s) + " s (" + std::to_string(sequential_s / batched_s) + "×), " +
-                   (identical ? "identical" : "NOT identical") + " (max difference " + std::to_string(max_difference) + ")");
-  return {{"speech_s", kSpeechSeconds}, {"sequential_s", sequential_s}, {"batched_s", batched_s},
-          {"identical", identical}, {"bitwise", bitwise}, {"max_abs_difference", max_difference},
-          {"tolerance", kScheduleTolerance}, {"frames", batched.rows()},
-          {"model", model.string()}};
+  nlohmann::json without_words = compare(input, "without a transcript");
+  input.words = speech_transcript(kSpeechSeconds, 17);
+  nlohmann::json report = compare(input, "with a transcript");
+  report["speech_s"] = kSpeechSeconds;
+  report["words"] = input.words.size();
+  report["tolerance"] = kScheduleTolerance;
+  report["model"] = model.string();
+  report["without_transcript"] = std::move(without_words);
+  return report;
 }
 
 }  // namespace
 
 nlohmann::json run_benchmarks(const BenchOptions& options) {
+  auto runs = [&](const std::string& section) {
+    const auto& only = options.only;
+    return only.empty() || std::find(only.begin(), only.end(), section) != only.end() ||
+           (section == "generator" && std::find(only.begin(), only.end(), "text_features") != only.end());
+  };
   nlohmann::json report;
   report["machine"] = {{"hardware_threads", std::thread::hardware_concurrency()},
                        {"torch_threads", torch::get_num_threads()}};
-  report["gemm"] = gemm(options);
-  generator_speed(options, report);
-  report["startup"] = startup(options);
-  report["lookup"] = lookup_speed(options);
-  if (options.skip_million_lookup && !options.quick) report["lookup_skipped"] = {"1000000"};
-  report["long_form"] = long_form(options);
-  report["text_features"] = text_feature_speed(options, report);
-  report["end_to_end"] = end_to_end(options);
+  if (runs("gemm")) report["gemm"] = gemm(options);
+  if (runs("generator")) generator_speed(options, report);
+  if (runs("startup")) report["startup"] = startup(options);
+  if (runs("lookup")) {
+    report["lookup"] = lookup_speed(options);
+    if (options.skip_million_lookup && !options.quick) report["lookup_skipped"] = {"1000000"};
+  }
+  if (runs("long_form")) report["long_form"] = long_form(options);
+  if (runs("text_features")) report["text_features"] = text_feature_speed(options, report);
+  if (runs("end_to_end")) report["end_to_end"] = end_to_end(options);
   return report;
 }
 

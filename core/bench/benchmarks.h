@@ -22,6 +22,8 @@
 // Weights are the presets' initial ones (speed does not depend on trained values); the
 // end-to-end run uses the model a plain `generate` would (the bundled demo model).
 #include <filesystem>
+#include <string>
+#include <vector>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +37,10 @@ struct BenchOptions {
   bool quick = false;                 // smaller sizes (1 M lookup skipped): a smoke run
   bool skip_million_lookup = false;   // leave out the 1 M-slot lookup (its index build alone takes
                                       // over 10 minutes on a 2-core machine)
+  // Sections to run, by their report keys (gemm, generator, startup, lookup, long_form,
+  // text_features, end_to_end; empty: all). "text_features" compares with the generator, so it
+  // runs "generator" too.
+  std::vector<std::string> only;
   std::ostream* progress = nullptr;
 };
 

@@ -26,6 +26,18 @@ std::vector<std::string> speech_word_stream(int64_t frames, uint64_t seed) {
   return stream;
 }
 
+Transcript speech_transcript(double seconds, uint64_t seed) {
+  const std::vector<std::string> stream = speech_word_stream(int64_t(std::ceil(seconds * 15.0)), seed);
+  Transcript words;
+  for (size_t f = 0; f < stream.size();) {
+    size_t end = f + 1;
+    while (end < stream.size() && stream[end] == stream[f]) ++end;
+    if (stream[f] != kPadToken) words.push_back({stream[f], double(f) / 15.0, double(end) / 15.0});
+    f = end;
+  }
+  return words;
+}
+
 torch::Tensor speech_text_features(int64_t count, int64_t stride, uint64_t seed) {
   constexpr int64_t kWindow = 34;
   const std::vector<std::string> stream = speech_word_stream((count - 1) * stride + kWindow, seed);

@@ -16,11 +16,16 @@
 #include <torch/torch.h>
 
 #include "core/model/dictionary_network.h"
+#include "core/text/timed_word.h"
 
 namespace gesturegen {
 
 // One word per frame (kPadToken in pauses), `frames` long.
 std::vector<std::string> speech_word_stream(int64_t frames, uint64_t seed);
+
+// The same stream as a timed transcript of `seconds` of speech (15 fps frames): each run of
+// frames holding one word becomes that word, timed from its first frame to the end of its last.
+Transcript speech_transcript(double seconds, uint64_t seed);
 
 // The hashed text features (count × 384) of `count` 34-frame windows of a fresh stream, the
 // window i starting at frame i · stride.

@@ -19,6 +19,7 @@ void add_bench_command(CLI::App& app) {
   struct Options {
     bool json = false, quick = false, skip_million_lookup = false, load_networks_only = false;
     std::string model, out;
+    std::vector<std::string> only;
     double min_seconds = 1.0;
   };
   auto options = std::make_shared<Options>();
@@ -35,6 +36,11 @@ void add_bench_command(CLI::App& app) {
   sub->add_flag("--quick", options->quick, "Smaller sizes, no 1 M-slot lookup: a smoke run, not numbers to report");
   sub->add_flag("--skip-1m-lookup", options->skip_million_lookup,
                 "Leave out the 1 M-slot lookup (its index build takes over 10 minutes on 2 cores)");
+  sub->add_option("--only", options->only,
+                  "Run only these sections, comma-separated: gemm, generator, startup, lookup, long_form, "
+                  "text_features, end_to_end (the report has only their keys)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"gemm", "generator", "startup", "lookup", "long_form", "text_features", "end_to_end"}));
   // For bench's own start-up measurement: open the networks library, print the seconds it took.
   sub->add_flag("--load-networks-only", options->load_networks_only)->group("");
 #if defined(GESTUREGEN_HAVE_MODEL)
@@ -50,6 +56,7 @@ void add_bench_command(CLI::App& app) {
     bench.min_seconds = options->min_seconds;
     bench.quick = options->quick;
     bench.skip_million_lookup = options->skip_million_lookup;
+    bench.only = options->only;
     bench.progress = options->json ? &std::cerr : &std::cout;
     const nlohmann::json report = networks().run_benchmarks(bench);
     if (!options->out.empty()) write_text_atomically(options->out, report.dump(2) + "\n");

@@ -129,28 +129,41 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   const LogMelSpectrogram clip_mel = log_mel(samples);
   const std::vector<std::string> words = words_per_frame(input.words, covered_frames);
 
-  // Every unit's text feature in one batch: they do not depend on the seeds chained below.
   const ModelConfig& config = network->config();
   std::vector<std::vector<std::string>> unit_words(static_cast<size_t>(units));
   for (int u = 0; u < units; ++u)
     unit_words[size_t(u)].assign(words.begin() + u * kGenerationStride, words.begin() + u * kGenerationStride + kSegmentFrames);
+  if (reads_text_features(config) && to_string(config.text_features) != featuriser.name())
+    throw InputError("model", "text_features",
+                     "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
+                         featuriser.name() + "\" features");
+  // The text side: batched, every unit's text feature and per-frame word features at once (they
+  // do not depend on the seeds chained below); sequential, unit by unit at batch 1, as a lone
+  // unit is featurised.
+  const bool batched = schedule == UnitSchedule::Batched;
   std::vector<TextFeature> text_features(static_cast<size_t>(units), TextFeature{});
   if (reads_text_features(config)) {
-    if (to_string(config.text_features) != featuriser.name())
-      throw InputError("model", "text_features",
-                       "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
-                           featuriser.name() + "\" features");
-    text_features = featuriser.featurise_all(unit_words);
+    if (batched) text_features = featuriser.featurise_all(unit_words);
+    else for (int u = 0; u < units; ++u) text_features[size_t(u)] = featuriser.featurise(unit_words[size_t(u)]);
   }
 
   torch::NoGradGuard no_grad;
   network->eval();
   const int64_t seed_frames = config.generator.seed_frames;
   SegmentInputs all = all_unit_inputs(samples, clip_mel, unit_words, text_features, covered_frames, seed_frames);
-  if (config.generator.word_feature_dims > 0) all.word_features = frame_word_features(featuriser, unit_words, word_retrieval_of(config));
+  if (config.generator.word_feature_dims > 0) {
+    const WordRetrieval retrieval = word_retrieval_of(config);
+    if (batched) {
+      all.word_features = frame_word_features(featuriser, unit_words, retrieval);
+    } else {
+      std::vector<torch::Tensor> rows;
+      for (const auto& unit : unit_words) rows.push_back(frame_word_features(featuriser, {unit}, retrieval));
+      all.word_features = torch::cat(rows);
+    }
+  }
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;
-  if (schedule == UnitSchedule::Batched && network->generator()) {
+  if (batched && network->generator()) {
     // Everything but the seed, for every unit at once: the dictionary read, the audio encoder and
     // the decoder's unseeded input channels.
     PoseGenerator& generator = network->generator();

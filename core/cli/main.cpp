@@ -46,7 +46,18 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "gesturegen {}: {}\n", chosen.empty() ? "" : chosen.front()->get_name(), error.what());
     return cli::kExitNotBuilt;
   } catch (const InputError& error) {
-    fmt::print(stderr, "gesturegen: error: {}\n", error.what());
+    // An error in a file named on the command line also names the option that named it:
+    // "--audio talk.wav: no such file".
+    std::string option;
+    for (const CLI::App* sub = &app; sub && option.empty();) {
+      for (const CLI::Option* candidate : sub->get_options())
+        for (const std::string& value : candidate->results())
+          if (option.empty() && !candidate->get_lnames().empty() && value == error.source())
+            option = "--" + candidate->get_lnames().front() + " ";
+      const auto chosen = sub->get_subcommands();
+      sub = chosen.empty() ? nullptr : chosen.front();
+    }
+    fmt::print(stderr, "gesturegen: error: {}{}\n", option, error.what());
     return cli::kExitBadInput;
   } catch (const std::exception& error) {
     fmt::print(stderr, "gesturegen: failed: {}\n", error.what());

@@ -78,6 +78,14 @@ class Generate(unittest.TestCase):
                 self.assertIn(named, result.stderr)
                 self.assertFalse((self.dir / "x.clip.json").exists())
 
+    def test_a_missing_input_file_is_named_with_its_option(self):
+        missing = self.dir / "missing.wav"
+        for command in (("generate", "--audio", missing, "--out", self.dir / "x.clip.json"),
+                        ("transcribe", "--audio", missing, "--out", self.dir / "x.json")):
+            result = run_cli(*command, check=False)
+            self.assertEqual(result.returncode, 2, result.stderr)
+            self.assertIn(f"gesturegen: error: --audio {missing}: no such file", result.stderr)
+
     def test_a_transcript_nested_100000_deep_is_refused_by_name_not_a_crash(self):
         """Regression (issue #18): this transcript crashed generate with a segmentation fault."""
         wav = self.dir / "speech.wav"
@@ -87,7 +95,7 @@ class Generate(unittest.TestCase):
         out = self.dir / "deep.clip.json"
         result = run_cli("generate", "--audio", wav, "--transcript", deep, "--out", out, check=False)
         self.assertEqual(result.returncode, 2, result.stderr)  # a crash is a negative code (a signal)
-        self.assertIn(f"gesturegen: error: {deep}: byte 65: nests arrays and objects more than 64 deep",
+        self.assertIn(f"gesturegen: error: --transcript {deep}: byte 65: nests arrays and objects more than 64 deep",
                       result.stderr)
         self.assertFalse(out.exists())
 

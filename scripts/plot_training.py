@@ -158,8 +158,12 @@ def main():
         ax.set_ylim(-0.02, 1.02), ax.legend(loc="upper right", fontsize=8)
     ax.set_xlabel("GAN epoch"), ax.set_ylabel("share of updates"), ax.set_title("dictionary writes")
 
-    fig.suptitle(f"gesturegen train: {args.run}")
-    fig.tight_layout()
+    # The model's name from the run's config, not the folder's path: a figure that goes into the
+    # docs must not carry the path of the machine that made it.
+    config = args.run / "config.json"
+    name = json.loads(config.read_text()).get("name") if config.is_file() else None
+    fig.suptitle(f"gesturegen train: {name or args.run.resolve().name}")
+    fig.tight_layout(rect=(0, 0, 1, 0.97))  # room for the title above the top row's titles
     tmp = out.with_name(f".{out.name}.tmp.png")
     fig.savefig(tmp, dpi=90)
     tmp.replace(out)

@@ -6,23 +6,14 @@
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
 #include "core/common/json_file.h"
+#include "test_support/input_error_of.h"
 
 namespace gesturegen {
 namespace {
 
 using nlohmann::json;
 
-// The message of the InputError `read` throws (a failure when it throws nothing or another type).
-template <typename F>
-std::string input_error_of(F&& read) {
-  try {
-    read();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
+using test::input_error_of;
 
 TEST(JsonFields, AbsentFieldsGiveTheFallbackAndPresentOnesTheirValue) {
   const json object = {{"name", "hips"}, {"normalized", true}, {"fps", 29.97}, {"count", 12}, {"children", {1, 2}}};

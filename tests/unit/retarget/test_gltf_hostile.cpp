@@ -10,6 +10,7 @@
 #include "retarget/gltf_accessor.h"
 #include "retarget/gltf_document.h"
 #include "retarget/gltf_rig.h"
+#include "test_support/input_error_of.h"
 #include "test_support/test_paths.h"
 
 namespace gesturegen {
@@ -17,16 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-template <typename F>
-std::string input_error_of(F&& read) {
-  try {
-    read();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
+using test::input_error_of;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

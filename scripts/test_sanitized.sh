@@ -33,9 +33,7 @@ ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900 \
       -E '^audio\.Voice\.ConcurrentCallsGiveTheSameAudioAsOneCall$' "$@"
 echo "sanitized tests: $((SECONDS - started)) s"
 
-# GESTUREGEN_SKIP_FUZZ_SMOKE=1 (CI today): the smoke still finds new inputs now and then (a JSON
-# field of the wrong type read with json::value(), docs/robustness.md), and a random finding
-# must not fail everyone's CI before it is fixed.
+# GESTUREGEN_SKIP_FUZZ_SMOKE=1 leaves the smoke out (a quick local check of the sanitized tests).
 if [[ "${GESTUREGEN_SKIP_FUZZ_SMOKE:-}" != 1 ]]; then
   started=$SECONDS
   scripts/fuzz.sh --seconds "${FUZZ_SMOKE_SECONDS:-5}"

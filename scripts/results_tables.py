@@ -178,6 +178,33 @@ def mean_of(s, system, source, *keys):
     return statistics.mean(values) if values else None
 
 
+def spread(s, systems, source, *keys):
+    """The largest standard deviation over the seeds of any of `systems` (None when none has two runs):
+    a difference of means smaller than this is not told apart from the seed-to-seed noise."""
+    sds = []
+    for name in systems:
+        values = [v for v in s.values(name, source, *keys) if v is not None]
+        if len(values) >= 2:
+            sds.append(statistics.stdev(values))
+    return max(sds) if sds else None
+
+
+def paired_spread(s, system, source_a, source_b, *keys):
+    """The standard deviation over the seeds of one system's difference between two evaluations of
+    the same runs (None with fewer than two runs)."""
+    differences = [a - b for a, b in zip(s.values(system, source_a, *keys), s.values(system, source_b, *keys))
+                   if a is not None and b is not None]
+    return statistics.stdev(differences) if len(differences) >= 2 else None
+
+
+def verdict(ok, difference=None, noise=None):
+    """holds / does not hold, or, when the difference the claim rests on is within the seeds'
+    spread, that the runs cannot tell."""
+    if noise is not None and difference is not None and abs(difference) <= noise:
+        return f"within the seeds' spread (difference {abs(difference):.3f}, sd up to {noise:.3f}): not shown either way"
+    return "holds" if ok else "does not hold"
+
+
 def claims(s, long_form):
     def e_div(name, t="120"):
         return mean_of(s, name, "report", "generated", "e_div", t) or 0.0
@@ -209,26 +236,41 @@ def claims(s, long_form):
         (("ast-dynamic", "unet-dynamic"), "AST takes less time than UNet for the test split (dynamic memory)",
          lambda: mean_of(s, "ast-dynamic", "report", "seconds") < mean_of(s, "unet-dynamic", "report", "seconds")),
     ]
+    # The e_div difference each claim rests on, for the seeds' spread (claims between systems with
+    # several runs; e_div at 120°).
+    e_div_margin = {
+        "The dictionary raises e_div over Speech2Gesture (the same generator without it), static and dynamic":
+            (lambda: min(e_div("unet-static"), e_div("unet-dynamic")) - e_div("speech2gesture"),
+             ("unet-static", "unet-dynamic", "speech2gesture")),
+        "Static memory beats dynamic memory in e_div (UNet)":
+            (lambda: e_div("unet-static") - e_div("unet-dynamic"), ("unet-static", "unet-dynamic")),
+    }
     for needed, text, test in claim_list:
         if s.has(*needed):
-            checks.append((text, test()))
+            margin = e_div_margin.get(text)
+            noise = spread(s, margin[1], "report", "generated", "e_div", "120") if margin else None
+            checks.append((text, verdict(test(), margin[0]() if margin else None, noise)))
     for source, where in (("report", "segment-level, test split"), ("long_form", "long-form, the other seed's corpus")):
         if source == "long_form" and not long_form:
             continue
         ratios = {n: semantic(n, source) for n in ("speech2gesture", "unet-static", "unet-dynamic")}
         if s.has(*ratios) and all(v is not None for v in ratios.values()):
+            # The smaller of the two gains is what the claim rests on.
+            gain = min(ratios["speech2gesture"] - ratios["unet-static"], ratios["speech2gesture"] - ratios["unet-dynamic"])
             checks.append((f"The dictionary makes gestures fit the words better than Speech2Gesture, static and dynamic "
                            f"(semantic error ratio {ratios['unet-static']:.3f} / {ratios['unet-dynamic']:.3f} against "
                            f"{ratios['speech2gesture']:.3f}; {where})",
-                           ratios["unet-static"] < ratios["speech2gesture"] and ratios["unet-dynamic"] < ratios["speech2gesture"]))
+                           verdict(gain > 0, gain, spread(s, ratios, source, "semantic", "ratio"))))
     for name in ("unet-static", "unet-dynamic"):
         if not s.has(name):
             continue
         normal, shuffled = semantic(name, "report"), semantic(name, "shuffled")
         if normal is not None and shuffled is not None:
             checks.append((f"The {name} decoder uses what the memory retrieves: shuffling the retrieved values across clips "
-                           f"raises its semantic error ratio ({normal:.3f} → {shuffled:.3f})", shuffled > normal))
-    return "\n".join(f"- {'holds' if ok else 'does not hold'}: {text}" for text, ok in checks)
+                           f"raises its semantic error ratio ({normal:.3f} → {shuffled:.3f})",
+                           verdict(shuffled > normal, shuffled - normal,
+                                   paired_spread(s, name, "shuffled", "report", "semantic", "ratio"))))
+    return "\n".join(f"- {said}: {text}" for text, said in checks)
 
 
 def plot(s, systems, path):

@@ -321,6 +321,10 @@ def main():
     training_table = "\n".join(training)
     split_text = ", ".join(f"{k} {v.get('segments', '?')} segments ({v.get('clips', '?')} clips)" for k, v in splits.items())
     command = f"scripts/reproduce_tables.sh {shown(args.data)} --scale {args.scale} --runs {shown(args.runs)}"
+    further_seeds = sorted({name.split("@")[1] for name in args.runs_to_show if "@" in name}, key=int)
+    if further_seeds:  # the presets' own seed first, as reproduce_tables.sh --seeds takes them
+        preset = json.loads((args.runs / "unet-static" / "scaled_config.json").read_text())["training"]["seed"]
+        command += f" --seeds {','.join([str(preset)] + further_seeds)}"
     if args.long_form:
         command += f" --long-form {shown(args.long_form)}"
     long_form_section = ""

@@ -11,6 +11,7 @@ find_package(OpenEXR 3 REQUIRED)
 find_package(ZLIB REQUIRED)        # PNG figures and charts (core/image)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # the log-Mel front end's FFT (core/audio/real_fft.h)
 
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
 pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)  # Unicode data for the WordPiece tokenizer

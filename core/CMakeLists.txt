@@ -6,7 +6,7 @@ add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES} networks/networks_librar
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::ESPEAK_NG PkgConfig::UTF8PROC gesturegen_pocketsphinx fmt::fmt
+  PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3 PkgConfig::ESPEAK_NG PkgConfig::UTF8PROC gesturegen_pocketsphinx fmt::fmt
           Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
 target_compile_definitions(gesture_core PUBLIC
   GESTUREGEN_VERSION="${PROJECT_VERSION}"

@@ -12,7 +12,7 @@
 #                                              scripts/setup.sh installed it (docs/text_features.md)
 # usage: scripts/package_addon.sh [BUILD_DIR (default build)] [OUT_ZIP (default dist/gesturegen_blender.zip)]
 # The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and links the
-# system's shared libraries (libsndfile, libsamplerate, libespeak-ng; the networks library links
+# system's shared libraries (libsndfile, libsamplerate, libfftw3, libespeak-ng; the networks library links
 # libtorch): the zip installs on machines with those packages (scripts/setup.sh).
 set -euo pipefail
 

@@ -13,6 +13,7 @@ packages=(
   libhnswlib-dev                             # the dictionary's ANN index (header-only)
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev
   libsndfile1-dev libsamplerate0-dev libespeak-ng-dev espeak-ng-data
+  libfftw3-dev                               # the log-Mel front end's FFT
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us   # word timings from speech (core/speech)
   flite   # tests only: a voice PocketSphinx's recogniser understands (it hears little of espeak-ng's)
   libutf8proc-dev                            # Unicode normalisation for the MiniLM tokenizer

@@ -1,9 +1,9 @@
 #pragma once
-// The discrete Fourier transform of a real signal whose length is a power of two, by one
-// radix-2 complex FFT of half the length (even samples as real parts, odd as imaginary parts)
-// and the usual split into the n/2 + 1 non-negative-frequency bins. Written here so the log-Mel
-// front end needs no FFT library (DESIGN §2).
-//   X[k] = Σ_{t=0}^{n-1} x[t] · exp(−2πi·k·t/n),  k = 0 … n/2   (no scaling)
+// The discrete Fourier transform of a real signal, by FFTW's real-to-complex transform (Debian's
+// libfftw3): the n/2 + 1 non-negative-frequency bins,
+//   X[k] = Σ_{t=0}^{n-1} x[t] · exp(−2πi·k·t/n),  k = 0 … n/2   (no scaling).
+// The log-Mel front end runs one per 32 ms of speech (1,875 for a minute), so this is most of
+// its time; FFTW does a 1024-point frame about ten times faster than the radix-2 loop it replaced.
 #include <complex>
 #include <vector>
 
@@ -11,22 +11,25 @@ namespace gesturegen {
 
 class RealFft {
  public:
-  // n: a power of two ≥ 4. Twiddles and the bit-reversal table are computed once here.
+  // n ≥ 2, any length (the front end uses 1024). Plans with FFTW_ESTIMATE, which picks the same
+  // algorithm on every run, so a spectrum is the same bit for bit from run to run.
   explicit RealFft(int n);
+  ~RealFft();
+  RealFft(const RealFft&) = delete;
+  RealFft& operator=(const RealFft&) = delete;
 
   int size() const { return n_; }
   int bins() const { return n_ / 2 + 1; }
 
-  // signal: size() values; spectrum: resized to bins(). Uses a scratch buffer of the instance:
+  // signal: size() values; spectrum: resized to bins(). Runs on buffers of the instance:
   // one instance per thread.
   void forward(const double* signal, std::vector<std::complex<double>>& spectrum) const;
 
  private:
   int n_;
-  int half_;                                  // the complex FFT's length, n/2
-  std::vector<int> bit_reversed_;             // half_ entries
-  std::vector<std::complex<double>> twiddle_;  // exp(−2πi·k/n), k = 0 … n/2
-  mutable std::vector<std::complex<double>> work_;
+  double* input_;   // fftw_malloc'd, n_ values (FFTW's SIMD code wants its alignment)
+  void* output_;    // fftw_complex[bins()]
+  void* plan_;      // fftw_plan
 };
 
 }  // namespace gesturegen

@@ -283,8 +283,8 @@ TEST(SlaneyMelFilterbank, ScaleIsLinearBelow1kHzAndLogarithmicAbove) {
 
 // --- The FFT on its own ----------------------------------------------------------------------
 
-TEST(RealFft, MatchesADirectDftForEverySizeUsed) {
-  for (int n : {4, 8, 64, 1024}) {
+TEST(RealFft, MatchesADirectDftForPowersOfTwoAndOtherLengths) {
+  for (int n : {2, 4, 8, 64, 999, 1000, 1024}) {
     const std::vector<float> x = noise(n, static_cast<unsigned>(n));
     std::vector<double> signal(x.begin(), x.end());
     std::vector<std::complex<double>> spectrum;
@@ -298,9 +298,23 @@ TEST(RealFft, MatchesADirectDftForEverySizeUsed) {
   }
 }
 
-TEST(RealFft, RejectsSizesThatAreNotPowersOfTwo) {
-  EXPECT_THROW(RealFft(1000), std::invalid_argument);
-  EXPECT_THROW(RealFft(2), std::invalid_argument);
+TEST(RealFft, RejectsLengthsBelowTwo) {
+  EXPECT_THROW(RealFft(1), std::invalid_argument);
+  EXPECT_THROW(RealFft(0), std::invalid_argument);
+  EXPECT_THROW(RealFft(-8), std::invalid_argument);
+}
+
+TEST(RealFft, OneInstanceGivesTheSameSpectrumOnEveryCall) {
+  // The plan's buffers are reused: a second call must not see the first call's data.
+  const std::vector<float> a = noise(1024, 1u), b = noise(1024, 2u);
+  const std::vector<double> first(a.begin(), a.end()), second(b.begin(), b.end());
+  const RealFft fft(1024);
+  std::vector<std::complex<double>> before, other, after;
+  fft.forward(first.data(), before);
+  fft.forward(second.data(), other);
+  fft.forward(first.data(), after);
+  EXPECT_EQ(before, after);
+  EXPECT_NE(before, other);
 }
 
 }  // namespace

@@ -76,15 +76,23 @@ MiniLmEncoderImpl::MiniLmEncoderImpl(const MiniLmConfig& config) : config_(confi
   eval();  // inference only: no dropout exists, but BatchNorm-like state must never train
 }
 
-torch::Tensor MiniLmEncoderImpl::layer_forward(Layer& layer, const torch::Tensor& x, const torch::Tensor& key_bias) {
-  const int64_t b = x.size(0), t = x.size(1), heads = config_.heads, d = config_.hidden / heads;
-  auto split_heads = [&](const torch::Tensor& y) { return y.view({b, t, heads, d}).transpose(1, 2); };  // B×h×T×d
+torch::Tensor MiniLmEncoderImpl::unpack(const torch::Tensor& packed, const TokenLayout& layout) const {
+  if (!layout.rows.defined()) return packed.view({layout.batch, layout.length, config_.hidden});
+  return torch::zeros({layout.batch * layout.length, config_.hidden}, packed.options())
+      .index_copy_(0, layout.rows, packed)
+      .view({layout.batch, layout.length, config_.hidden});
+}
+
+torch::Tensor MiniLmEncoderImpl::layer_forward(Layer& layer, const torch::Tensor& x, const TokenLayout& layout) {
+  const int64_t b = layout.batch, t = layout.length, heads = config_.heads, d = config_.hidden / heads;
+  auto split_heads = [&](const torch::Tensor& y) { return unpack(y, layout).view({b, t, heads, d}).transpose(1, 2); };  // B×h×T×d
   const torch::Tensor q = split_heads(layer.query->forward(x));
   const torch::Tensor k = split_heads(layer.key->forward(x));
   const torch::Tensor v = split_heads(layer.value->forward(x));
   torch::Tensor scores = torch::matmul(q, k.transpose(-1, -2)) / std::sqrt(double(d));
-  if (key_bias.defined()) scores = scores + key_bias;
-  const torch::Tensor context = torch::matmul(torch::softmax(scores, -1), v).transpose(1, 2).reshape({b, t, config_.hidden});
+  if (layout.key_bias.defined()) scores = scores + layout.key_bias;
+  torch::Tensor context = torch::matmul(torch::softmax(scores, -1), v).transpose(1, 2).reshape({b * t, config_.hidden});
+  if (layout.rows.defined()) context = context.index_select(0, layout.rows);
   const torch::Tensor attended = layer.attention_norm->forward(layer.attention_output->forward(context) + x);
   const torch::Tensor hidden = torch::gelu(layer.intermediate->forward(attended));  // exact erf GELU
   return layer.output_norm->forward(layer.output->forward(hidden) + attended);
@@ -97,15 +105,20 @@ torch::Tensor MiniLmEncoderImpl::token_states(const torch::Tensor& ids, const to
   const torch::Tensor positions = torch::arange(t, ids.options().dtype(torch::kInt64));
   torch::Tensor x = word_embeddings_->forward(ids) + position_embeddings_->forward(positions).unsqueeze(0) +
                     token_type_embeddings_->weight[0];
-  x = embedding_norm_->forward(x);
+  TokenLayout layout{ids.size(0), t, {}, {}};
+  x = x.reshape({layout.batch * t, config_.hidden});
   // Padding keys get the lowest float added to their scores (as the reference does), so their
-  // softmax weight is exactly 0; without padding there is nothing to mask.
-  torch::Tensor key_bias;
+  // softmax weight is exactly 0; without padding there is nothing to mask or pack.
   const torch::Tensor real = mask.to(x.scalar_type());
-  if (real.min().item<float>() < 1)
-    key_bias = ((1.0 - real) * std::numeric_limits<float>::lowest()).view({ids.size(0), 1, 1, t});
-  for (Layer& layer : layers_) x = layer_forward(layer, x, key_bias);
-  return x;
+  if (real.min().item<float>() < 1) {
+    layout.key_bias = ((1.0 - real) * std::numeric_limits<float>::lowest()).view({layout.batch, 1, 1, t});
+    layout.rows = mask.reshape({-1}).nonzero().squeeze(1);
+    x = x.index_select(0, layout.rows);
+  }
+  x = embedding_norm_->forward(x);
+  for (Layer& layer : layers_) x = layer_forward(layer, x, layout);
+  // Padding positions come back as zeros (the reference leaves values there that no pooling reads).
+  return unpack(x, layout);
 }
 
 torch::Tensor MiniLmEncoderImpl::forward(const torch::Tensor& ids, const torch::Tensor& mask) {

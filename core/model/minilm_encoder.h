@@ -43,7 +43,7 @@ class MiniLmEncoderImpl : public torch::nn::Module {
   // token, 0 for padding (every row has at least one real token; T ≤ max_positions).
   // Returns B × hidden unit rows.
   torch::Tensor forward(const torch::Tensor& ids, const torch::Tensor& mask);
-  // The last layer's token states, B × T × hidden (before pooling).
+  // The last layer's token states, B × T × hidden (before pooling); zeros at padding.
   torch::Tensor token_states(const torch::Tensor& ids, const torch::Tensor& mask);
 
   const MiniLmConfig& config() const { return config_; }
@@ -55,7 +55,17 @@ class MiniLmEncoderImpl : public torch::nn::Module {
     torch::nn::Linear intermediate{nullptr}, output{nullptr};
     torch::nn::LayerNorm output_norm{nullptr};
   };
-  torch::Tensor layer_forward(Layer& layer, const torch::Tensor& x, const torch::Tensor& key_bias);
+  // Where a batch's real tokens sit: the per-token layers (every Linear, LayerNorm and GELU,
+  // nearly all of the work) run on the real tokens alone, packed into N × hidden rows; only the
+  // attention, which mixes tokens of one sentence, sees the B × T layout. rows: the real tokens'
+  // indices into the B·T flattened layout, undefined when nothing is padding.
+  struct TokenLayout {
+    int64_t batch, length;
+    torch::Tensor rows;
+    torch::Tensor key_bias;  // B × 1 × 1 × T, or undefined
+  };
+  torch::Tensor unpack(const torch::Tensor& packed, const TokenLayout& layout) const;
+  torch::Tensor layer_forward(Layer& layer, const torch::Tensor& packed, const TokenLayout& layout);
 
   MiniLmConfig config_;
   torch::nn::Embedding word_embeddings_{nullptr}, position_embeddings_{nullptr}, token_type_embeddings_{nullptr};

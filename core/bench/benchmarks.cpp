@@ -48,6 +48,37 @@ double seconds_per_call(const std::function<void()>& call, double min_seconds) {
   return seconds_since(start) / calls;
 }
 
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Two ways of doing one job, timed in alternation (a, b, a, b, …) after one warm-up call of
+// each, for at least 5 rounds and min_seconds: both see the same state of the machine, so a
+// load that comes and goes (another process, the CPU's clock) moves both alike. Medians per
+// call, and the median of the rounds' a/b ratios.
+struct PairedSeconds {
+  double a_s, b_s, ratio;
+  int rounds;
+};
+PairedSeconds paired_seconds_per_call(const std::function<void()>& a, const std::function<void()>& b,
+                                      double min_seconds) {
+  a();
+  b();
+  std::vector<double> a_s, b_s, ratios;
+  const auto start = Clock::now();
+  do {
+    auto t = Clock::now();
+    a();
+    a_s.push_back(seconds_since(t));
+    t = Clock::now();
+    b();
+    b_s.push_back(seconds_since(t));
+    ratios.push_back(a_s.back() / b_s.back());
+  } while (a_s.size() < 5 || seconds_since(start) < min_seconds);
+  return {median(a_s), median(b_s), median(ratios), int(a_s.size())};
+}
+
 void say(const BenchOptions& options, const std::string& line) {
   if (options.progress) *options.progress << "bench: " << line << "\n" << std::flush;
 }
@@ -285,11 +316,6 @@ double run_child(const std::vector<std::string>& args, const std::filesystem::pa
   return wall;
 }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
 std::filesystem::path scratch_folder() {
   const auto folder = std::filesystem::temp_directory_path() / ("gesturegen-bench-" + std::to_string(getpid()));
   std::filesystem::create_directories(folder);
@@ -360,7 +386,9 @@ nlohmann::json startup(const BenchOptions& options) {
 // after another) and the batched one (long_form_generation.h); identical = the two clips agree to
 // kScheduleTolerance (float32 rounding of batched kernels), bitwise = bit for bit. The top-level
 // numbers are for speech with a timed transcript (speech_transcript: the words a user's
-// transcript gives the dictionary); `without_transcript` repeats them for audio alone.
+// transcript gives the dictionary); `without_transcript` repeats them for audio alone. The two
+// schedules are timed in alternation (paired_seconds_per_call): sequential_s and batched_s are
+// medians per call, speedup the median of the rounds' ratios.
 nlohmann::json long_form(const BenchOptions& options) {
   constexpr double kSpeechSeconds = 60.0;
   const std::filesystem::path model = options.model.empty() ? default_model_path() : options.model;
@@ -369,20 +397,20 @@ nlohmann::json long_form(const BenchOptions& options) {
   // Both schedules on one input; with a transcript (what a user gives the dictionary) and without.
   auto compare = [&](const GenerationInput& input, const std::string& what) {
     PoseSequence sequential, batched;
-    const double sequential_s = seconds_per_call(
+    const PairedSeconds timing = paired_seconds_per_call(
         [&] { sequential = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Sequential); },
-        options.min_seconds);
-    const double batched_s = seconds_per_call(
         [&] { batched = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Batched); },
         options.min_seconds);
     const bool same_length = sequential.rows() == batched.rows();
     const bool bitwise = same_length && std::memcmp(sequential.data(), batched.data(), sizeof(float) * sequential.size()) == 0;
     const double max_difference = same_length ? double((sequential - batched).cwiseAbs().maxCoeff()) : -1.0;
     const bool identical = same_length && max_difference <= kScheduleTolerance;
-    say(options, "long form, 60 s of speech " + what + " in process: sequential " + std::to_string(sequential_s) +
-                     " s, batched " + std::to_string(batched_s) + " s (" + std::to_string(sequential_s / batched_s) + "×), " +
+    say(options, "long form, 60 s of speech " + what + " in process: sequential " + std::to_string(timing.a_s) +
+                     " s, batched " + std::to_string(timing.b_s) + " s (" + std::to_string(timing.ratio) + "× over " +
+                     std::to_string(timing.rounds) + " rounds), " +
                      (identical ? "identical" : "NOT identical") + " (max difference " + std::to_string(max_difference) + ")");
-    return nlohmann::json{{"sequential_s", sequential_s}, {"batched_s", batched_s}, {"identical", identical},
+    return nlohmann::json{{"sequential_s", timing.a_s}, {"batched_s", timing.b_s}, {"speedup", timing.ratio},
+                          {"rounds", timing.rounds}, {"identical", identical},
                           {"bitwise", bitwise}, {"max_abs_difference", max_difference}, {"frames", batched.rows()}};
   };
   GenerationInput input;

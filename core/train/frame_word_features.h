@@ -31,8 +31,10 @@ WordRetrieval word_retrieval_of(const ModelConfig& config);
 
 // B × T × 384 float: row [b][t] = featuriser.featurise({frame_words[b][t]}) (zeros for a pad,
 // kPadToken or ""), or, with `retrieval` enabled and a word outside its vocabulary, the
-// feature of the vocabulary word it retrieves. Every distinct word is featurised once per
-// process and featuriser.
+// feature of the vocabulary word it retrieves. Every distinct word is featurised, and its
+// retrieval decided, once per process, featuriser and retrieval rule: the featuriser is known
+// by its address, so it must live as long as the process (text_featuriser_for's do) or, in a
+// test, answer every word as any featuriser later made at that address would.
 torch::Tensor frame_word_features(const TextFeaturiser& featuriser,
                                   const std::vector<std::vector<std::string>>& frame_words,
                                   const WordRetrieval& retrieval = {});

@@ -70,6 +70,20 @@ TEST(FrameWordFeatures, AnUnknownWordRetrievesTheMostSimilarKnownWordAboveTheThr
   EXPECT_TRUE(torch::equal(frame_word_features(featuriser, words, {{}, 0.5}), plain));
 }
 
+TEST(FrameWordFeatures, EachRetrievalRuleKeepsItsOwnAnswersFromCallToCall) {
+  // The features are kept per featuriser and rule for the process: asking again gives the same
+  // tensor, and another vocabulary is not answered from the first one's choices.
+  const HandMadeFeaturiser featuriser;
+  const std::vector<std::vector<std::string>> words = {{"gigantic", "big"}, {"small", "gigantic"}};
+  const torch::Tensor first = frame_word_features(featuriser, words, {{"small", "big"}, 0.5});
+  EXPECT_TRUE(torch::equal(frame_word_features(featuriser, words, {{"small", "big"}, 0.5}), first));
+  EXPECT_TRUE(torch::equal(first[1][1], first[0][1]));  // "gigantic" → "big" in both segments
+  // With "small" alone known, "gigantic" (cosine 0 with it) keeps its own feature.
+  const torch::Tensor small_only = frame_word_features(featuriser, words, {{"small"}, 0.5});
+  EXPECT_TRUE(torch::equal(small_only[0][0], frame_word_features(featuriser, {{"gigantic"}})[0][0]));
+  EXPECT_FALSE(torch::equal(small_only[0][0], first[0][0]));
+}
+
 TEST(FrameWordFeatures, AWordMovesTheOutputOnlyNearItsOwnFrames) {
   ModelConfig c = read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json");
   c.generator.word_feature_dims = 8;

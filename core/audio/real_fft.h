@@ -2,8 +2,9 @@
 // The discrete Fourier transform of a real signal, by FFTW's real-to-complex transform (Debian's
 // libfftw3): the n/2 + 1 non-negative-frequency bins,
 //   X[k] = Σ_{t=0}^{n-1} x[t] · exp(−2πi·k·t/n),  k = 0 … n/2   (no scaling).
-// The log-Mel front end runs one per 32 ms of speech (1,875 for a minute), so this is most of
-// its time; FFTW does a 1024-point frame about ten times faster than the radix-2 loop it replaced.
+// The log-Mel front end runs one per 32 ms of speech (1,875 for a minute): with the radix-2 loop
+// this replaced, the FFT was nearly all of log_mel()'s 80 ms for 60 s of speech; with FFTW the
+// whole of log_mel() takes 14 ms.
 #include <complex>
 #include <vector>
 

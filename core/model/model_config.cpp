@@ -289,6 +289,7 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.choice("adversarial_loss", t.adversarial_loss, kAdversarialLosses);
     s.number("adversarial_start_epoch", t.adversarial_start_epoch, 0, 1e6);
     s.number("no_seed_probability", t.no_seed_probability, 0.0, 1.0);
+    s.number("word_audio_swap", t.word_audio_swap, 0.0, 1.0);
     s.number("seed", t.seed, 0, 1.8e19);
   });
   if (c.family != ModelFamily::MemoryGan && c.dictionary.enabled)
@@ -353,7 +354,8 @@ nlohmann::json model_config_to_json(const ModelConfig& c) {
                    {"motion_direction_weight", t.motion_direction_weight},
                    {"adversarial_loss", t.adversarial_loss == AdversarialLoss::Log ? "log" : "lsgan"},
                    {"adversarial_start_epoch", t.adversarial_start_epoch},
-                   {"no_seed_probability", t.no_seed_probability}, {"seed", t.seed}};
+                   {"no_seed_probability", t.no_seed_probability},
+                   {"word_audio_swap", t.word_audio_swap}, {"seed", t.seed}};
   return j;
 }
 

@@ -164,6 +164,10 @@ struct TrainingConfig {
   int64_t adversarial_start_epoch = 0;   // GAN epochs before this train on L1 (+ triplet) only
   double no_seed_probability = 0.1;      // share of training samples shown without a seed
                                          // (mask 0), so generation's first unit is in-distribution
+  // Memory GAN: the probability that a spoken word of a training segment is heard with another
+  // segment's sound (core/train/word_audio_swap.h), so the decoder learns a word's gesture from
+  // its text; 0: every segment keeps its own audio.
+  double word_audio_swap = 0.0;
   uint64_t seed = 7;
 };
 

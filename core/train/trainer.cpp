@@ -22,6 +22,7 @@
 #include "core/train/pretrained_start.h"
 #include "core/train/segment_batch.h"
 #include "core/train/text_featuriser_choice.h"
+#include "core/train/word_audio_swap.h"
 
 namespace gesturegen {
 
@@ -141,6 +142,7 @@ GeneratorStep generator_step(GestureNetwork& network, SegmentBatch& batch, const
   // A training read ranks the slots its own clip wrote last (dictionary_network.h): no
   // segment retrieves its own motion, nor a neighbouring segment's of the same clip.
   batch.inputs.reader_clip = batch.clip;
+  batch.inputs.log_mel = swap_word_audio(batch.inputs.log_mel, batch.inputs.word_tokens, t.word_audio_swap);
   attach_word_features(batch.inputs, batch.words, network->config(), "config " + network->config().name);
   auto out = network->generate(batch.inputs);
   g.poses = out.poses;

@@ -131,7 +131,7 @@ def complete(path, width, height, seconds):
 
 # Bumped whenever the look of a condition video changes (camera, lighting, overlay), so a re-run
 # renders videos of an older look again instead of skipping them.
-RENDER_LOOK = 2
+RENDER_LOOK = 3
 
 
 def file_sha256(path):

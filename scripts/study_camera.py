@@ -7,19 +7,22 @@ The framing is derived from the character itself, so it fits the default charact
     made orthogonal to up, forward = left × up (the way the character faces, whatever its axes);
   - the camera is orthographic, looks at the character's front, and its image axes are the body's
     left (image right, as a listener facing the speaker sees it) and up;
-  - vertically: from the hips (the spine bone's parent, where the thighs hang) a little below,
-    to the top of the mesh in the rest pose a little above;
+  - vertically: from a little below the lower of the hips (the spine bone's parent, where the
+    thighs hang) and the hands of arms hanging straight down (each shoulder minus upper arm +
+    forearm + hand), to the top of the mesh in the rest pose a little above, so a speaker's hands
+    at rest by the thighs stay in the picture;
   - horizontally: both arms stretched straight out sideways fit, each reaching from its shoulder
     by upper arm + forearm + hand, the hand's length measured on the mesh (the farthest vertex
     skinned mostly to the hand or its fingers);
-  - when the image's aspect leaves room, the spare height goes above the head (the hips stay at
-    the bottom), which is where the stick-figure overlay sits.
+  - when the image's aspect leaves room, the spare height goes above the head (the hanging hands
+    stay at the bottom), which is where the stick-figure overlay sits.
 All of it is measured on the rest pose, so every condition gets the same camera.
 """
 import bpy
 from mathutils import Matrix, Vector
 
 HIP_MARGIN = 0.08     # below the hips, × the hips-to-head-top height
+HAND_MARGIN = 0.03    # below the hanging hands, × the same height
 TOP_MARGIN = 0.05     # above the head, × the same height
 SIDE_MARGIN = 0.05    # beyond the outstretched hands, × the half width
 HAND_PER_FOREARM = 0.75  # a human hand's length per forearm length, when the mesh gives no hand
@@ -106,13 +109,15 @@ def upper_body_view(armature, meshes, bone_map):
     height = head_top_t - hip_t
     if not height > 0:
         raise RuntimeError("the character's mesh does not reach above its hips")
-    bottom, top = hip_t - HIP_MARGIN * height, head_top_t + TOP_MARGIN * height
-    extremes = []
+    top = head_top_t + TOP_MARGIN * height
+    extremes, hanging = [], []
     for side, sign in (("l", 1.0), ("r", -1.0)):
         shoulder, elbow, wrist = joint[f"{side}_shoulder"], joint[f"{side}_elbow"], joint[f"{side}_wrist"]
         forearm = (wrist - elbow).length
         reach = (elbow - shoulder).length + forearm + hand_length(armature, vertices, names[f"{side}_wrist"], forearm)
         extremes.append(s(shoulder) + sign * reach)
+        hanging.append(t(shoulder) - reach)
+    bottom = min(hip_t - HIP_MARGIN * height, min(hanging) - HAND_MARGIN * height)
     body_s = [s(p) for p, _ in vertices if t(p) >= bottom]  # the mesh itself (a wide costume)
     right_edge, left_edge = min(extremes + body_s), max(extremes + body_s)
     half_width = (left_edge - right_edge) / 2 * (1 + SIDE_MARGIN)

@@ -2,8 +2,10 @@
 (bpy_extras.object_utils.world_to_camera_view), on the default character and, when
 ../shared/data is there, on a real skinned humanoid (CesiumMan):
   - front view: the character's left shoulder is on the image's right;
-  - the hips are in the bottom 15 % of the frame, the head joint and every vertex above the hips
+  - the hips are in the bottom 30 % of the frame, the head joint and every vertex above the hips
     inside it, at 4:3, 16:9 and 3:4;
+  - with both arms hanging straight down (posed along the image's downward vertical), the
+    wrists and every vertex skinned mostly to a hand are inside the frame;
   - with both arms stretched straight out sideways (upper arm and forearm posed along the image's
     horizontal), every vertex above the hips is still inside the frame;
   - the retargeted animation imported by render_study.py is keyed at the study's rate from frame 0
@@ -68,16 +70,33 @@ def world(armature, name):
     return armature.matrix_world @ armature.pose.bones[name].head
 
 
-def posed_vertices(meshes):
+def posed_vertices(meshes, only=None):
+    """World positions of the posed meshes' vertices; `only`: {mesh name: vertex indices}."""
     bpy.context.view_layer.update()
     depsgraph = bpy.context.evaluated_depsgraph_get()
     points = []
     for mesh_object in meshes:
         evaluated = mesh_object.evaluated_get(depsgraph)
         mesh = evaluated.to_mesh()
-        points += [evaluated.matrix_world @ v.co for v in mesh.vertices]
+        keep = None if only is None else only.get(mesh_object.name, set())
+        points += [evaluated.matrix_world @ v.co for v in mesh.vertices if keep is None or v.index in keep]
         evaluated.to_mesh_clear()
     return points
+
+
+def hand_vertices(armature, meshes, names):
+    """{mesh name: indices of the vertices whose largest skin weight is a wrist or a bone below it}."""
+    hand_bones = set()
+    for side in ("l", "r"):
+        wrist = armature.data.bones[names[f"{side}_wrist"]]
+        hand_bones |= {wrist.name} | {child.name for child in wrist.children_recursive}
+    found = {}
+    for mesh_object in meshes:
+        groups = {g.index: g.name for g in mesh_object.vertex_groups}
+        found[mesh_object.name] = {
+            v.index for v in mesh_object.data.vertices
+            if v.groups and groups.get(max(v.groups, key=lambda g: g.weight).group) in hand_bones}
+    return found
 
 
 def stretch_arm_sideways(armature, names, side, direction_world):
@@ -111,6 +130,7 @@ def check_rig(label, rig, clip, bone_map="auto"):
         pose_bone.matrix_basis = Matrix.Identity(4)
     spine_bone = armature.data.bones[names["spine"]]
     hips_name = spine_bone.parent.name if spine_bone.parent else spine_bone.name
+    hand_vertex_indices = hand_vertices(armature, meshes, names)
     for width, height in ((320, 240), (1280, 720), (240, 320)):
         scene.render.resolution_x, scene.render.resolution_y = width, height
         for old in [o for o in scene.objects if o.type == "CAMERA"]:
@@ -121,7 +141,7 @@ def check_rig(label, rig, clip, bone_map="auto"):
         head = projected(scene, camera, world(armature, names["head"]))
         left, right = (projected(scene, camera, world(armature, names[j])) for j in ("l_shoulder", "r_shoulder"))
         assert left[0] > right[0], (label, "not a front view", left, right)
-        assert 0.0 <= hips[1] <= 0.15, (label, width, height, "hips", hips)
+        assert 0.0 <= hips[1] <= 0.3, (label, width, height, "hips", hips)
         assert hips[1] < head[1] < 1.0 and 0 < head[0] < 1, (label, width, height, "head", head)
         camera_up = camera.matrix_world.to_3x3().col[1]
         hip_level = world(armature, hips_name).dot(camera_up)
@@ -138,12 +158,26 @@ def check_rig(label, rig, clip, bone_map="auto"):
         stretch_arm_sideways(armature, names, "l", image_right)   # the character's left: image right
         stretch_arm_sideways(armature, names, "r", -image_right)
         wrists = [projected(scene, camera, world(armature, names[j])) for j in ("l_wrist", "r_wrist")]
-        assert wrists[0][0] > 0.8 and wrists[1][0] < 0.2, (label, "the arms are not out sideways", wrists)
+        elbows = [projected(scene, camera, world(armature, names[j])) for j in ("l_elbow", "r_elbow")]
+        shoulders = [projected(scene, camera, world(armature, names[j])) for j in ("l_shoulder", "r_shoulder")]
+        sideways = (wrists[0][0] > elbows[0][0] > shoulders[0][0] and wrists[1][0] < elbows[1][0] < shoulders[1][0]
+                    and all(abs(w[1] - s[1]) < 0.02 for w, s in zip(wrists, shoulders)))
+        assert sideways, (label, "the arms are not out sideways", wrists, elbows, shoulders)
         above_hips_inside("arms out")
         for pose_bone in armature.pose.bones:
             pose_bone.matrix_basis = Matrix.Identity(4)
+        image_up = camera.matrix_world.to_3x3().col[1]
+        stretch_arm_sideways(armature, names, "l", -image_up)  # both arms hang straight down
+        stretch_arm_sideways(armature, names, "r", -image_up)
+        hanging = [projected(scene, camera, world(armature, names[j])) for j in ("l_wrist", "r_wrist")]
+        hand_points = [projected(scene, camera, p) for p in posed_vertices(meshes, hand_vertex_indices)]
+        outside = [p for p in hanging + hand_points if not (0 <= p[0] <= 1 and 0 <= p[1] <= 1 and p[2] > 0)]
+        assert hand_points and not outside, (label, width, height, "hanging hands", len(hand_points), outside[:3])
+        for pose_bone in armature.pose.bones:
+            pose_bone.matrix_basis = Matrix.Identity(4)
         print(f"{label} {width}x{height}: hips at {hips[1]:.3f} of the height, head joint at {head[1]:.3f}, "
-              f"wrists out at x {wrists[1][0]:.3f} / {wrists[0][0]:.3f}; {count} vertices above the hips inside")
+              f"wrists out at x {wrists[1][0]:.3f} / {wrists[0][0]:.3f}, hanging at y {hanging[1][1]:.3f} / "
+              f"{hanging[0][1]:.3f}; {count} vertices above the hips inside")
 
 
 check_rig("default", SOURCE / "assets" / "rigs" / "default.glb", make_clip(tmp / "a.clip.json", 30, 15))

@@ -1,6 +1,6 @@
 #pragma once
 // A training augmentation that makes the decoder read a word's meaning from its text, not from
-// its sound (docs/model.md "Words the model never heard"). On speech a model was trained on,
+// its sound (docs/model.md "Hearing a word is not knowing it"). On speech a model was trained on,
 // the sound of "big" says "big" as well as its text does, and the generator learns to lean on the
 // sound; a synonym it never heard ("gigantic") then sounds like none of the gesture words, and
 // word retrieval, which gives the synonym the text feature of "big", cannot make up for it.

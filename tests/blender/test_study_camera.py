@@ -86,10 +86,7 @@ def posed_vertices(meshes, only=None):
 
 def hand_vertices(armature, meshes, names):
     """{mesh name: indices of the vertices whose largest skin weight is a wrist or a bone below it}."""
-    hand_bones = set()
-    for side in ("l", "r"):
-        wrist = armature.data.bones[names[f"{side}_wrist"]]
-        hand_bones |= {wrist.name} | {child.name for child in wrist.children_recursive}
+    hand_bones = study_camera.descendants(armature, names["l_wrist"]) | study_camera.descendants(armature, names["r_wrist"])
     found = {}
     for mesh_object in meshes:
         groups = {g.index: g.name for g in mesh_object.vertex_groups}
@@ -97,6 +94,11 @@ def hand_vertices(armature, meshes, names):
             v.index for v in mesh_object.data.vertices
             if v.groups and groups.get(max(v.groups, key=lambda g: g.weight).group) in hand_bones}
     return found
+
+
+def rest_pose(armature):
+    for pose_bone in armature.pose.bones:
+        pose_bone.matrix_basis = Matrix.Identity(4)
 
 
 def stretch_arm_sideways(armature, names, side, direction_world):
@@ -126,8 +128,7 @@ def check_rig(label, rig, clip, bone_map="auto"):
     start, end = action.frame_range
     assert abs(start) < 1e-3 and abs(end - expected_end) < 1e-2, (label, action.frame_range, expected_end)
     armature.animation_data.action = None  # measure in the rest pose, then with the arms out
-    for pose_bone in armature.pose.bones:
-        pose_bone.matrix_basis = Matrix.Identity(4)
+    rest_pose(armature)
     spine_bone = armature.data.bones[names["spine"]]
     hips_name = spine_bone.parent.name if spine_bone.parent else spine_bone.name
     hand_vertex_indices = hand_vertices(armature, meshes, names)
@@ -164,8 +165,7 @@ def check_rig(label, rig, clip, bone_map="auto"):
                     and all(abs(w[1] - s[1]) < 0.02 for w, s in zip(wrists, shoulders)))
         assert sideways, (label, "the arms are not out sideways", wrists, elbows, shoulders)
         above_hips_inside("arms out")
-        for pose_bone in armature.pose.bones:
-            pose_bone.matrix_basis = Matrix.Identity(4)
+        rest_pose(armature)
         image_up = camera.matrix_world.to_3x3().col[1]
         stretch_arm_sideways(armature, names, "l", -image_up)  # both arms hang straight down
         stretch_arm_sideways(armature, names, "r", -image_up)
@@ -173,8 +173,7 @@ def check_rig(label, rig, clip, bone_map="auto"):
         hand_points = [projected(scene, camera, p) for p in posed_vertices(meshes, hand_vertex_indices)]
         outside = [p for p in hanging + hand_points if not (0 <= p[0] <= 1 and 0 <= p[1] <= 1 and p[2] > 0)]
         assert hand_points and not outside, (label, width, height, "hanging hands", len(hand_points), outside[:3])
-        for pose_bone in armature.pose.bones:
-            pose_bone.matrix_basis = Matrix.Identity(4)
+        rest_pose(armature)
         print(f"{label} {width}x{height}: hips at {hips[1]:.3f} of the height, head joint at {head[1]:.3f}, "
               f"wrists out at x {wrists[1][0]:.3f} / {wrists[0][0]:.3f}, hanging at y {hanging[1][1]:.3f} / "
               f"{hanging[0][1]:.3f}; {count} vertices above the hips inside")

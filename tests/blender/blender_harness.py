@@ -8,9 +8,14 @@ settings; an exception or a non-zero SystemExit fails the run with exit code 1 o
 The module has no --factory-startup: it would read the user's preferences at `import bpy`, so
 the harness points Blender's user folders (config, scripts, extensions) at a fresh temporary
 folder first, and loads factory settings. Tests ask `blender_harness.FEATURES` what this Blender
-can do (see features()) instead of comparing version numbers."""
+can do (see features()) instead of comparing version numbers.
+Every temporary file of a run (the user folders, the tests' TemporaryDirectory folders, the
+packaged add-on, Blender's own session folder in module mode) goes below one scratch folder,
+removed on every way out: the harness leaves through os._exit, which skips Python's finalizers,
+and each run would otherwise leave about 120 MB in /tmp (an installed add-on carries MiniLM)."""
 import os
 import runpy
+import shutil
 import sys
 import tempfile
 
@@ -22,24 +27,43 @@ def _script_and_args():
     return os.path.abspath(args[0]), args[1:]
 
 
-def _isolate_user_folders():
-    """Before `import bpy` in module mode: Blender's per-user folders in a temporary folder."""
-    root = tempfile.mkdtemp(prefix="gesturegen-blender-user-")
+def _scratch_folder():
+    """One folder for every temporary file of this run, also for the processes it starts."""
+    root = tempfile.mkdtemp(prefix="gesturegen-blender-run-")
+    os.environ["TMPDIR"] = root
+    tempfile.tempdir = root
+    return root
+
+
+def _isolate_user_folders(scratch):
+    """Before `import bpy` in module mode: Blender's per-user folders in the scratch folder."""
+    root = os.path.join(scratch, "user")
     os.environ["BLENDER_USER_RESOURCES"] = root  # 4.2+: config, scripts, extensions below it
     for name in ("CONFIG", "SCRIPTS", "DATAFILES", "EXTENSIONS"):
         os.environ[f"BLENDER_USER_{name}"] = os.path.join(root, name.lower())
-    return root
+
+
+def _leave(code, folders):
+    sys.stdout.flush()
+    sys.stderr.flush()
+    for folder in folders:
+        shutil.rmtree(folder, ignore_errors=True)
+    os._exit(code)
 
 
 def main():
     script, args = _script_and_args()
     in_program = "bpy" in sys.modules  # the blender program imported bpy before running us
+    scratch = _scratch_folder()
     if not in_program:
-        _isolate_user_folders()
+        _isolate_user_folders(scratch)
     import bpy
 
     if not in_program:
         bpy.ops.wm.read_factory_settings(use_empty=False)
+    # The program made its session folder (bpy.app.tempdir) before the harness ran, and removes
+    # it at its own exit, which os._exit skips; in the module it lies in the scratch folder.
+    temporary = [scratch, bpy.app.tempdir] if in_program else [scratch]
     print(f"blender_harness: {os.path.basename(script)} in Blender {bpy.app.version_string} "
           f"({'the blender program' if in_program else 'the bpy module'}, Python {sys.version.split()[0]})",
           flush=True)
@@ -50,18 +74,16 @@ def main():
     except SystemExit as stop:
         if stop.code not in (None, 0):
             print(f"blender_harness: {os.path.basename(script)} exited with {stop.code}", flush=True)
-            os._exit(stop.code if isinstance(stop.code, int) else 1)
+            _leave(stop.code if isinstance(stop.code, int) else 1, temporary)
     except BaseException:
         import traceback
 
         traceback.print_exc()
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(1)  # the program's --python-exit-code and the module's exit status alike
-    sys.stdout.flush()
-    sys.stderr.flush()
+        _leave(1, temporary)  # the program's --python-exit-code and the module's exit status alike
     if not in_program:  # the module's teardown at interpreter exit adds nothing a test needs
-        os._exit(0)
+        _leave(0, temporary)
+    # The program goes on to its own clean exit; the scratch folder goes first.
+    shutil.rmtree(scratch, ignore_errors=True)
 
 
 if __name__ == "__main__":

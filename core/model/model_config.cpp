@@ -290,8 +290,13 @@ ModelConfig parse_model_config(const nlohmann::json& document, const std::string
     s.number("adversarial_start_epoch", t.adversarial_start_epoch, 0, 1e6);
     s.number("no_seed_probability", t.no_seed_probability, 0.0, 1.0);
     s.number("word_audio_swap", t.word_audio_swap, 0.0, 1.0);
+    s.number("average_last_epochs", t.average_last_epochs, 0, 1e6);
     s.number("seed", t.seed, 0, 1.8e19);
   });
+  if (c.training.average_last_epochs > c.training.gan_epochs)
+    throw InputError(source, "training.average_last_epochs",
+                     "is " + std::to_string(c.training.average_last_epochs) + " but gan_epochs is " +
+                         std::to_string(c.training.gan_epochs) + ": it cannot average more epochs than it trains");
   if (c.family != ModelFamily::MemoryGan && c.dictionary.enabled)
     throw InputError(source, "dictionary.enabled",
                      "must be false for the " + to_string(c.family) +
@@ -355,7 +360,8 @@ nlohmann::json model_config_to_json(const ModelConfig& c) {
                    {"adversarial_loss", t.adversarial_loss == AdversarialLoss::Log ? "log" : "lsgan"},
                    {"adversarial_start_epoch", t.adversarial_start_epoch},
                    {"no_seed_probability", t.no_seed_probability},
-                   {"word_audio_swap", t.word_audio_swap}, {"seed", t.seed}};
+                   {"word_audio_swap", t.word_audio_swap}, {"average_last_epochs", t.average_last_epochs},
+                   {"seed", t.seed}};
   return j;
 }
 

@@ -168,6 +168,9 @@ struct TrainingConfig {
   // segment's sound (core/train/word_audio_swap.h), so the decoder learns a word's gesture from
   // its text; 0: every segment keeps its own audio.
   double word_audio_swap = 0.0;
+  // The model file holds the mean of the weights at the ends of the last this-many GAN epochs
+  // (core/train/weight_average.h); 0: the last epoch's weights. At most gan_epochs.
+  int64_t average_last_epochs = 0;
   uint64_t seed = 7;
 };
 

@@ -22,6 +22,7 @@
 #include "core/train/pretrained_start.h"
 #include "core/train/segment_batch.h"
 #include "core/train/text_featuriser_choice.h"
+#include "core/train/weight_average.h"
 #include "core/train/word_audio_swap.h"
 
 namespace gesturegen {
@@ -255,6 +256,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
     d_opt.emplace(network->discriminator()->parameters(), torch::optim::AdamOptions(t.discriminator_learning_rate).betas(betas));
 
   Position pos;
+  WeightAverage average;  // training.average_last_epochs: the GAN stage's last epochs
   torch::manual_seed(t.seed);
   if (options.resume || options.stage == TrainingStage::Gan) {
     if (!std::filesystem::exists(checkpoint_path))
@@ -273,6 +275,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
       take_adam(extras.training_tensors, g_opt, "training.adam.generator.");
       if (d_opt) take_adam(extras.training_tensors, *d_opt, "training.adam.discriminator.");
       if (extras.training_tensors.count("training.torch_rng")) set_torch_rng_state(extras.training_tensors.at("training.torch_rng"));
+      average.take(network, extras.training_tensors, s.integer("averaged_epochs", 0, 0, kMaxCount), checkpoint_path.string());
     } else {
       if (!pos.pose_ae_done)
         throw InputError(checkpoint_path.string(), "__metadata__.training_state.pose_ae_done",
@@ -318,14 +321,24 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
     CheckpointExtras extras;
     extras.provenance = options.provenance;
     extras.training_state = {{"stage", stage_name(pos.stage)}, {"epoch", pos.epoch}, {"batch", pos.batch},
-                             {"step", pos.step}, {"pose_ae_done", pos.pose_ae_done}};
+                             {"step", pos.step}, {"pose_ae_done", pos.pose_ae_done},
+                             {"averaged_epochs", average.epochs()}};
     if (with_training_state) {
+      average.put(extras.training_tensors);
       put_adam(extras.training_tensors, ae_opt, "training.adam.pose_ae.");
       put_adam(extras.training_tensors, g_opt, "training.adam.generator.");
       if (d_opt) put_adam(extras.training_tensors, *d_opt, "training.adam.discriminator.");
       extras.training_tensors["training.torch_rng"] = torch_rng_state();
     }
     save_checkpoint(path, network, extras);
+  };
+  // The inference model: the averaged weights once the averaging window has begun.
+  auto save_model = [&] {
+    if (average.epochs() > 0)
+      average.with_average(network, [&] { save(model_path, false); });
+    else
+      save(model_path, false);
+    result.model = model_path;
   };
 
   const int64_t batch_size = std::min(t.batch_size, train_size);
@@ -447,11 +460,11 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
       const int64_t finished_epoch = pos.epoch;
       pos.epoch += 1, pos.batch = 0;
       if (stage == TrainingStage::PoseAutoencoder && pos.epoch == epochs) pos.pose_ae_done = true;
+      if (stage == TrainingStage::Gan && finished_epoch >= t.gan_epochs - t.average_last_epochs &&
+          t.average_last_epochs > 0)
+        average.add(network);
       save(checkpoint_path, true);
-      if (stage == TrainingStage::Gan) {
-        save(model_path, false);
-        result.model = model_path;
-      }
+      if (stage == TrainingStage::Gan) save_model();
       pos.epoch = finished_epoch;  // the for-loop's ++ moves on
     }
     return true;
@@ -470,7 +483,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
   }
   if (completed && pos.stage == TrainingStage::Gan && options.stage != TrainingStage::PoseAutoencoder) {
     completed = run_stage(TrainingStage::Gan, t.gan_epochs);
-    if (completed) save(model_path, false), result.model = model_path;
+    if (completed) save_model();
   }
   result.stopped_early = !completed;
   result.seconds = std::chrono::duration<double>(Clock::now() - start_time).count();

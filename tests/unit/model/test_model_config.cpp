@@ -85,6 +85,10 @@ TEST(ModelConfig, RefusesBadFieldsNamingThem) {
   EXPECT_NE(error_of({{"version", 2}}).find("version"), std::string::npos);
   EXPECT_NE(error_of({{"training", {{"batch_size", 2.5}}}}).find("training.batch_size: must be a whole number"), std::string::npos);
   EXPECT_NE(error_of({{"training", {{"word_audio_swap", 1.5}}}}).find("c.json: training.word_audio_swap"), std::string::npos);
+  EXPECT_NE(error_of({{"training", {{"gan_epochs", 10}, {"average_last_epochs", 11}}}})
+                .find("training.average_last_epochs: is 11 but gan_epochs is 10"),
+            std::string::npos);
+  EXPECT_EQ(error_of({{"training", {{"gan_epochs", 10}, {"average_last_epochs", 10}}}}), "");
   EXPECT_NE(error_of({{"generator", {{"ast", {{"model_dims", 30}, {"heads", 4}}}}}}).find("generator.ast.heads"), std::string::npos);
   EXPECT_EQ(error_of(nlohmann::json::object()), "");
 }

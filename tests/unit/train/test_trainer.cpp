@@ -9,6 +9,7 @@
 
 #include "core/common/input_error.h"
 #include "core/train/checkpoint.h"
+#include "core/train/safetensors.h"
 #include "core/train/segment_batch.h"
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"
@@ -208,4 +209,97 @@ TEST(Trainer, ACopiedPoseAutoencoderTrainsTheGanStageLikeTheRunThatMadeIt) {
   auto a = load_checkpoint(made.model).network;
   auto b = load_checkpoint(reused.model).network;
   test::expect_same_tensors(a, b);
+}
+
+namespace {
+// The model file of a run with the given GAN epochs and averaging window (pose AE from `ae_run`'s
+// model, so every run trains the same GAN epochs 1, 2, … bit for bit).
+GestureNetwork gan_run(int gan_epochs, int average_last_epochs, const std::filesystem::path& ae_model,
+                       const std::string& name, const Dataset& data) {
+  ModelConfig c = tiny(2, gan_epochs);
+  c.training.average_last_epochs = average_last_epochs;
+  TrainOptions options;
+  options.run_dir = test::scratch_dir(name);
+  options.init_pose_autoencoder = ae_model;
+  return load_checkpoint(train_model(c, data, options).model).network;
+}
+}  // namespace
+
+TEST(Trainer, AveragedWeightsAreTheMeanOfTheLastEpochsWithEachSlotAveragedWhileOneSegmentHoldsIt) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  TrainOptions ae;
+  ae.run_dir = test::scratch_dir("trainer_average_ae");
+  const auto ae_model = train_model(tiny(2, 1), data, ae).model;
+  auto epoch2 = gan_run(2, 0, ae_model, "trainer_average_e2", data);
+  auto epoch3 = gan_run(3, 0, ae_model, "trainer_average_e3", data);
+  auto averaged = gan_run(3, 2, ae_model, "trainer_average_avg", data);
+
+  auto p2 = epoch2->named_parameters(), p3 = epoch3->named_parameters();
+  int64_t compared = 0;
+  for (const auto& item : averaged->named_parameters()) {
+    const auto mean = (p2[item.key()].to(torch::kFloat64) + p3[item.key()].to(torch::kFloat64)) / 2;
+    EXPECT_TRUE(torch::allclose(item.value().to(torch::kFloat64), mean, 1e-6, 1e-7)) << item.key();
+    compared += !torch::equal(p2[item.key()], p3[item.key()]);
+  }
+  EXPECT_GT(compared, 10) << "epochs 2 and 3 should differ, or the mean tells nothing";
+  auto b2 = epoch2->named_buffers(), b3 = epoch3->named_buffers();
+  for (const auto& item : averaged->named_buffers()) {
+    const std::string& name = item.key();
+    if (!item.value().is_floating_point()) {
+      EXPECT_TRUE(torch::equal(item.value(), b3[name])) << name << " is the last epoch's";
+    } else if (name != "dictionary.keys" && name != "dictionary.values") {
+      const auto mean = (b2[name].to(torch::kFloat64) + b3[name].to(torch::kFloat64)) / 2;
+      EXPECT_TRUE(torch::allclose(item.value().to(torch::kFloat64), mean, 1e-6, 1e-7)) << name;
+    }
+  }
+  // The memory: a slot held by one segment in both epochs gets the mean (keys normalised again);
+  // a slot another segment took over in epoch 3 keeps epoch 3's entry.
+  const auto same = b2["dictionary.slot_segment"].eq(b3["dictionary.slot_segment"]);
+  const auto written = b3["dictionary.slot_segment"].ge(0);
+  ASSERT_GT(same.logical_and(written).sum().item<int64_t>(), 0);
+  for (const char* name : {"dictionary.keys", "dictionary.values"}) {
+    auto mean = (b2[name].to(torch::kFloat64) + b3[name].to(torch::kFloat64)) / 2;
+    if (std::string(name) == "dictionary.keys") mean = torch::nn::functional::normalize(mean, torch::nn::functional::NormalizeFuncOptions().dim(1));
+    const auto expected = torch::where(same.unsqueeze(1), mean, b3[name].to(torch::kFloat64));
+    EXPECT_TRUE(torch::allclose(averaged->named_buffers()[name].to(torch::kFloat64), expected, 1e-5, 1e-6)) << name;
+  }
+}
+
+TEST(Trainer, AResumedRunAveragesLikeAnUninterruptedOne) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  ModelConfig c = tiny(3, 4);
+  c.training.average_last_epochs = 2;
+  // 3 AE epochs and 3 GAN epochs of 2 batches, then one batch into GAN epoch 4: the checkpoint
+  // holds the sums of one averaged epoch.
+  test::expect_resume_matches_uninterrupted(c, data, "trainer_average_resume", 13);
+}
+
+TEST(Trainer, ACheckpointMissingOneOfItsAverageSumsIsRefused) {
+  torch::set_num_threads(1);
+  test::InMemoryDataset data(8);
+  ModelConfig c = tiny(1, 3);
+  c.training.average_last_epochs = 2;
+  TrainOptions options;
+  options.run_dir = test::scratch_dir("trainer_average_damaged");
+  int batches = 0;
+  options.should_stop = [&] { return ++batches == 7; };  // in GAN epoch 3, one epoch averaged
+  ASSERT_TRUE(train_model(c, data, options).stopped_early);
+  const auto checkpoint = options.run_dir / "checkpoint.safetensors";
+  SafetensorsFile file = read_safetensors(checkpoint);
+  const auto sum = file.tensors.lower_bound("training.average.sum.");
+  ASSERT_TRUE(sum != file.tensors.end() && sum->first.rfind("training.average.sum.", 0) == 0);
+  file.tensors.erase(sum);
+  write_safetensors(checkpoint, file);
+  options.should_stop = nullptr;
+  options.resume = true;
+  try {
+    train_model(c, data, options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("checkpoint.safetensors"), std::string::npos) << message;
+    EXPECT_NE(message.find("training.average."), std::string::npos) << message;
+  }
 }

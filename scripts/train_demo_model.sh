@@ -4,7 +4,8 @@
 #   2. a dataset of it (34-frame segments at stride 10, split by clip, seed 1)
 #   3. `gesturegen train` with assets/configs/demo.json (docs/model.md "The bundled demo model":
 #      the paper's UNet + static memory with MiniLM text features, per-frame word features with
-#      word retrieval, smoothness terms and an adversarial term in the last 27 of 37 GAN epochs)
+#      word retrieval, smoothness terms, an adversarial term in the last 40 of 50 GAN epochs,
+#      word-audio swap 0.25, and the weights averaged over the last 15 GAN epochs)
 # The config reads MiniLM features, so the MiniLM weights must be there (scripts/setup.sh fetches
 # them); without them this script stops rather than make a hashed model under the demo's name.
 # Work files go to ${GESTUREGEN_WORK:-out/demo-model}. GESTUREGEN_NO_BUILD=1 skips scripts/build.sh

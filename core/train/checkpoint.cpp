@@ -10,13 +10,6 @@ namespace {
 
 const std::string kOptimizerPrefix = "training.";
 
-std::map<std::string, torch::Tensor> network_tensors(GestureNetwork& network) {
-  std::map<std::string, torch::Tensor> tensors;
-  for (const auto& item : network->named_parameters()) tensors[item.key()] = item.value();
-  for (const auto& item : network->named_buffers()) tensors[item.key()] = item.value();
-  return tensors;
-}
-
 struct CheckedFile {
   SafetensorsFile file;
   ModelConfig config;
@@ -83,6 +76,13 @@ CheckpointExtras fill(const std::filesystem::path& path, CheckedFile& checked, G
 }
 
 }  // namespace
+
+std::map<std::string, torch::Tensor> network_tensors(GestureNetwork& network) {
+  std::map<std::string, torch::Tensor> tensors;
+  for (const auto& item : network->named_parameters()) tensors[item.key()] = item.value();
+  for (const auto& item : network->named_buffers()) tensors[item.key()] = item.value();
+  return tensors;
+}
 
 void save_checkpoint(const std::filesystem::path& path, GestureNetwork& network, const CheckpointExtras& extras) {
   SafetensorsFile file;

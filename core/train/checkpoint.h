@@ -26,6 +26,10 @@ struct CheckpointExtras {
   std::map<std::string, torch::Tensor> training_tensors;  // resume-only (optimisers, RNG); names start with "training."
 };
 
+// Every parameter and buffer of the network under its checkpoint name; the tensors share the
+// network's storage.
+std::map<std::string, torch::Tensor> network_tensors(GestureNetwork& network);
+
 void save_checkpoint(const std::filesystem::path& path, GestureNetwork& network, const CheckpointExtras& extras = {});
 
 struct LoadedCheckpoint {

@@ -1,6 +1,7 @@
 #include "core/train/weight_average.h"
 
 #include "core/common/input_error.h"
+#include "core/train/checkpoint.h"
 
 namespace gesturegen {
 
@@ -17,18 +18,16 @@ bool is_memory(const std::string& name) { return name == kKeys || name == kValue
 
 // The tensors the average covers, by checkpoint name: floating-point parameters and buffers.
 std::map<std::string, torch::Tensor> averaged_tensors(GestureNetwork& network) {
-  std::map<std::string, torch::Tensor> tensors;
-  for (const auto& item : network->named_parameters())
-    if (item.value().is_floating_point()) tensors[item.key()] = item.value();
-  for (const auto& item : network->named_buffers())
-    if (item.value().is_floating_point()) tensors[item.key()] = item.value();
+  std::map<std::string, torch::Tensor> tensors = network_tensors(network);
+  for (auto it = tensors.begin(); it != tensors.end();)
+    it = it->second.is_floating_point() ? std::next(it) : tensors.erase(it);
   return tensors;
 }
 
 torch::Tensor writer_of(GestureNetwork& network) {
-  for (const auto& item : network->named_buffers())
-    if (item.key() == kWriter) return item.value();
-  return {};
+  const auto tensors = network_tensors(network);
+  const auto writer = tensors.find(kWriter);
+  return writer == tensors.end() ? torch::Tensor() : writer->second;
 }
 
 }  // namespace

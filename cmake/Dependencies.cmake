@@ -43,6 +43,11 @@ if(GESTUREGEN_WITH_TORCH)
   find_package(Torch REQUIRED)
   # hnswlib (header-only, libhnswlib-dev): the dictionary's approximate nearest-neighbour index.
   find_path(HNSWLIB_INCLUDE_DIR hnswlib/hnswlib.h REQUIRED)
+  # Gloo (libgloo-dev): the collectives under libtorch's c10d ProcessGroupGloo, which
+  # core/train/data_parallel.cpp includes; Debian's libtorch links libgloo.so.0 but ships no
+  # Gloo headers.
+  find_path(GLOO_INCLUDE_DIR gloo/allreduce.h REQUIRED)
+  find_library(GLOO_LIBRARY gloo REQUIRED)
 endif()
 
 if(GESTUREGEN_BUILD_TESTS)

@@ -15,4 +15,10 @@ struct PendingCommand : std::runtime_error {
   std::string command;
 };
 
+// A command that has already said what went wrong (train --nproc: a rank's own messages) and
+// only needs the program to exit with `code`.
+struct ExitStatus {
+  int code;
+};
+
 }  // namespace gesturegen::cli

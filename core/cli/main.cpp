@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error);
+  } catch (const cli::ExitStatus& status) {
+    return status.code;
   } catch (const cli::PendingCommand& pending) {
     fmt::print(stderr, "gesturegen {}: {}\n", pending.command, pending.what());
     return cli::kExitNotBuilt;

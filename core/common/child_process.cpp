@@ -180,7 +180,16 @@ std::string ChildResult::describe() const {
 
 std::optional<fs::path> find_program(const std::string& name) { return search_path(name, path_variable(nullptr)); }
 
-ChildResult run_child_process(const std::vector<std::string>& argv, const ChildProcessOptions& options) {
+namespace {
+
+// A started child: its pid and the files and pipes its streams were given.
+struct SpawnedChild {
+  pid_t pid = -1;
+  Fd stdin_fd, stdout_fd, stderr_fd;
+  Pipe stdout_pipe, stderr_pipe;
+};
+
+SpawnedChild spawn_child(const std::vector<std::string>& argv, const ChildProcessOptions& options) {
   if (argv.empty() || argv[0].empty()) throw std::invalid_argument("child process: no program given");
   for (const std::string& argument : argv)
     if (argument.find('\0') != std::string::npos)
@@ -198,12 +207,11 @@ ChildResult run_child_process(const std::vector<std::string>& argv, const ChildP
     throw ChildProcessError("cannot start '" + program + "': its working directory '" +
                             options.working_directory->string() + "' is not a folder");
 
+  SpawnedChild child;
   FileActions actions;
-  Fd stdin_fd, stdout_fd, stderr_fd;
-  Pipe stdout_pipe, stderr_pipe;
   if (options.stdin_from_null) {
-    stdin_fd = open_or_throw("/dev/null", O_RDONLY, program);
-    actions.dup2(stdin_fd.get(), STDIN_FILENO);
+    child.stdin_fd = open_or_throw("/dev/null", O_RDONLY, program);
+    actions.dup2(child.stdin_fd.get(), STDIN_FILENO);
   }
   auto route = [&](const ChildOutput& to, int target, Fd& file_fd, Pipe& pipe) {
     switch (to.kind) {
@@ -227,8 +235,8 @@ ChildResult run_child_process(const std::vector<std::string>& argv, const ChildP
         break;
     }
   };
-  route(options.stdout_to, STDOUT_FILENO, stdout_fd, stdout_pipe);
-  route(options.stderr_to, STDERR_FILENO, stderr_fd, stderr_pipe);
+  route(options.stdout_to, STDOUT_FILENO, child.stdout_fd, child.stdout_pipe);
+  route(options.stderr_to, STDERR_FILENO, child.stderr_fd, child.stderr_pipe);
   if (options.working_directory) actions.chdir(*options.working_directory);
 
   std::vector<std::string> arguments = argv;
@@ -236,8 +244,7 @@ ChildResult run_child_process(const std::vector<std::string>& argv, const ChildP
   std::vector<std::string> environment = child_environment(options.environment);
   std::vector<char*> c_env = c_strings(environment);
 
-  pid_t pid = -1;
-  const int error = ::posix_spawn(&pid, executable->c_str(), actions.get(), nullptr, c_argv.data(), c_env.data());
+  const int error = ::posix_spawn(&child.pid, executable->c_str(), actions.get(), nullptr, c_argv.data(), c_env.data());
   if (error != 0) {
     std::string why = std::strerror(error);
     if (error == EACCES) why = "'" + executable->string() + "' is not an executable file";
@@ -245,22 +252,52 @@ ChildResult run_child_process(const std::vector<std::string>& argv, const ChildP
     throw ChildProcessError("cannot start '" + program + "': " + why);
   }
   // Only the child writes into the pipes now: closing our write ends lets the reads see its end.
-  stdout_pipe.write_end.reset();
-  stderr_pipe.write_end.reset();
+  child.stdout_pipe.write_end.reset();
+  child.stderr_pipe.write_end.reset();
+  return child;
+}
 
+ChildResult result_of_status(int status) {
   ChildResult result;
-  drain(stdout_pipe.read_end, result.stdout_text, stderr_pipe.read_end, result.stderr_text);
-
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "waitpid");
-  }
   if (WIFEXITED(status)) {
     result.exit_code = WEXITSTATUS(status);
   } else if (WIFSIGNALED(status)) {
     result.signal = WTERMSIG(status);
   }
   return result;
+}
+
+}  // namespace
+
+ChildResult run_child_process(const std::vector<std::string>& argv, const ChildProcessOptions& options) {
+  SpawnedChild child = spawn_child(argv, options);
+  ChildResult result;
+  drain(child.stdout_pipe.read_end, result.stdout_text, child.stderr_pipe.read_end, result.stderr_text);
+  int status = 0;
+  while (::waitpid(child.pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "waitpid");
+  }
+  const ChildResult ended = result_of_status(status);
+  result.exit_code = ended.exit_code;
+  result.signal = ended.signal;
+  return result;
+}
+
+int start_child_process(const std::vector<std::string>& argv, const ChildProcessOptions& options) {
+  if (options.stdout_to.kind == ChildOutput::Kind::Capture || options.stderr_to.kind == ChildOutput::Kind::Capture)
+    throw std::invalid_argument("child process: a started child's output cannot be captured; send it to a file");
+  return spawn_child(argv, options).pid;
+}
+
+std::optional<ChildResult> poll_child_process(int pid) {
+  int status = 0;
+  pid_t ended = -1;
+  do {
+    ended = ::waitpid(pid, &status, WNOHANG);
+  } while (ended < 0 && errno == EINTR);
+  if (ended < 0) throw std::system_error(errno, std::generic_category(), "waitpid");
+  if (ended == 0) return std::nullopt;
+  return result_of_status(status);
 }
 
 }  // namespace gesturegen

@@ -69,6 +69,13 @@ class ChildProcessError : public std::runtime_error {
 // started, std::invalid_argument for an empty argv or an argument holding a NUL byte.
 ChildResult run_child_process(const std::vector<std::string>& argv, const ChildProcessOptions& options = {});
 
+// Starts argv[0] as run_child_process does and returns its pid at once, for a caller that
+// supervises several children (train --nproc). Its output may go anywhere but Capture
+// (std::invalid_argument). The caller reaps it with poll_child_process.
+int start_child_process(const std::vector<std::string>& argv, const ChildProcessOptions& options = {});
+// How the started child `pid` ended, reaping it; nullopt while it still runs.
+std::optional<ChildResult> poll_child_process(int pid);
+
 // The executable argv[0] would run: the name itself when it holds a '/', else the first
 // executable regular file of that name on PATH; nullopt when there is none.
 std::optional<std::filesystem::path> find_program(const std::string& name);

@@ -15,7 +15,7 @@ int64_t parameter_count(const nn::Module& module) {
 
 ConvNormImpl::ConvNormImpl(int64_t in, int64_t out, int64_t stride) {
   conv_ = register_module("conv", nn::Conv1d(nn::Conv1dOptions(in, out, 3).stride(stride).padding(1)));
-  norm_ = register_module("norm", nn::BatchNorm1d(out));
+  norm_ = register_module("norm", SyncedBatchNorm1d(out));
 }
 
 torch::Tensor ConvNormImpl::forward(const torch::Tensor& x) {

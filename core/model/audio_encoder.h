@@ -16,6 +16,7 @@
 #include <torch/torch.h>
 
 #include "core/model/model_config.h"
+#include "core/model/synced_batch_norm.h"
 
 namespace gesturegen {
 
@@ -31,7 +32,7 @@ class ConvNormImpl : public torch::nn::Module {
   torch::Tensor forward(const torch::Tensor& x);
  private:
   torch::nn::Conv1d conv_{nullptr};
-  torch::nn::BatchNorm1d norm_{nullptr};
+  SyncedBatchNorm1d norm_{nullptr};
 };
 TORCH_MODULE(ConvNorm);
 

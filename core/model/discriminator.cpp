@@ -1,6 +1,7 @@
 #include "core/model/discriminator.h"
 
 #include "core/skeleton/ted10.h"
+#include "core/model/synced_batch_norm.h"
 
 namespace gesturegen {
 
@@ -12,8 +13,8 @@ DiscriminatorImpl::DiscriminatorImpl(const DiscriminatorConfig& config) : input_
   auto leaky = [] { return nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.2)); };
   features_ = register_module("features", nn::Sequential(
       nn::Conv1d(nn::Conv1dOptions(in, c, 3).padding(1)), leaky(),
-      nn::Conv1d(nn::Conv1dOptions(c, 2 * c, 4).stride(2).padding(1)), nn::BatchNorm1d(2 * c), leaky(),
-      nn::Conv1d(nn::Conv1dOptions(2 * c, 2 * c, 3).padding(1)), nn::BatchNorm1d(2 * c), leaky()));
+      nn::Conv1d(nn::Conv1dOptions(c, 2 * c, 4).stride(2).padding(1)), SyncedBatchNorm1d(2 * c), leaky(),
+      nn::Conv1d(nn::Conv1dOptions(2 * c, 2 * c, 3).padding(1)), SyncedBatchNorm1d(2 * c), leaky()));
   head_ = register_module("head", nn::Linear(2 * c, 1));
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/data/dataset.h"
 #include "core/skeleton/ted10.h"
+#include "core/model/synced_batch_norm.h"
 
 namespace gesturegen {
 
@@ -20,21 +21,21 @@ nn::Conv1d conv(int64_t in, int64_t out, int64_t kernel, int64_t stride = 1) {
 PoseAutoencoderImpl::PoseAutoencoderImpl(const PoseAutoencoderConfig& config) {
   // 27 → 32 → 64 → 64 → 32 channels over time; the stride-2 conv halves 34 frames to 17.
   encoder_conv_ = register_module("encoder_conv", nn::Sequential(
-      conv(ted10::kPoseDims, 32, 3), nn::BatchNorm1d(32), leaky(),
-      conv(32, 64, 4, 2), nn::BatchNorm1d(64), leaky(),
-      conv(64, 64, 3), nn::BatchNorm1d(64), leaky(),
+      conv(ted10::kPoseDims, 32, 3), SyncedBatchNorm1d(32), leaky(),
+      conv(32, 64, 4, 2), SyncedBatchNorm1d(64), leaky(),
+      conv(64, 64, 3), SyncedBatchNorm1d(64), leaky(),
       conv(64, kCodeChannels, 3)));
   encoder_fc_ = register_module("encoder_fc", nn::Sequential(
-      nn::Linear(kCodeChannels * kHalfFrames, config.hidden), nn::BatchNorm1d(config.hidden), leaky(),
+      nn::Linear(kCodeChannels * kHalfFrames, config.hidden), SyncedBatchNorm1d(config.hidden), leaky(),
       nn::Linear(config.hidden, config.latent_dims)));
   decoder_fc_ = register_module("decoder_fc", nn::Sequential(
-      nn::Linear(config.latent_dims, config.hidden), nn::BatchNorm1d(config.hidden), leaky(),
+      nn::Linear(config.latent_dims, config.hidden), SyncedBatchNorm1d(config.hidden), leaky(),
       nn::Linear(config.hidden, kCodeChannels * kHalfFrames)));
   decoder_conv_ = register_module("decoder_conv", nn::Sequential(
-      conv(kCodeChannels, 64, 3), nn::BatchNorm1d(64), leaky(),
+      conv(kCodeChannels, 64, 3), SyncedBatchNorm1d(64), leaky(),
       nn::ConvTranspose1d(nn::ConvTranspose1dOptions(64, 64, 4).stride(2).padding(1)),
-      nn::BatchNorm1d(64), leaky(),
-      conv(64, 32, 3), nn::BatchNorm1d(32), leaky(),
+      SyncedBatchNorm1d(64), leaky(),
+      conv(64, 32, 3), SyncedBatchNorm1d(32), leaky(),
       conv(32, ted10::kPoseDims, 3)));
 }
 

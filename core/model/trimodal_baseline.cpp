@@ -4,6 +4,7 @@
 #include "core/model/audio_encoder.h"
 #include "core/skeleton/ted10.h"
 #include "core/text/word_token.h"
+#include "core/model/synced_batch_norm.h"
 
 namespace gesturegen {
 
@@ -46,9 +47,9 @@ TrimodalBaselineImpl::TrimodalBaselineImpl(const ModelConfig& config) : config_(
     return nn::Conv1d(nn::Conv1dOptions(in, out, 15).stride(stride).padding(padding));
   };
   audio_encoder_ = register_module("audio_encoder", nn::Sequential(
-      strided(1, 16, 5, kWaveformPadding), nn::BatchNorm1d(16), leaky(0.3),
-      strided(16, 32, 6), nn::BatchNorm1d(32), leaky(0.3),
-      strided(32, 64, 6), nn::BatchNorm1d(64), leaky(0.3),
+      strided(1, 16, 5, kWaveformPadding), SyncedBatchNorm1d(16), leaky(0.3),
+      strided(16, 32, 6), SyncedBatchNorm1d(32), leaky(0.3),
+      strided(32, 64, 6), SyncedBatchNorm1d(64), leaky(0.3),
       strided(64, c.embedding_dims, 6)));
   words_ = register_module("word_embedding", nn::Embedding(kWordTokenCount, c.word_embedding_dims));
   text_encoder_ = register_module("text_encoder", nn::Sequential());

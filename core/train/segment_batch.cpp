@@ -73,4 +73,22 @@ double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split spl
   return count ? sum / double(count) : -1;
 }
 
+SegmentBatch rows_of(const SegmentBatch& batch, int64_t begin, int64_t count) {
+  auto rows = [&](const torch::Tensor& t) { return t.defined() ? t.narrow(0, begin, count) : t; };
+  SegmentBatch shard;
+  shard.poses = rows(batch.poses);
+  shard.segment = rows(batch.segment);
+  shard.clip = rows(batch.clip);
+  shard.words.assign(batch.words.begin() + begin, batch.words.begin() + begin + count);
+  const SegmentInputs& in = batch.inputs;
+  SegmentInputs& out = shard.inputs;
+  for (auto [from, to] : {std::pair{&in.log_mel, &out.log_mel}, {&in.text_feature, &out.text_feature},
+                          {&in.word_tokens, &out.word_tokens}, {&in.audio, &out.audio}, {&in.speaker, &out.speaker},
+                          {&in.seed, &out.seed}, {&in.seed_mask, &out.seed_mask}, {&in.word_features, &out.word_features},
+                          {&in.reader_clip, &out.reader_clip}, {&in.value_override, &out.value_override},
+                          {&in.value_words_override, &out.value_words_override}})
+    *to = rows(*from);
+  return shard;
+}
+
 }  // namespace gesturegen

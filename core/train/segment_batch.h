@@ -23,6 +23,10 @@ struct SegmentBatch {
 SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vector<int64_t>& indices,
                                 int64_t seed_frames);
 
+// Rows [begin, begin + count) of a batch, every tensor and the words alike: one rank's shard
+// of a global batch in data-parallel training.
+SegmentBatch rows_of(const SegmentBatch& batch, int64_t begin, int64_t count);
+
 // Calls fn(batch, first_index) for consecutive batches of at most batch_size segments covering
 // the whole split in order.
 void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_t seed_frames,

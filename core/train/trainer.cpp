@@ -1,5 +1,6 @@
 #include "core/train/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -16,10 +17,12 @@
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
+#include "core/train/data_parallel.h"
 #include "core/train/evaluation_network.h"
 #include "core/train/frame_word_features.h"
 #include "core/train/motion_losses.h"
 #include "core/train/pretrained_start.h"
+#include "core/train/rank_agreement.h"
 #include "core/train/segment_batch.h"
 #include "core/train/text_featuriser_choice.h"
 #include "core/train/weight_average.h"
@@ -143,7 +146,6 @@ GeneratorStep generator_step(GestureNetwork& network, SegmentBatch& batch, const
   // A training read ranks the slots its own clip wrote last (dictionary_network.h): no
   // segment retrieves its own motion, nor a neighbouring segment's of the same clip.
   batch.inputs.reader_clip = batch.clip;
-  batch.inputs.log_mel = swap_word_audio(batch.inputs.log_mel, batch.inputs.word_tokens, t.word_audio_swap);
   attach_word_features(batch.inputs, batch.words, network->config(), "config " + network->config().name);
   auto out = network->generate(batch.inputs);
   g.poses = out.poses;
@@ -245,6 +247,32 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
   const auto log_path = options.run_dir / "log.jsonl";
 
   if (options.threads > 0) torch::set_num_threads(options.threads);
+  // Data-parallel training: this rank's shard of every global batch is rows
+  // [shard_begin, shard_begin + shard_size); rank 0 alone writes RUN.
+  std::unique_ptr<DataParallelGroup> group;
+  const int64_t batch_size = std::min(t.batch_size, train_size);
+  int64_t shard_begin = 0, shard_size = batch_size;
+  if (options.ranks.distributed()) {
+    const int world = options.ranks.world;
+    if (batch_size % world != 0)
+      throw InputError("config " + config.name, "training.batch_size",
+                       "is " + std::to_string(batch_size) + (batch_size < t.batch_size ? " (the train split's size)" : "") +
+                           ", which " + std::to_string(world) +
+                           " ranks cannot share equally: the global batch must be a multiple of the world size");
+    group = std::make_unique<DataParallelGroup>(options.ranks, std::chrono::seconds(options.rank_timeout_seconds));
+    shard_size = batch_size / world;
+    shard_begin = shard_size * options.ranks.rank;
+  }
+  const BatchStatisticsSumScope synced_batch_norm(group.get());
+  const bool writes_run = !group || group->rank() == 0;
+  std::ostream* const progress = writes_run ? options.progress : nullptr;
+  if (group && options.progress)
+    *options.progress << "rank " << group->rank() << " of " << group->world() << " (local rank "
+                      << options.ranks.local_rank << ", " << options.ranks.source << ") joined "
+                      << options.ranks.master_address << ":" << options.ranks.master_port << "; trains rows "
+                      << shard_begin << "-" << shard_begin + shard_size - 1 << " of every " << batch_size
+                      << "-segment batch" << (writes_run ? "; writes " + options.run_dir.string() : "; rank 0 writes the run folder")
+                      << "\n" << std::flush;
   GestureNetwork network(config);
   auto& dictionary = network->dictionary();
   const auto betas = std::make_tuple(t.beta1, t.beta2);
@@ -292,8 +320,8 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
     const int64_t copied = load_pretrained_part(*network->pose_autoencoder(), "pose_autoencoder.", options.init_pose_autoencoder);
     pos.pose_ae_done = true;
     pos.stage = TrainingStage::Gan, pos.epoch = 0, pos.batch = 0;
-    if (options.progress)
-      *options.progress << "pose autoencoder: " << copied << " tensors from " << options.init_pose_autoencoder.string()
+    if (progress)
+      *progress << "pose autoencoder: " << copied << " tensors from " << options.init_pose_autoencoder.string()
                         << " (pose-ae stage skipped)\n";
   }
   if (!options.init_audio_encoder.empty() && !options.resume) {
@@ -302,14 +330,22 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
       throw InputError("arguments", "--init-audio-encoder", "applies to the memory-network generator's audio encoder only");
     const int64_t copied = load_pretrained_part(*network->generator()->audio_encoder(), "generator.audio_encoder.",
                                                 options.init_audio_encoder);
-    if (options.progress)
-      *options.progress << "audio encoder: " << copied << " tensors from " << options.init_audio_encoder.string() << "\n";
+    if (progress)
+      *progress << "audio encoder: " << copied << " tensors from " << options.init_audio_encoder.string() << "\n";
   }
-  write_text_atomically(options.run_dir / "config.json", model_config_to_json(config).dump(2) + "\n");
-  std::ofstream log(log_path, std::ios::app);
-  auto log_line = [&](const nlohmann::json& j) { log << j.dump() << "\n"; log.flush(); };
-  log_line({{"event", options.resume ? "resume" : "start"}, {"stage", stage_name(pos.stage)}, {"epoch", pos.epoch},
-            {"batch", pos.batch}, {"parameters", network->parameter_counts()}});
+  if (writes_run) write_text_atomically(options.run_dir / "config.json", model_config_to_json(config).dump(2) + "\n");
+  std::ofstream log;
+  if (writes_run) log.open(log_path, std::ios::app);
+  auto log_line = [&](const nlohmann::json& j) {
+    if (!writes_run) return;
+    log << j.dump() << "\n";
+    log.flush();
+  };
+  nlohmann::json start = {{"event", options.resume ? "resume" : "start"}, {"stage", stage_name(pos.stage)}, {"epoch", pos.epoch},
+                          {"batch", pos.batch}, {"parameters", network->parameter_counts()}};
+  // Every rank starts from the same weights and memory, or none starts.
+  if (group) start["ranks"] = check_ranks_agree(*group, network, "at the start");
+  log_line(start);
 
   TrainResult result;
   result.checkpoint = checkpoint_path;
@@ -318,6 +354,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
   const Split val_split = data.size(Split::Val) > 0 ? Split::Val : Split::Train;
 
   auto save = [&](const std::filesystem::path& path, bool with_training_state) {
+    if (!writes_run) return;
     CheckpointExtras extras;
     extras.provenance = options.provenance;
     extras.training_state = {{"stage", stage_name(pos.stage)}, {"epoch", pos.epoch}, {"batch", pos.batch},
@@ -341,7 +378,6 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
     result.model = model_path;
   };
 
-  const int64_t batch_size = std::min(t.batch_size, train_size);
   const int64_t batches_per_epoch = train_size / batch_size;  // drops the ragged tail
   const int64_t seed_frames = config.generator.seed_frames;
   const auto start_time = Clock::now();
@@ -361,19 +397,33 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
         const std::string where = std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch) + " batch " +
                                   std::to_string(pos.batch);
         nlohmann::json line = {{"stage", stage_name(stage)}, {"epoch", pos.epoch}, {"batch", pos.batch}, {"step", pos.step}};
+        if (stage == TrainingStage::Gan) {
+          // The step's random draws cover the global batch on every rank (the generators are
+          // in step), so each rank's rows get the numbers one process would give them.
+          batch.inputs.seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
+          if (!network->baseline())
+            batch.inputs.log_mel = swap_word_audio(batch.inputs.log_mel, batch.inputs.word_tokens, t.word_audio_swap);
+        }
+        if (group) batch = rows_of(batch, shard_begin, shard_size);
+        // The logged losses are means over the ranks: the global batch's, as one process logs them.
+        auto global_means = [&](std::vector<double> values) { return group ? group->mean_over_ranks(values) : values; };
+        auto average_gradients = [&](torch::optim::Optimizer& optimiser) {
+          if (group) group->average_gradients(optimiser.param_groups().at(0).params());
+        };
         if (stage == TrainingStage::PoseAutoencoder) {
           network->pose_autoencoder()->train();
           auto rec = network->pose_autoencoder()->forward(batch.poses);
           auto loss = PoseAutoencoderImpl::reconstruction_loss(rec, batch.poses, t.velocity_weight);
-          check_finite(loss.item<double>(), "the pose autoencoder loss", where);
+          const double loss_value = global_means({loss.item<double>()})[0];
+          check_finite(loss_value, "the pose autoencoder loss", where);
           ae_opt.zero_grad();
           loss.backward();
+          average_gradients(ae_opt);
           ae_opt.step();
-          line["loss_pose_ae"] = loss.item<double>();
+          line["loss_pose_ae"] = loss_value;
         } else {
           network->train();
           network->pose_autoencoder()->eval();
-          batch.inputs.seed_mask = torch::bernoulli(torch::full({batch_size}, 1.0 - t.no_seed_probability));
           GeneratorStep g = generator_step(network, batch, t, retrieval);
           // One discriminator step for every family that has one (the memory GAN, Trimodal).
           const bool adversarial = network->discriminator() && pos.epoch >= t.adversarial_start_epoch &&
@@ -381,50 +431,68 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
           if (adversarial) {
             auto loss_d = adversarial_target_loss(network->discriminator()->forward(batch.poses), true, t.adversarial_loss) +
                           adversarial_target_loss(network->discriminator()->forward(g.poses.detach()), false, t.adversarial_loss);
-            check_finite(loss_d.item<double>(), "the discriminator loss", where);
+            const double loss_d_value = global_means({loss_d.item<double>()})[0];
+            check_finite(loss_d_value, "the discriminator loss", where);
             d_opt->zero_grad();
             loss_d.backward();
+            average_gradients(*d_opt);
             d_opt->step();
-            line["loss_d"] = loss_d.item<double>();
+            line["loss_d"] = loss_d_value;
             g.losses.push_back({"adv_g", adversarial_target_loss(network->discriminator()->forward(g.poses), true, t.adversarial_loss),
                                 t.adversarial_weight});
           }
           torch::Tensor loss_g = torch::zeros({});
+          std::vector<std::string> names;
+          std::vector<double> values;
           for (const auto& term : g.losses) {
             loss_g = loss_g + term.weight * term.value;
-            line[term.name] = term.value.item<double>();
+            names.push_back(term.name), values.push_back(term.value.item<double>());
           }
-          check_finite(loss_g.item<double>(), "the generator loss", where);
+          // Every family logs the prediction's L1, the one number its curves share.
+          if (std::find(names.begin(), names.end(), "l1") == names.end())
+            names.push_back("l1"), values.push_back(torch::l1_loss(g.poses.detach(), batch.poses).item<double>());
+          names.push_back("loss_g"), values.push_back(loss_g.item<double>());
+          values = global_means(values);
+          for (size_t i = 0; i < names.size(); ++i) line[names[i]] = values[i];
+          check_finite(values.back(), "the generator loss", where);
           g_opt.zero_grad();
           loss_g.backward();
+          average_gradients(g_opt);
           g_opt.step();
-          // The memory changes only now, after the generator read it for this step.
+          // The memory changes only now, after the generator read it for this step. Every rank
+          // applies the whole global batch's updates in the global order: one dictionary.
           if (g.lookup) {
-            auto updates = dictionary->update(g.lookup->query, g.target_value,
-                                              {batch.segment, batch.clip, batch.inputs.word_tokens});
+            PairWriters writers{batch.segment, batch.clip, batch.inputs.word_tokens};
+            torch::Tensor query = g.lookup->query, target_value = g.target_value;
+            if (group) {
+              query = group->gather_rows(query.detach()), target_value = group->gather_rows(target_value);
+              writers = {group->gather_rows(writers.segment), group->gather_rows(writers.clip),
+                         group->gather_rows(writers.words)};
+            }
+            auto updates = dictionary->update(query, target_value, writers);
             retrieval.add_updates(updates);
             int64_t positives = 0;
             for (const auto& u : updates) positives += u.positive;
             line["dictionary_positive"] = positives;
           }
-          // Every family logs the prediction's L1, the one number its curves share.
-          if (!line.contains("l1")) line["l1"] = torch::l1_loss(g.poses.detach(), batch.poses).item<double>();
-          line["loss_g"] = loss_g.item<double>();
         }
+        if (group) line["collective_seconds"] = group->take_collective_seconds();
         log_line(line);
         result.segments_trained += batch_size;
         ++batches_done_here;
-        if (options.progress && (pos.batch % 10 == 0 || pos.batch + 1 == batches_per_epoch)) {
+        if (progress && (pos.batch % 10 == 0 || pos.batch + 1 == batches_per_epoch)) {
           const double elapsed = std::chrono::duration<double>(Clock::now() - start_time).count();
           const int64_t total = (stage == TrainingStage::PoseAutoencoder ? t.pose_ae_epochs : t.gan_epochs) * batches_per_epoch;
           const int64_t done = pos.epoch * batches_per_epoch + pos.batch + 1;
           const double rate = elapsed > 0 ? batches_done_here / elapsed : 0;
-          *options.progress << stage_name(stage) << " epoch " << pos.epoch + 1 << "/" << epochs << " batch " << pos.batch + 1
+          *progress << stage_name(stage) << " epoch " << pos.epoch + 1 << "/" << epochs << " batch " << pos.batch + 1
                             << "/" << batches_per_epoch << "  loss " << (line.contains("l1") ? line["l1"] : line["loss_pose_ae"])
                             << "  " << int(rate * batch_size) << " seg/s  ETA "
                             << format_duration(rate > 0 ? (total - done) / rate : 0) << "\n" << std::flush;
         }
-        if (options.should_stop && options.should_stop()) {
+        bool stop = options.should_stop && options.should_stop();
+        if (group) stop = group->any_rank(stop);  // a Ctrl-C reaching one rank stops them all
+        if (stop) {
           ++pos.batch, ++pos.step;
           if (pos.batch == batches_per_epoch) ++pos.epoch, pos.batch = 0;
           save(checkpoint_path, true);
@@ -435,7 +503,16 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
       // End of epoch: validate, then save.
       nlohmann::json val = {{"event", "validation"}, {"stage", stage_name(stage)}, {"epoch", pos.epoch},
                             {"mean_pose_l1", result.mean_pose_l1}};
-      if (stage == TrainingStage::PoseAutoencoder) {
+      if (group) {
+        val["ranks"] = check_ranks_agree(*group, network,
+                                         std::string("after ") + stage_name(stage) + " epoch " + std::to_string(pos.epoch));
+        if (dictionary) sum_lookup_counts_over_ranks(*group, retrieval);
+      }
+      if (!writes_run) {
+        // Rank 0 validates alone; the others wait for it, then take its random generator's
+        // state (validation may draw) and its validation L1.
+        group->wait_for_every_rank("rank 0's validation", std::chrono::hours(24));
+      } else if (stage == TrainingStage::PoseAutoencoder) {
         result.validation_l1 = pose_ae_validation_l1(network, data, val_split, t.batch_size);
         val["pose_ae_l1"] = result.validation_l1;
       } else {
@@ -452,10 +529,17 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
           if (metrics.contains(key)) val[key] = metrics[key];
         if (dictionary) val["retrieval"] = retrieval_json(retrieval, *dictionary);
       }
+      if (group) {
+        if (writes_run) group->wait_for_every_rank("rank 0's validation", std::chrono::hours(24));
+        set_torch_rng_state(group->gather_rows(torch_rng_state().unsqueeze(0))[0]);
+        torch::Tensor l1 = torch::tensor({writes_run ? result.validation_l1 : 0.0}, torch::kFloat64);
+        group->sum_in_place(l1);
+        result.validation_l1 = l1.item<double>();
+      }
       check_finite(result.validation_l1, "the validation L1", std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch));
       log_line(val);
-      if (options.progress)
-        *options.progress << stage_name(stage) << " epoch " << pos.epoch + 1 << " validation L1 " << result.validation_l1
+      if (progress)
+        *progress << stage_name(stage) << " epoch " << pos.epoch + 1 << " validation L1 " << result.validation_l1
                           << " (mean pose " << result.mean_pose_l1 << ")\n" << std::flush;
       const int64_t finished_epoch = pos.epoch;
       pos.epoch += 1, pos.batch = 0;

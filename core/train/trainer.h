@@ -21,6 +21,8 @@
 // checkpoint.safetensors (everything, for --resume; rewritten atomically after every epoch and
 // on a stop request), model.safetensors (the inference model, no training state).
 // This header is torch-free so the CLI can include it; segment_batch.h has the tensor helpers.
+// With several ranks (TrainOptions::ranks) every rank reads RUN/checkpoint.safetensors to resume,
+// so RUN must be the same folder for all (one machine, or a shared file system).
 // Resuming from checkpoint.safetensors continues at the exact batch: shuffles derive from
 // (seed, stage, epoch), optimiser moments and both RNG states are restored, so the same seed
 // gives the same weights as an uninterrupted run.
@@ -31,6 +33,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/rank_layout.h"
 #include "core/data/dataset.h"
 #include "core/model/model_config.h"
 
@@ -51,6 +54,14 @@ struct TrainOptions {
                                                // and skips the pose-ae stage
   std::filesystem::path init_audio_encoder;    // non-empty: a fresh run's audio encoder starts
                                                // from these weights (pretrained_start.h)
+  // Data-parallel training (data_parallel.h, docs/training.md): this process is ranks.rank of
+  // ranks.world. Each rank trains on its contiguous shard of every global batch
+  // (training.batch_size, which must divide by the world size); gradients are averaged, batch
+  // norm statistics cover the global batch, every rank applies the dictionary updates of the
+  // whole batch in the global order, and rank 0 alone writes the run folder. The result equals
+  // a one-process run's up to float rounding, whatever the world size.
+  RankLayout ranks;
+  int rank_timeout_seconds = 300;              // a collective waiting longer than this fails
 };
 
 struct TrainResult {

@@ -1,0 +1,84 @@
+#include "core/model/synced_batch_norm.h"
+
+namespace gesturegen {
+
+namespace {
+
+CrossRankSum* g_batch_statistics_sum = nullptr;
+
+// The all-reduce as an autograd node: every rank's output is the sum of every rank's input,
+// so the gradient reaching one rank's input is the sum of every rank's output gradient.
+struct SumOverRanks : torch::autograd::Function<SumOverRanks> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* context, const torch::Tensor& local,
+                               CrossRankSum* sum) {
+    context->saved_data["sum"] = reinterpret_cast<int64_t>(sum);
+    torch::Tensor total = local.clone();
+    sum->sum_in_place(total);
+    return total;
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* context,
+                                                 torch::autograd::variable_list gradients) {
+    auto* sum = reinterpret_cast<CrossRankSum*>(context->saved_data["sum"].toInt());
+    torch::Tensor total = gradients[0].contiguous().clone();
+    sum->sum_in_place(total);
+    return {total, torch::Tensor()};
+  }
+};
+
+}  // namespace
+
+CrossRankSum* batch_statistics_sum() { return g_batch_statistics_sum; }
+
+BatchStatisticsSumScope::BatchStatisticsSumScope(CrossRankSum* sum) : previous_(g_batch_statistics_sum) {
+  g_batch_statistics_sum = sum;
+}
+BatchStatisticsSumScope::~BatchStatisticsSumScope() { g_batch_statistics_sum = previous_; }
+
+torch::Tensor sum_over_ranks(const torch::Tensor& local, CrossRankSum& sum) {
+  return SumOverRanks::apply(local, &sum);
+}
+
+SyncedBatchNorm1dImpl::SyncedBatchNorm1dImpl(int64_t features) : features_(features) { reset(); }
+
+void SyncedBatchNorm1dImpl::reset() {
+  weight = register_parameter("weight", torch::ones({features_}));
+  bias = register_parameter("bias", torch::zeros({features_}));
+  running_mean = register_buffer("running_mean", torch::zeros({features_}));
+  running_var = register_buffer("running_var", torch::ones({features_}));
+  num_batches_tracked = register_buffer("num_batches_tracked", torch::tensor(0, torch::dtype(torch::kLong)));
+}
+
+void SyncedBatchNorm1dImpl::pretty_print(std::ostream& stream) const {
+  stream << "gesturegen::SyncedBatchNorm1d(" << features_ << ")";
+}
+
+torch::Tensor SyncedBatchNorm1dImpl::forward(const torch::Tensor& input) {
+  TORCH_CHECK(input.dim() == 2 || input.dim() == 3, "SyncedBatchNorm1d: expected 2-D or 3-D input (got ", input.dim(), "-D)");
+  CrossRankSum* sum = batch_statistics_sum();
+  if (!is_training() || sum == nullptr) {
+    // What torch::nn::BatchNorm1d does, step for step.
+    if (is_training()) num_batches_tracked += 1;
+    return torch::nn::functional::detail::batch_norm(input, running_mean, running_var, weight, bias, is_training(),
+                                                     kMomentum, kEps);
+  }
+  // N × C or N × C × L: statistics per channel over every other axis, on every rank.
+  const std::vector<int64_t> axes = input.dim() == 3 ? std::vector<int64_t>{0, 2} : std::vector<int64_t>{0};
+  auto per_channel = [&](const torch::Tensor& t) { return input.dim() == 3 ? t.view({1, features_, 1}) : t.view({1, features_}); };
+  torch::Tensor count = torch::full({1}, double(input.numel() / features_), input.options());
+  sum->sum_in_place(count);
+  const double n = count.item<double>();
+  // Two passes (mean, then the centred squares) keep the variance as accurate as one process's.
+  const torch::Tensor mean = sum_over_ranks(input.sum(axes), *sum) / n;
+  const torch::Tensor centred = input - per_channel(mean);
+  const torch::Tensor variance = sum_over_ranks(centred.pow(2).sum(axes), *sum) / n;
+  {
+    torch::NoGradGuard no_grad;
+    num_batches_tracked += 1;
+    running_mean.mul_(1 - kMomentum).add_(mean.detach(), kMomentum);
+    // The running variance is the unbiased one, as in torch::batch_norm.
+    running_var.mul_(1 - kMomentum).add_(variance.detach() * (n / std::max(n - 1, 1.0)), kMomentum);
+  }
+  return centred * per_channel(torch::rsqrt(variance + kEps)) * per_channel(weight) + per_channel(bias);
+}
+
+}  // namespace gesturegen

@@ -1,0 +1,161 @@
+#include "core/train/data_parallel.h"
+
+#define USE_C10D_GLOO 1
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
+
+#include <cstdlib>
+
+namespace gesturegen {
+
+struct DataParallelGroup::Backend {
+  c10::intrusive_ptr<c10d::Store> store;
+  c10::intrusive_ptr<c10d::ProcessGroupGloo> group;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string who(const RankLayout& layout) {
+  return "rank " + std::to_string(layout.rank) + " of " + std::to_string(layout.world);
+}
+
+// The network interface Gloo binds: GLOO_SOCKET_IFNAME as in PyTorch, the loopback device
+// for a run on one machine, else the interface this host's name resolves to.
+std::shared_ptr<::gloo::transport::Device> gloo_device(const RankLayout& layout) {
+  if (const char* interface = std::getenv("GLOO_SOCKET_IFNAME"); interface && *interface)
+    return c10d::ProcessGroupGloo::createDeviceForInterface(interface);
+  if (layout.master_address == "localhost" || layout.master_address.rfind("127.", 0) == 0)
+    return c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1");
+  return c10d::ProcessGroupGloo::createDefaultDevice();
+}
+
+}  // namespace
+
+DataParallelGroup::DataParallelGroup(const RankLayout& layout, std::chrono::seconds timeout)
+    : layout_(layout), backend_(std::make_unique<Backend>()) {
+  const std::string where = layout.master_address + ":" + std::to_string(layout.master_port);
+  try {
+    c10d::TCPStoreOptions store_options;
+    store_options.port = static_cast<uint16_t>(layout.master_port);
+    store_options.isServer = layout.rank == 0;
+    store_options.numWorkers = static_cast<size_t>(layout.world);
+    store_options.waitWorkers = true;
+    store_options.timeout = timeout;
+    backend_->store = c10::make_intrusive<c10d::TCPStore>(layout.master_address, store_options);
+    auto options = c10d::ProcessGroupGloo::Options::create(timeout);
+    options->devices.push_back(gloo_device(layout));
+    options->threads = 1;
+    backend_->group = c10::make_intrusive<c10d::ProcessGroupGloo>(backend_->store, layout.rank, layout.world, options);
+  } catch (const std::exception& error) {
+    throw RankLost(who(layout) + ": the rendezvous at " + where + " (" + layout.source + ") failed within " +
+                   std::to_string(timeout.count()) + " s: " + error.what() +
+                   (layout.rank == 0 ? " (is another run using that port? set MASTER_PORT)"
+                                     : " (has rank 0 started, and is MASTER_ADDR its address?)"));
+  }
+}
+
+DataParallelGroup::~DataParallelGroup() = default;
+
+namespace {
+
+void wait_for(const c10::intrusive_ptr<c10d::Work>& work, const RankLayout& layout, const char* what,
+              double& seconds) {
+  const auto start = Clock::now();
+  try {
+    work->wait();
+  } catch (const std::exception& error) {
+    throw RankLost(who(layout) + ": lost the other ranks during " + what + ": " + error.what() +
+                   ". Another rank stopped (its own output says why) or the network failed; the run folder's "
+                   "checkpoint.safetensors holds the last finished epoch, continue with --resume.");
+  }
+  seconds += std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+void DataParallelGroup::sum_in_place(torch::Tensor& tensor) {
+  std::vector<at::Tensor> tensors{tensor};
+  wait_for(backend_->group->allreduce(tensors), layout_, "a batch-norm all-reduce", collective_seconds_);
+}
+
+std::vector<double> DataParallelGroup::mean_over_ranks(const std::vector<double>& values) {
+  if (values.empty()) return values;
+  std::vector<at::Tensor> tensors{torch::tensor(values, torch::kFloat64)};
+  wait_for(backend_->group->allreduce(tensors), layout_, "the all-reduce of the batch's losses", collective_seconds_);
+  const torch::Tensor mean = tensors[0] / double(layout_.world);
+  return std::vector<double>(mean.data_ptr<double>(), mean.data_ptr<double>() + mean.numel());
+}
+
+bool DataParallelGroup::any_rank(bool value) {
+  std::vector<at::Tensor> tensors{torch::tensor({value ? 1 : 0}, torch::kInt64)};
+  wait_for(backend_->group->allreduce(tensors), layout_, "the stop-request all-reduce", collective_seconds_);
+  return tensors[0].item<int64_t>() > 0;
+}
+
+void DataParallelGroup::average_gradients(const std::vector<torch::Tensor>& parameters) {
+  std::vector<at::Tensor> given{torch::zeros({int64_t(parameters.size())}, torch::kInt64)};
+  for (size_t i = 0; i < parameters.size(); ++i)
+    if (parameters[i].grad().defined()) given[0][int64_t(i)] = 1;
+  wait_for(backend_->group->allreduce(given), layout_, "the gradient all-reduce", collective_seconds_);
+  std::vector<torch::Tensor> gradients;
+  for (size_t i = 0; i < parameters.size(); ++i) {
+    if (given[0][int64_t(i)].item<int64_t>() == 0) continue;
+    torch::Tensor parameter = parameters[i];
+    if (!parameter.grad().defined()) parameter.mutable_grad() = torch::zeros_like(parameter);
+    gradients.push_back(parameter.grad());
+  }
+  if (gradients.empty()) return;
+  std::vector<at::Tensor> flat{torch::cat([&] {
+    std::vector<torch::Tensor> rows;
+    for (const auto& g : gradients) rows.push_back(g.reshape({-1}));
+    return rows;
+  }())};
+  wait_for(backend_->group->allreduce(flat), layout_, "the gradient all-reduce", collective_seconds_);
+  flat[0].div_(double(layout_.world));
+  int64_t offset = 0;
+  for (auto& g : gradients) {
+    g.copy_(flat[0].narrow(0, offset, g.numel()).view_as(g));
+    offset += g.numel();
+  }
+}
+
+torch::Tensor DataParallelGroup::gather_rows(const torch::Tensor& local) {
+  std::vector<at::Tensor> input{local.contiguous()};
+  std::vector<std::vector<at::Tensor>> output(1);
+  for (int r = 0; r < layout_.world; ++r) output[0].push_back(torch::empty_like(input[0]));
+  wait_for(backend_->group->allgather(output, input), layout_, "the all-gather of the dictionary's updates",
+           collective_seconds_);
+  return torch::cat(output[0], 0);
+}
+
+std::vector<int64_t> DataParallelGroup::gather_values(int64_t value) {
+  const torch::Tensor all = gather_rows(torch::tensor({value}, torch::kInt64));
+  return std::vector<int64_t>(all.data_ptr<int64_t>(), all.data_ptr<int64_t>() + all.numel());
+}
+
+void DataParallelGroup::wait_for_every_rank(const char* what, std::chrono::seconds timeout) {
+  c10d::BarrierOptions options;
+  options.timeout = timeout;
+  wait_for(backend_->group->barrier(options), layout_, what, collective_seconds_);
+}
+
+double DataParallelGroup::take_collective_seconds() {
+  const double seconds = collective_seconds_;
+  collective_seconds_ = 0;
+  return seconds;
+}
+
+uint64_t bytes_fingerprint(const std::vector<torch::Tensor>& tensors) {
+  uint64_t hash = 1469598103934665603ull;
+  for (const auto& tensor : tensors) {
+    const torch::Tensor bytes = tensor.detach().to(torch::kCPU).contiguous();
+    const auto* data = static_cast<const unsigned char*>(bytes.data_ptr());
+    for (size_t i = 0, n = size_t(bytes.numel()) * bytes.element_size(); i < n; ++i)
+      hash = (hash ^ data[i]) * 1099511628211ull;
+  }
+  return hash;
+}
+
+}  // namespace gesturegen

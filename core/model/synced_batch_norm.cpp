@@ -64,9 +64,8 @@ torch::Tensor SyncedBatchNorm1dImpl::forward(const torch::Tensor& input) {
   // N × C or N × C × L: statistics per channel over every other axis, on every rank.
   const std::vector<int64_t> axes = input.dim() == 3 ? std::vector<int64_t>{0, 2} : std::vector<int64_t>{0};
   auto per_channel = [&](const torch::Tensor& t) { return input.dim() == 3 ? t.view({1, features_, 1}) : t.view({1, features_}); };
-  torch::Tensor count = torch::full({1}, double(input.numel() / features_), input.options());
-  sum->sum_in_place(count);
-  const double n = count.item<double>();
+  // Every rank holds an equal shard (the trainer refuses a batch that does not divide).
+  const double n = double(input.numel() / features_) * sum->ranks();
   // Two passes (mean, then the centred squares) keep the variance as accurate as one process's.
   const torch::Tensor mean = sum_over_ranks(input.sum(axes), *sum) / n;
   const torch::Tensor centred = input - per_channel(mean);

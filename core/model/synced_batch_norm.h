@@ -15,6 +15,7 @@ class CrossRankSum {
  public:
   virtual ~CrossRankSum() = default;
   virtual void sum_in_place(torch::Tensor& tensor) = 0;
+  virtual int ranks() const = 0;  // how many ranks hold an equal share of the batch
 };
 
 // The run's CrossRankSum while a data-parallel training runs in this process; nullptr otherwise.

@@ -42,6 +42,7 @@ class DataParallelGroup : public CrossRankSum {
 
   // Σ over ranks, in place (SyncedBatchNorm1d's statistics).
   void sum_in_place(torch::Tensor& tensor) override;
+  int ranks() const override { return layout_.world; }
   // Each value's mean over the ranks (the losses a batch line logs, all ranks alike).
   std::vector<double> mean_over_ranks(const std::vector<double>& values);
   // True on every rank when it is true on any (a stop request reaching one rank).

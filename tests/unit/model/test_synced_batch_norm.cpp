@@ -29,6 +29,7 @@ class TwoThreadSum : public CrossRankSum {
     }
     tensor.copy_(result_);
   }
+  int ranks() const override { return 2; }
 
  private:
   std::mutex mutex_;
@@ -113,6 +114,7 @@ TEST(SyncedBatchNorm, TwoRanksOfVectorsMatchTheWholeBatch) { check_two_ranks_mat
 TEST(SyncedBatchNorm, EvalModeNeverCallsTheRanks) {
   struct Refusing : CrossRankSum {
     void sum_in_place(torch::Tensor&) override { FAIL() << "eval mode must not exchange statistics"; }
+    int ranks() const override { return 2; }
   } refusing;
   const BatchStatisticsSumScope scope(&refusing);
   SyncedBatchNorm1d synced(3);

@@ -66,10 +66,14 @@ torch::Tensor SyncedBatchNorm1dImpl::forward(const torch::Tensor& input) {
   auto per_channel = [&](const torch::Tensor& t) { return input.dim() == 3 ? t.view({1, features_, 1}) : t.view({1, features_}); };
   // Every rank holds an equal shard (the trainer refuses a batch that does not divide).
   const double n = double(input.numel() / features_) * sum->ranks();
-  // Two passes (mean, then the centred squares) keep the variance as accurate as one process's.
-  const torch::Tensor mean = sum_over_ranks(input.sum(axes), *sum) / n;
+  // One exchange per pass: Σx and Σx² together. Summed in float64, E[x²] − E[x]² keeps the
+  // variance as accurate as one process's two-pass float32 one.
+  const torch::Tensor x = input.to(torch::kFloat64);
+  const torch::Tensor sums = sum_over_ranks(torch::cat({x.sum(axes), x.pow(2).sum(axes)}), *sum);
+  const torch::Tensor mean64 = sums.narrow(0, 0, features_) / n;
+  const torch::Tensor variance64 = (sums.narrow(0, features_, features_) / n - mean64.pow(2)).clamp_min(0);
+  const torch::Tensor mean = mean64.to(input.scalar_type()), variance = variance64.to(input.scalar_type());
   const torch::Tensor centred = input - per_channel(mean);
-  const torch::Tensor variance = sum_over_ranks(centred.pow(2).sum(axes), *sum) / n;
   {
     torch::NoGradGuard no_grad;
     num_batches_tracked += 1;

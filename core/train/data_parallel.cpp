@@ -1,6 +1,8 @@
 #include "core/train/data_parallel.h"
 
-#define USE_C10D_GLOO 1
+#ifndef USE_C10D_GLOO
+#define USE_C10D_GLOO 1  // Debian's TorchConfig defines it; a libtorch of its own may not
+#endif
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
@@ -88,36 +90,30 @@ std::vector<double> DataParallelGroup::mean_over_ranks(const std::vector<double>
   return std::vector<double>(mean.data_ptr<double>(), mean.data_ptr<double>() + mean.numel());
 }
 
-bool DataParallelGroup::any_rank(bool value) {
-  std::vector<at::Tensor> tensors{torch::tensor({value ? 1 : 0}, torch::kInt64)};
-  wait_for(backend_->group->allreduce(tensors), layout_, "the stop-request all-reduce", collective_seconds_);
-  return tensors[0].item<int64_t>() > 0;
-}
-
 void DataParallelGroup::average_gradients(const std::vector<torch::Tensor>& parameters) {
-  std::vector<at::Tensor> given{torch::zeros({int64_t(parameters.size())}, torch::kInt64)};
+  if (parameters.empty()) return;
+  // One all-reduce: every gradient (zeros where this rank has none), then one 0/1 flag per
+  // parameter saying whether this rank had one.
+  std::vector<torch::Tensor> pieces;
+  for (const auto& parameter : parameters)
+    pieces.push_back(parameter.grad().defined() ? parameter.grad().reshape({-1}) : torch::zeros({parameter.numel()}, parameter.options()));
+  torch::Tensor given = torch::zeros({int64_t(parameters.size())}, parameters[0].options());
   for (size_t i = 0; i < parameters.size(); ++i)
-    if (parameters[i].grad().defined()) given[0][int64_t(i)] = 1;
-  wait_for(backend_->group->allreduce(given), layout_, "the gradient all-reduce", collective_seconds_);
-  std::vector<torch::Tensor> gradients;
-  for (size_t i = 0; i < parameters.size(); ++i) {
-    if (given[0][int64_t(i)].item<int64_t>() == 0) continue;
-    torch::Tensor parameter = parameters[i];
-    if (!parameter.grad().defined()) parameter.mutable_grad() = torch::zeros_like(parameter);
-    gradients.push_back(parameter.grad());
-  }
-  if (gradients.empty()) return;
-  std::vector<at::Tensor> flat{torch::cat([&] {
-    std::vector<torch::Tensor> rows;
-    for (const auto& g : gradients) rows.push_back(g.reshape({-1}));
-    return rows;
-  }())};
+    if (parameters[i].grad().defined()) given[int64_t(i)] = 1;
+  pieces.push_back(given);
+  std::vector<at::Tensor> flat{torch::cat(pieces)};
   wait_for(backend_->group->allreduce(flat), layout_, "the gradient all-reduce", collective_seconds_);
+  const torch::Tensor flags = flat[0].narrow(0, flat[0].numel() - int64_t(parameters.size()), int64_t(parameters.size())).cpu();
   flat[0].div_(double(layout_.world));
   int64_t offset = 0;
-  for (auto& g : gradients) {
-    g.copy_(flat[0].narrow(0, offset, g.numel()).view_as(g));
-    offset += g.numel();
+  for (size_t i = 0; i < parameters.size(); ++i) {
+    torch::Tensor parameter = parameters[i];
+    const int64_t size = parameter.numel();
+    if (flags[int64_t(i)].item<double>() > 0) {
+      if (!parameter.grad().defined()) parameter.mutable_grad() = torch::zeros_like(parameter);
+      parameter.mutable_grad().copy_(flat[0].narrow(0, offset, size).view_as(parameter));
+    }
+    offset += size;
   }
 }
 

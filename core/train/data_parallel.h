@@ -45,8 +45,6 @@ class DataParallelGroup : public CrossRankSum {
   int ranks() const override { return layout_.world; }
   // Each value's mean over the ranks (the losses a batch line logs, all ranks alike).
   std::vector<double> mean_over_ranks(const std::vector<double>& values);
-  // True on every rank when it is true on any (a stop request reaching one rank).
-  bool any_rank(bool value);
   // Replaces each parameter's gradient by its mean over the ranks, in one all-reduce. A
   // parameter no rank gave a gradient keeps none (as in one process, Adam then skips it).
   void average_gradients(const std::vector<torch::Tensor>& parameters);

@@ -406,7 +406,17 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
         }
         if (group) batch = rows_of(batch, shard_begin, shard_size);
         // The logged losses are means over the ranks: the global batch's, as one process logs them.
+        // A stop request (Ctrl-C) travels with the step's last losses, so one reaching any rank
+        // stops them all after this batch.
         auto global_means = [&](std::vector<double> values) { return group ? group->mean_over_ranks(values) : values; };
+        bool stop = false;
+        auto global_means_and_stop = [&](std::vector<double> values) {
+          values.push_back(options.should_stop && options.should_stop() ? 1.0 : 0.0);
+          values = global_means(values);
+          stop = values.back() > 0;
+          values.pop_back();
+          return values;
+        };
         auto average_gradients = [&](torch::optim::Optimizer& optimiser) {
           if (group) group->average_gradients(optimiser.param_groups().at(0).params());
         };
@@ -414,7 +424,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
           network->pose_autoencoder()->train();
           auto rec = network->pose_autoencoder()->forward(batch.poses);
           auto loss = PoseAutoencoderImpl::reconstruction_loss(rec, batch.poses, t.velocity_weight);
-          const double loss_value = global_means({loss.item<double>()})[0];
+          const double loss_value = global_means_and_stop({loss.item<double>()})[0];
           check_finite(loss_value, "the pose autoencoder loss", where);
           ae_opt.zero_grad();
           loss.backward();
@@ -452,7 +462,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
           if (std::find(names.begin(), names.end(), "l1") == names.end())
             names.push_back("l1"), values.push_back(torch::l1_loss(g.poses.detach(), batch.poses).item<double>());
           names.push_back("loss_g"), values.push_back(loss_g.item<double>());
-          values = global_means(values);
+          values = global_means_and_stop(values);
           for (size_t i = 0; i < names.size(); ++i) line[names[i]] = values[i];
           check_finite(values.back(), "the generator loss", where);
           g_opt.zero_grad();
@@ -464,10 +474,13 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
           if (g.lookup) {
             PairWriters writers{batch.segment, batch.clip, batch.inputs.word_tokens};
             torch::Tensor query = g.lookup->query, target_value = g.target_value;
-            if (group) {
-              query = group->gather_rows(query.detach()), target_value = group->gather_rows(target_value);
-              writers = {group->gather_rows(writers.segment), group->gather_rows(writers.clip),
-                         group->gather_rows(writers.words)};
+            if (group) {  // two all-gathers: the floats and the ids, each packed side by side
+              const int64_t d = query.size(1), words = writers.words.size(1);
+              const torch::Tensor floats = group->gather_rows(torch::cat({query.detach(), target_value}, 1));
+              const torch::Tensor ids = group->gather_rows(
+                  torch::cat({writers.segment.unsqueeze(1), writers.clip.unsqueeze(1), writers.words}, 1));
+              query = floats.narrow(1, 0, d), target_value = floats.narrow(1, d, floats.size(1) - d);
+              writers = {ids.select(1, 0).contiguous(), ids.select(1, 1).contiguous(), ids.narrow(1, 2, words).contiguous()};
             }
             auto updates = dictionary->update(query, target_value, writers);
             retrieval.add_updates(updates);
@@ -490,8 +503,6 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
                             << "  " << int(rate * batch_size) << " seg/s  ETA "
                             << format_duration(rate > 0 ? (total - done) / rate : 0) << "\n" << std::flush;
         }
-        bool stop = options.should_stop && options.should_stop();
-        if (group) stop = group->any_rank(stop);  // a Ctrl-C reaching one rank stops them all
         if (stop) {
           ++pos.batch, ++pos.step;
           if (pos.batch == batches_per_epoch) ++pos.epoch, pos.batch = 0;

@@ -14,6 +14,7 @@
 
 #include "core/audio/audio_io.h"
 #include "core/bench/flop_counter.h"
+#include "core/model/compute_device.h"
 #include "core/bench/speech_words.h"
 #include "core/data/dataset.h"
 #include "core/common/atomic_file.h"
@@ -108,23 +109,30 @@ SegmentInputs random_inputs(int64_t batch, int64_t seed_frames) {
 // Fills report["segments_per_s"], ["generator_gflop_per_s"] (both per backbone and batch),
 // ["generator_gflop_per_segment"] and ["generator_parameters"] (per backbone).
 void generator_speed(const BenchOptions& options, nlohmann::json& report) {
+  const torch::Device device = compute_device(options.device);
+  report["generator_device"] = options.device;
   for (const char* preset : {"unet-dynamic", "ast-dynamic", "mixed-dynamic"}) {
     const ModelConfig config = read_model_config(std::filesystem::path(GESTUREGEN_SOURCE_DIR) / "assets" / "configs" /
                                                  (std::string(preset) + ".json"));
     GestureNetwork network(config);
     network->eval();
+    network->to(device);
     torch::NoGradGuard no_grad;
     const std::string backbone = to_string(config.generator.backbone);
     report["generator_parameters"][backbone] = network->parameter_counts()["generator_total"];
     for (int64_t batch : {int64_t(1), int64_t(64)}) {
-      const SegmentInputs in = random_inputs(batch, config.generator.seed_frames);
+      const SegmentInputs in = with_each_tensor(random_inputs(batch, config.generator.seed_frames),
+                                                [&](const torch::Tensor& t) { return t.to(device); });
       double flops = 0;
       {
         FlopCounter counter;
         network->generate(in);
         flops = counter.flops();
       }
-      const double s = seconds_per_call([&] { network->generate(in); }, options.min_seconds);
+      const double s = seconds_per_call([&] {
+        network->generate(in);
+        if (device.is_cuda()) torch::cuda::synchronize();  // CUDA calls return before the work is done
+      }, options.min_seconds);
       const std::string key = std::to_string(batch);
       report["segments_per_s"][backbone][key] = double(batch) / s;
       report["generator_gflop_per_s"][backbone][key] = flops / s / 1e9;

@@ -42,6 +42,7 @@ struct BenchOptions {
   // runs "generator" too.
   std::vector<std::string> only;
   std::ostream* progress = nullptr;
+  std::string device = "cpu";         // where the "generator" section runs (compute_device.h)
 };
 
 nlohmann::json run_benchmarks(const BenchOptions& options);

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "core/cli/commands.h"
+#include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/common/atomic_file.h"
 
@@ -18,7 +19,7 @@ namespace gesturegen::cli {
 void add_bench_command(CLI::App& app) {
   struct Options {
     bool json = false, quick = false, skip_million_lookup = false, load_networks_only = false;
-    std::string model, out;
+    std::string model, out, device = "cpu";
     std::vector<std::string> only;
     double min_seconds = 1.0;
   };
@@ -41,6 +42,8 @@ void add_bench_command(CLI::App& app) {
                   "text_features, end_to_end (the report has only their keys)")
       ->delimiter(',')
       ->check(CLI::IsMember({"gemm", "generator", "startup", "lookup", "long_form", "text_features", "end_to_end"}));
+  add_device_option(sub, options->device)->description(
+      "Where the generator section runs: cpu (default), cuda or cuda:N (needs a libtorch built with CUDA)");
   // For bench's own start-up measurement: open the networks library, print the seconds it took.
   sub->add_flag("--load-networks-only", options->load_networks_only)->group("");
 #if defined(GESTUREGEN_HAVE_MODEL)
@@ -57,6 +60,7 @@ void add_bench_command(CLI::App& app) {
     bench.quick = options->quick;
     bench.skip_million_lookup = options->skip_million_lookup;
     bench.only = options->only;
+    bench.device = options->device;
     bench.progress = options->json ? &std::cerr : &std::cout;
     const nlohmann::json report = networks().run_benchmarks(bench);
     if (!options->out.empty()) write_text_atomically(options->out, report.dump(2) + "\n");

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "core/cli/commands.h"
+#include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
@@ -77,7 +78,8 @@ void print_summary(const nlohmann::json& report) {
 
 void add_evaluate_command(CLI::App& app) {
   struct Options {
-    std::string model, data, corpus, split = "test", out, save_clips, feature_model, memory = "normal", provenance;
+    std::string model, data, corpus, split = "test", out, save_clips, feature_model, memory = "normal", provenance,
+        device = "cpu";
     std::vector<double> thresholds;
     int64_t batch_size = 64;
     int max_clips = 0;
@@ -111,6 +113,7 @@ void add_evaluate_command(CLI::App& app) {
   sub->add_option("--provenance", options->provenance,
                   "Folder of the clips' NAME.clip.json with gesture provenance (default: the dataset's source folder)");
   sub->add_option("--max-clips", options->max_clips, "Only the first N clips of the corpus (--corpus)");
+  add_device_option(sub, options->device);
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     if (options->data.empty() == options->corpus.empty())
@@ -122,6 +125,7 @@ void add_evaluate_command(CLI::App& app) {
       if (!options->thresholds.empty()) evaluation.thresholds_deg = options->thresholds;
       evaluation.save_clips = options->save_clips;
       evaluation.max_clips = options->max_clips;
+      evaluation.device = options->device;
       report = networks().corpus_evaluation_to_json(networks().evaluate_corpus(model, options->corpus, evaluation));
       report["corpus"] = options->corpus;
     } else {
@@ -133,6 +137,7 @@ void add_evaluate_command(CLI::App& app) {
       evaluation.feature_model = options->feature_model;
       evaluation.memory = parse_memory(options->memory);
       evaluation.provenance_folder = options->provenance;
+      evaluation.device = options->device;
       auto data = Dataset::open(options->data);
       report = networks().evaluation_to_json(networks().evaluate_model_file(model, *data, options->data, evaluation));
       report["data"] = options->data;

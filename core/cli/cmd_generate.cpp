@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "core/cli/commands.h"
+#include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/cli/transcribe_step.h"
 #include "core/common/input_error.h"
@@ -14,7 +15,7 @@ namespace gesturegen::cli {
 
 void add_generate_command(CLI::App& app) {
   struct Options {
-    std::string model, audio, transcript, text, out;
+    std::string model, audio, transcript, text, out, device = "cpu";
     bool no_transcribe = false;
   };
   auto options = std::make_shared<Options>();
@@ -34,10 +35,12 @@ void add_generate_command(CLI::App& app) {
   auto* text = sub->add_option("--text", options->text, "Text to speak with the built-in voice instead of --audio");
   audio->excludes(text);
   sub->add_option("--out", options->out, "Clip to write (.clip.json)")->required();
+  add_device_option(sub, options->device);
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     ClipRequest request;
     request.model = options->model;
+    request.device = options->device;
     if (!options->audio.empty()) request.audio = options->audio;
     if (!options->transcript.empty()) request.transcript = options->transcript;
     if (!options->text.empty()) request.text = options->text;

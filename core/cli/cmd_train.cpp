@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "core/cli/commands.h"
+#include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/cli/local_ranks.h"
 #include "core/common/input_error.h"
@@ -30,12 +31,12 @@ void add_train_command(CLI::App& app) {
     std::string config, data, out, stage = "all";
     bool resume = false;
     int threads = 0, nproc = 1, rank_timeout = 300;
-    std::string init_audio_encoder, init_pose_autoencoder;
+    std::string init_audio_encoder, init_pose_autoencoder, device = "cpu";
 
     // This command line for one rank of a --nproc run (--nproc itself left out).
     std::vector<std::string> rank_command_line() const {
       std::vector<std::string> argv = {"train", "--config", config, "--data", data, "--out", out, "--stage", stage,
-                                       "--rank-timeout", std::to_string(rank_timeout),
+                                       "--rank-timeout", std::to_string(rank_timeout), "--device", device,
                                        // one libtorch thread per rank unless told otherwise
                                        "--threads", std::to_string(threads > 0 ? threads : 1)};
       if (resume) argv.push_back("--resume");
@@ -66,6 +67,9 @@ void add_train_command(CLI::App& app) {
   sub->add_option("--rank-timeout", options->rank_timeout,
                   "Seconds a rank waits for the others in one exchange before it gives up (default 300)")
       ->check(CLI::Range(1, 86400));
+  add_device_option(sub, options->device)->description(
+      "Where training runs: cpu (default), cuda or cuda:N (needs a libtorch built with CUDA); with several\n"
+      "ranks, cuda means each rank's cuda:LOCAL_RANK");
   sub->add_option("--init-audio-encoder", options->init_audio_encoder,
                   "Start the audio encoder from pretrained weights (safetensors: a model.safetensors with the same\n"
                   "backbone sizes, or the encoder's tensors alone); ignored by --resume");
@@ -92,6 +96,7 @@ void add_train_command(CLI::App& app) {
     train.init_pose_autoencoder = options->init_pose_autoencoder;
     train.ranks = ranks;
     train.rank_timeout_seconds = options->rank_timeout;
+    train.device = options->device;
     train.stage = options->stage == "pose-ae" ? TrainingStage::PoseAutoencoder
                   : options->stage == "gan"   ? TrainingStage::Gan
                                               : TrainingStage::All;

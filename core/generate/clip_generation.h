@@ -21,6 +21,7 @@ struct ClipRequest {
   std::optional<std::filesystem::path> audio;    // exactly one of audio / text
   std::optional<std::filesystem::path> transcript;
   std::optional<std::string> text;
+  std::string device = "cpu";                    // where the network runs (compute_device.h)
 };
 
 struct GeneratedClip {

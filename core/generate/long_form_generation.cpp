@@ -7,6 +7,7 @@
 #include "core/audio/log_mel.h"
 #include "core/common/input_error.h"
 #include "core/data/dataset.h"
+#include "core/model/compute_device.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/frame_alignment.h"
 #include "core/text/word_token.h"
@@ -167,6 +168,7 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
     // Everything but the seed, for every unit at once: the dictionary read, the audio encoder and
     // the decoder's unseeded input channels.
     PoseGenerator& generator = network->generator();
+    all = with_each_tensor(all, [&](const torch::Tensor& t) { return t.to(device_of(*network)); });
     const MemoryRead read = network->read_memory(all);
     const torch::Tensor unseeded =
         generator->unseeded_input(generator->encode_audio(all.log_mel), read.value, read.retrieved, all.word_features);
@@ -184,7 +186,7 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
       masks[u] = 1.0f;
     }
     // Then every unit whole, with its seed, in one batch.
-    const torch::Tensor poses = generator->decode_input(unseeded, generator->seed_features(seeds, masks)).contiguous();
+    const torch::Tensor poses = generator->decode_input(unseeded, generator->seed_features(seeds, masks)).cpu().contiguous();
     for (int u = 0; u < units; ++u) outputs.push_back(to_pose_sequence(poses.narrow(0, u, 1)));
   } else {
     for (int u = 0; u < units; ++u) {
@@ -219,6 +221,7 @@ std::filesystem::path default_model_path() {
 GeneratedClip generate_clip(const ClipRequest& request) {
   if (request.audio.has_value() == request.text.has_value())
     throw InputError("arguments", "--audio/--text", "give exactly one of an audio file or a text to speak");
+  const torch::Device device = compute_device(request.device);
   const std::filesystem::path model_path = request.model.empty() ? default_model_path() : request.model;
   if (!std::filesystem::exists(model_path))
     throw InputError(model_path.string(), "", "model file does not exist (pass --model or train one with gesturegen train)");
@@ -247,7 +250,7 @@ GeneratedClip generate_clip(const ClipRequest& request) {
     inputs["text"] = *request.text;
     result.speech = spoken.audio;
   }
-  LoadedCheckpoint loaded = load_checkpoint(model_path);
+  LoadedCheckpoint loaded = load_checkpoint(model_path, device);
   const ModelConfig& model_config = loaded.network->config();
   // A model that reads no text feature needs no featuriser's weights.
   const auto featuriser = text_featuriser_for(

@@ -1,5 +1,6 @@
 #include "core/model/gesture_network.h"
 
+#include "core/model/compute_device.h"
 #include "core/model/retrieval_alignment.h"
 
 #include "core/text/text_featuriser.h"
@@ -58,16 +59,22 @@ MemoryRead GestureNetworkImpl::read_memory(const SegmentInputs& inputs) {
   return read;
 }
 
-GeneratedSegments GestureNetworkImpl::generate(const SegmentInputs& inputs) {
+GeneratedSegments GestureNetworkImpl::generate(const SegmentInputs& given) {
+  // The network runs where its weights are; inputs from elsewhere (CPU batches of evaluation,
+  // generation, the bench) come over, and their poses go back.
+  const torch::Device device = gesturegen::device_of(*this), asked = gesturegen::device_of(given);
+  const bool moved = device != asked;
+  const SegmentInputs inputs = moved ? with_each_tensor(given, [&](const torch::Tensor& t) { return t.to(device); }) : given;
   GeneratedSegments out;
   if (baseline_) {
     out.poses = baseline_->forward(inputs);
-    return out;
+  } else {
+    MemoryRead read = read_memory(inputs);
+    out.lookup = read.lookup;
+    out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, read.value, read.retrieved,
+                                   inputs.word_features);
   }
-  MemoryRead read = read_memory(inputs);
-  out.lookup = read.lookup;
-  out.poses = generator_->forward(inputs.log_mel, inputs.seed, inputs.seed_mask, read.value, read.retrieved,
-                                 inputs.word_features);
+  if (moved) out.poses = out.poses.to(asked);
   return out;
 }
 

@@ -43,7 +43,8 @@ class GestureNetworkImpl : public torch::nn::Module {
  public:
   explicit GestureNetworkImpl(const ModelConfig& config);
 
-  // Reads the memory (never changes it) and runs the generator, or runs the baseline.
+  // Reads the memory (never changes it) and runs the generator, or runs the baseline, on the
+  // network's device; the poses come back on the device of the inputs.
   GeneratedSegments generate(const SegmentInputs& inputs);
   // The dictionary's half of generate() (memory-gan only; empty without a dictionary). No seed
   // reaches it, so long-form generation reads it for every unit at once.

@@ -3,6 +3,8 @@
 // network generator reads log_mel, text_feature and the seed; the baselines read the same
 // front end plus what their papers feed them (word tokens, the raw waveform, the speaker).
 // Training, validation, evaluation and long-form generation all fill this one struct.
+#include <functional>
+
 #include <torch/torch.h>
 
 namespace gesturegen {
@@ -27,5 +29,11 @@ struct SegmentInputs {
   torch::Tensor value_words_override;  // B × 34 int64: the words that come with value_override
                                        // (undefined: none, so no frame matches)
 };
+
+// The same inputs with `change` applied to every defined tensor (undefined ones stay so): one
+// rank's rows, or the inputs on another device.
+SegmentInputs with_each_tensor(const SegmentInputs& inputs, const std::function<torch::Tensor(const torch::Tensor&)>& change);
+// The device of the first defined tensor (CPU when none is).
+torch::Device device_of(const SegmentInputs& inputs);
 
 }  // namespace gesturegen

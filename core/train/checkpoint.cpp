@@ -101,11 +101,12 @@ void save_checkpoint(const std::filesystem::path& path, GestureNetwork& network,
   write_safetensors(path, file);
 }
 
-LoadedCheckpoint load_checkpoint(const std::filesystem::path& path) {
+LoadedCheckpoint load_checkpoint(const std::filesystem::path& path, torch::Device device) {
   CheckedFile checked = read_checked(path);
   LoadedCheckpoint loaded;
   loaded.network = GestureNetwork(checked.config);
   loaded.extras = fill(path, checked, loaded.network);
+  loaded.network->to(device);
   return loaded;
 }
 

@@ -37,8 +37,9 @@ struct LoadedCheckpoint {
   CheckpointExtras extras;
 };
 
-// Builds the network from the file's own config and fills it.
-LoadedCheckpoint load_checkpoint(const std::filesystem::path& path);
+// Builds the network from the file's own config, fills it and moves it to `device` (files hold
+// CPU tensors, whatever device trained them).
+LoadedCheckpoint load_checkpoint(const std::filesystem::path& path, torch::Device device = torch::kCPU);
 
 // Fills an existing network; refuses a file whose architecture differs from network's config.
 CheckpointExtras load_checkpoint_into(const std::filesystem::path& path, GestureNetwork& network);

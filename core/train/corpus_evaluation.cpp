@@ -6,6 +6,7 @@
 #include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/data/clip.h"
+#include "core/model/compute_device.h"
 #include "core/data/dataset_sources.h"
 #include "core/generate/long_form_generation.h"
 #include "core/train/checkpoint.h"
@@ -28,9 +29,10 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
                                        const CorpusEvaluationOptions& options) {
   if (!std::filesystem::exists(model))
     throw InputError(model.string(), "", "model file does not exist (pass --model or train one with gesturegen train)");
+  const torch::Device device = compute_device(options.device);
   const auto start = std::chrono::steady_clock::now();
   const DatasetSource source = find_dataset_source(corpus, "auto");
-  LoadedCheckpoint loaded = load_checkpoint(model);
+  LoadedCheckpoint loaded = load_checkpoint(model, device);
   const TextFeaturiser& featuriser = text_featuriser_for(loaded.network);
   if (!options.save_clips.empty()) std::filesystem::create_directories(options.save_clips);
 

@@ -27,6 +27,7 @@ struct CorpusEvaluationOptions {
   std::vector<double> thresholds_deg = {90.0, 120.0};
   std::filesystem::path save_clips;  // non-empty: NAME.generated.clip.json per clip
   int max_clips = 0;                 // > 0: only the first max_clips clips (sorted by name)
+  std::string device = "cpu";        // compute_device.h
 };
 
 struct CorpusEvaluationReport {

@@ -79,13 +79,14 @@ void wait_for(const c10::intrusive_ptr<c10d::Work>& work, const RankLayout& layo
 
 void DataParallelGroup::sum_in_place(torch::Tensor& tensor) {
   std::vector<at::Tensor> tensors{tensor};
-  wait_for(backend_->group->allreduce(tensors), layout_, "a batch-norm all-reduce", collective_seconds_);
+  wait_for(backend_->group->allreduce(tensors), layout_, "a batch-norm all-reduce", collective_seconds_["batch_norm"]);
 }
 
 std::vector<double> DataParallelGroup::mean_over_ranks(const std::vector<double>& values) {
   if (values.empty()) return values;
   std::vector<at::Tensor> tensors{torch::tensor(values, torch::kFloat64)};
-  wait_for(backend_->group->allreduce(tensors), layout_, "the all-reduce of the batch's losses", collective_seconds_);
+  wait_for(backend_->group->allreduce(tensors), layout_, "the all-reduce of the batch's losses",
+           collective_seconds_["losses"]);
   const torch::Tensor mean = tensors[0] / double(layout_.world);
   return std::vector<double>(mean.data_ptr<double>(), mean.data_ptr<double>() + mean.numel());
 }
@@ -102,7 +103,7 @@ void DataParallelGroup::average_gradients(const std::vector<torch::Tensor>& para
     if (parameters[i].grad().defined()) given[int64_t(i)] = 1;
   pieces.push_back(given);
   std::vector<at::Tensor> flat{torch::cat(pieces)};
-  wait_for(backend_->group->allreduce(flat), layout_, "the gradient all-reduce", collective_seconds_);
+  wait_for(backend_->group->allreduce(flat), layout_, "the gradient all-reduce", collective_seconds_["gradients"]);
   const torch::Tensor flags = flat[0].narrow(0, flat[0].numel() - int64_t(parameters.size()), int64_t(parameters.size())).cpu();
   flat[0].div_(double(layout_.world));
   int64_t offset = 0;
@@ -121,8 +122,8 @@ torch::Tensor DataParallelGroup::gather_rows(const torch::Tensor& local) {
   std::vector<at::Tensor> input{local.contiguous()};
   std::vector<std::vector<at::Tensor>> output(1);
   for (int r = 0; r < layout_.world; ++r) output[0].push_back(torch::empty_like(input[0]));
-  wait_for(backend_->group->allgather(output, input), layout_, "the all-gather of the dictionary's updates",
-           collective_seconds_);
+  wait_for(backend_->group->allgather(output, input), layout_, "an all-gather (the dictionary's updates, or a check)",
+           collective_seconds_["gathers"]);
   return torch::cat(output[0], 0);
 }
 
@@ -134,12 +135,12 @@ std::vector<int64_t> DataParallelGroup::gather_values(int64_t value) {
 void DataParallelGroup::wait_for_every_rank(const char* what, std::chrono::seconds timeout) {
   c10d::BarrierOptions options;
   options.timeout = timeout;
-  wait_for(backend_->group->barrier(options), layout_, what, collective_seconds_);
+  wait_for(backend_->group->barrier(options), layout_, what, collective_seconds_["waiting"]);
 }
 
-double DataParallelGroup::take_collective_seconds() {
-  const double seconds = collective_seconds_;
-  collective_seconds_ = 0;
+std::map<std::string, double> DataParallelGroup::take_collective_seconds() {
+  std::map<std::string, double> seconds;
+  seconds.swap(collective_seconds_);
   return seconds;
 }
 

@@ -10,6 +10,7 @@
 // RankLost, whose message says which rank noticed what, instead of waiting forever.
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -56,14 +57,16 @@ class DataParallelGroup : public CrossRankSum {
   // Returns when every rank has called it; waits up to `timeout` (rank 0's validation).
   void wait_for_every_rank(const char* what, std::chrono::seconds timeout);
 
-  // Wall time spent in this group's collectives since the last call.
-  double take_collective_seconds();
+  // Wall time spent in this group's collectives since the last call, by kind: batch_norm,
+  // gradients, losses (all-reduces), gathers (all-gathers), waiting (barriers). It includes
+  // the time a rank waits for slower ones.
+  std::map<std::string, double> take_collective_seconds();
 
  private:
   struct Backend;
   RankLayout layout_;
   std::unique_ptr<Backend> backend_;
-  double collective_seconds_ = 0;
+  std::map<std::string, double> collective_seconds_;
 };
 
 // A 64-bit FNV-1a hash of the tensors' bytes: equal on two ranks exactly when their bytes are

@@ -11,6 +11,7 @@
 #include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/data/clip.h"
+#include "core/model/compute_device.h"
 #include "core/metrics/frechet_distance.h"
 #include "core/skeleton/normalisation.h"
 #include "core/train/checkpoint.h"
@@ -176,9 +177,9 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
       std::vector<torch::Tensor> values, words;
       std::vector<int32_t> clips;
       for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t) {
-        const DictionaryLookup read = network->dictionary()->lookup(batch.inputs.text_feature);
-        values.push_back(read.value);
-        words.push_back(read.words);
+        const DictionaryLookup read = network->dictionary()->lookup(batch.inputs.text_feature.to(device_of(*network)));
+        values.push_back(read.value.cpu());
+        words.push_back(read.words.cpu());
         for (int64_t i = 0; i < batch.clip.size(0); ++i) clips.push_back(int32_t(batch.clip[i].item<int64_t>()));
       });
       torch::Tensor all = torch::cat(values), all_words = torch::cat(words);
@@ -244,7 +245,7 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
       auto encode = [&](const std::vector<PoseSequence>& poses) {
         std::vector<PoseSequence> centred;
         for (const auto& p : poses) centred.push_back(subtract_mean_pose(p));
-        return features->pose_autoencoder()->encode(sequences_as_batch(centred));
+        return features->pose_autoencoder()->encode(sequences_as_batch(centred).to(device_of(*features))).cpu();
       };
       append_rows(generated_latents, encode(generated));
       append_rows(truth_latents, encode(truth));
@@ -269,13 +270,14 @@ EvaluationReport evaluate_model_file(const std::filesystem::path& model, const D
                                      const std::filesystem::path& data_folder, const EvaluationOptions& options) {
   if (!std::filesystem::exists(model))
     throw InputError(model.string(), "", "model file does not exist (pass --model or train one with gesturegen train)");
-  LoadedCheckpoint loaded = load_checkpoint(model);
+  const torch::Device device = compute_device(options.device);
+  LoadedCheckpoint loaded = load_checkpoint(model, device);
   std::unique_ptr<Dataset> featured_holder;  // the segments with the model's own text features
   const Dataset& featured = dataset_for_model(data, loaded.network->config(), model.string(), featured_holder, nullptr);
   if (options.feature_model.empty()) return evaluate_network(loaded.network, featured, data_folder, options);
   if (!std::filesystem::exists(options.feature_model))
     throw InputError(options.feature_model.string(), "", "feature model file does not exist");
-  LoadedCheckpoint features = load_checkpoint(options.feature_model);
+  LoadedCheckpoint features = load_checkpoint(options.feature_model, device);
   return evaluate_network(loaded.network, featured, data_folder, options, &features.network);
 }
 

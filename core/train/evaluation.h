@@ -54,6 +54,7 @@ struct EvaluationOptions {
   MemoryReadout memory = MemoryReadout::Normal;
   std::filesystem::path provenance_folder;  // where NAME.clip.json (gesture provenance) lives;
                                             // empty: the dataset manifest's source folder
+  std::string device = "cpu";               // evaluate_model_file: compute_device.h
 };
 
 struct EvaluationReport {

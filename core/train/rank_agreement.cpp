@@ -28,6 +28,15 @@ uint64_t agreed_fingerprint(DataParallelGroup& group, uint64_t local, const char
 
 }  // namespace
 
+void require_same_on_every_rank(DataParallelGroup& group, int64_t value, const std::string& what) {
+  const std::vector<int64_t> all = group.gather_values(value);
+  for (size_t r = 1; r < all.size(); ++r)
+    if (all[r] != all[0])
+      throw std::runtime_error("data-parallel training: rank " + std::to_string(r) + "'s " + what + " is " +
+                               std::to_string(all[r]) + " but rank 0's is " + std::to_string(all[0]) +
+                               "; every rank must read the same dataset and checkpoint");
+}
+
 nlohmann::json check_ranks_agree(DataParallelGroup& group, GestureNetwork& network, const std::string& when) {
   std::vector<torch::Tensor> weights;
   for (const auto& [name, tensor] : network_tensors(network)) weights.push_back(tensor);

@@ -17,6 +17,11 @@ namespace gesturegen {
 // `when` otherwise (every rank throws alike).
 nlohmann::json check_ranks_agree(DataParallelGroup& group, GestureNetwork& network, const std::string& when);
 
+// Throws std::runtime_error on every rank unless `value` is the same on all of them; the message
+// names `what` and the first rank that differs from rank 0 (a dataset of another size, a
+// checkpoint at another step).
+void require_same_on_every_rank(DataParallelGroup& group, int64_t value, const std::string& what);
+
 // The read-side counts (lookups, answers, triplet terms) come from each rank's own shard: sums
 // them over the ranks. The update-side counts are whole-batch on every rank already.
 void sum_lookup_counts_over_ranks(DataParallelGroup& group, RetrievalStats& stats);

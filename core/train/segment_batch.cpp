@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "core/model/compute_device.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
 #include "core/text/word_token.h"
@@ -63,10 +64,12 @@ double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split spl
                          const std::function<torch::Tensor(const SegmentBatch&)>& predict) {
   torch::NoGradGuard no_grad;
   network->eval();
+  const torch::Device device = device_of(*network);
   double sum = 0;
   int64_t count = 0;
   for_each_batch(data, split, batch_size, network->config().generator.seed_frames,
-                 [&](const SegmentBatch& batch, int64_t) {
+                 [&](const SegmentBatch& cpu_batch, int64_t) {
+                   const SegmentBatch batch = on_device(cpu_batch, device);
                    sum += (predict(batch) - batch.poses).abs().sum().item<double>();
                    count += batch.poses.numel();
                  });
@@ -80,15 +83,15 @@ SegmentBatch rows_of(const SegmentBatch& batch, int64_t begin, int64_t count) {
   shard.segment = rows(batch.segment);
   shard.clip = rows(batch.clip);
   shard.words.assign(batch.words.begin() + begin, batch.words.begin() + begin + count);
-  const SegmentInputs& in = batch.inputs;
-  SegmentInputs& out = shard.inputs;
-  for (auto [from, to] : {std::pair{&in.log_mel, &out.log_mel}, {&in.text_feature, &out.text_feature},
-                          {&in.word_tokens, &out.word_tokens}, {&in.audio, &out.audio}, {&in.speaker, &out.speaker},
-                          {&in.seed, &out.seed}, {&in.seed_mask, &out.seed_mask}, {&in.word_features, &out.word_features},
-                          {&in.reader_clip, &out.reader_clip}, {&in.value_override, &out.value_override},
-                          {&in.value_words_override, &out.value_words_override}})
-    *to = rows(*from);
+  shard.inputs = with_each_tensor(batch.inputs, rows);
   return shard;
+}
+
+SegmentBatch on_device(SegmentBatch batch, torch::Device device) {
+  auto move = [&](const torch::Tensor& t) { return t.defined() ? t.to(device) : t; };
+  batch.poses = move(batch.poses), batch.segment = move(batch.segment), batch.clip = move(batch.clip);
+  batch.inputs = with_each_tensor(batch.inputs, move);
+  return batch;
 }
 
 }  // namespace gesturegen

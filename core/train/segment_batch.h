@@ -26,13 +26,16 @@ SegmentBatch make_segment_batch(const Dataset& data, Split split, const std::vec
 // Rows [begin, begin + count) of a batch, every tensor and the words alike: one rank's shard
 // of a global batch in data-parallel training.
 SegmentBatch rows_of(const SegmentBatch& batch, int64_t begin, int64_t count);
+// The batch with every tensor on `device` (training and validation off the CPU).
+SegmentBatch on_device(SegmentBatch batch, torch::Device device);
 
 // Calls fn(batch, first_index) for consecutive batches of at most batch_size segments covering
 // the whole split in order.
 void for_each_batch(const Dataset& data, Split split, int64_t batch_size, int64_t seed_frames,
                     const std::function<void(const SegmentBatch&, int64_t)>& fn);
 
-// Mean |predict(batch) − batch.poses| over a split, in eval mode without gradients.
+// Mean |predict(batch) − batch.poses| over a split, in eval mode without gradients; the batches
+// are on the network's device.
 double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size,
                          const std::function<torch::Tensor(const SegmentBatch&)>& predict);
 

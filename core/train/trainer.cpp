@@ -14,6 +14,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/model/compute_device.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
 #include "core/train/checkpoint.h"
@@ -273,7 +274,13 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
                       << shard_begin << "-" << shard_begin + shard_size - 1 << " of every " << batch_size
                       << "-segment batch" << (writes_run ? "; writes " + options.run_dir.string() : "; rank 0 writes the run folder")
                       << "\n" << std::flush;
+  // torchrun's convention: each rank of a machine takes its own GPU, cuda:LOCAL_RANK.
+  const torch::Device device = compute_device(options.device == "cuda" && group
+                                                  ? "cuda:" + std::to_string(options.ranks.local_rank)
+                                                  : options.device);
   GestureNetwork network(config);
+  // Before the optimisers see the parameters (Module::to keeps each parameter's identity).
+  network->to(device);
   auto& dictionary = network->dictionary();
   const auto betas = std::make_tuple(t.beta1, t.beta2);
   torch::optim::Adam ae_opt(network->pose_autoencoder()->parameters(),
@@ -343,8 +350,13 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
   };
   nlohmann::json start = {{"event", options.resume ? "resume" : "start"}, {"stage", stage_name(pos.stage)}, {"epoch", pos.epoch},
                           {"batch", pos.batch}, {"parameters", network->parameter_counts()}};
-  // Every rank starts from the same weights and memory, or none starts.
-  if (group) start["ranks"] = check_ranks_agree(*group, network, "at the start");
+  // Every rank starts from the same data, position, weights and memory, or none starts.
+  if (group) {
+    require_same_on_every_rank(*group, train_size, "number of training segments");
+    require_same_on_every_rank(*group, data.size(Split::Val), "number of validation segments");
+    require_same_on_every_rank(*group, pos.step, "checkpoint step");
+    start["ranks"] = check_ranks_agree(*group, network, "at the start");
+  }
   log_line(start);
 
   TrainResult result;
@@ -371,11 +383,12 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
   };
   // The inference model: the averaged weights once the averaging window has begun.
   auto save_model = [&] {
+    result.model = model_path;
+    if (!writes_run) return;
     if (average.epochs() > 0)
       average.with_average(network, [&] { save(model_path, false); });
     else
       save(model_path, false);
-    result.model = model_path;
   };
 
   const int64_t batches_per_epoch = train_size / batch_size;  // drops the ragged tail
@@ -393,6 +406,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
       const auto order = epoch_order(train_size, t.seed, stage, pos.epoch);
       for (; pos.batch < batches_per_epoch; ++pos.batch, ++pos.step) {
         std::vector<int64_t> idx(order.begin() + pos.batch * batch_size, order.begin() + (pos.batch + 1) * batch_size);
+        if (group) group->take_collective_seconds();  // the last epoch's checks are not this step's
         auto batch = make_segment_batch(data, Split::Train, idx, seed_frames);
         const std::string where = std::string(stage_name(stage)) + " epoch " + std::to_string(pos.epoch) + " batch " +
                                   std::to_string(pos.batch);
@@ -405,6 +419,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
             batch.inputs.log_mel = swap_word_audio(batch.inputs.log_mel, batch.inputs.word_tokens, t.word_audio_swap);
         }
         if (group) batch = rows_of(batch, shard_begin, shard_size);
+        if (device != torch::kCPU) batch = on_device(std::move(batch), device);
         // The logged losses are means over the ranks: the global batch's, as one process logs them.
         // A stop request (Ctrl-C) travels with the step's last losses, so one reaching any rank
         // stops them all after this batch.
@@ -489,7 +504,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
             line["dictionary_positive"] = positives;
           }
         }
-        if (group) line["collective_seconds"] = group->take_collective_seconds();
+        if (group) line["collective_seconds"] = group->take_collective_seconds();  // this step's, by kind
         log_line(line);
         result.segments_trained += batch_size;
         ++batches_done_here;

@@ -62,6 +62,7 @@ struct TrainOptions {
   // a one-process run's up to float rounding, whatever the world size.
   RankLayout ranks;
   int rank_timeout_seconds = 300;              // a collective waiting longer than this fails
+  std::string device = "cpu";                  // cpu, cuda or cuda:N (compute_device.h)
 };
 
 struct TrainResult {

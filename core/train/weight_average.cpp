@@ -97,7 +97,7 @@ void WeightAverage::take(GestureNetwork& network, const std::map<std::string, to
       throw InputError(source, "header." + name, "is missing: the checkpoint says it averaged " + std::to_string(epochs) + " epochs");
     if (it->second.sizes() != like.sizes() || it->second.scalar_type() != dtype)
       throw InputError(source, "header." + name, "is of another shape or dtype than the model's " + c10::str(like.sizes()));
-    return it->second;
+    return it->second.to(like.device());
   };
   for (const auto& [name, tensor] : averaged_tensors(network)) sums_[name] = require(kSumPrefix + name, tensor, torch::kFloat64);
   if (const torch::Tensor writer = writer_of(network); writer.defined()) {

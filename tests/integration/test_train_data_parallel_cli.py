@@ -129,14 +129,12 @@ class DataParallelTraining(unittest.TestCase):
         model = "checkpoint.safetensors" if stage == "pose-ae" else "model.safetensors"
         single, ranks = tensors(self.dir / one / model), tensors(self.dir / two / model)
         self.assertEqual(sorted(single), sorted(ranks))
+        # The weights stay as close to the one-process run's as that run's own twin on 2 threads
+        # does (measured after 3 steps: 99.80 % of the elements within 1e-4 in the pose-ae stage,
+        # 81.19 % in the GAN stage, for both).
+        float_noise = share_within(single, tensors(self.dir / threads_twin / model))
+        self.assertGreaterEqual(share_within(single, ranks), min(0.995, float_noise) - 0.03, stage)
         if stage == "gan":
-            # With the frozen pose autoencoder the GAN's weights stay as close to the one-process
-            # run's as its own twin on 2 threads does (measured: 81 % of the elements within 1e-4
-            # after 3 steps, for both). In the pose-ae stage the batch-norm layers round
-            # differently from torch's kernel and 4-segment batches amplify it; the unit tests
-            # (SyncedBatchNorm.*) check that arithmetic against torch::nn::BatchNorm1d.
-            float_noise = share_within(single, tensors(self.dir / threads_twin / model))
-            self.assertGreaterEqual(share_within(single, ranks), min(0.995, float_noise) - 0.03, stage)
             for name in ("dictionary.ages", "dictionary.slot_segment", "dictionary.slot_clip", "dictionary.slot_words"):
                 np.testing.assert_array_equal(single[name], ranks[name], err_msg=name)
             for name in ("dictionary.keys", "dictionary.values"):
@@ -154,7 +152,8 @@ class DataParallelTraining(unittest.TestCase):
         small = data("small")
         self.train(config, small, "pose_one", "--stage", "pose-ae", "--threads", 1)
         self.train(config, small, "pose_two", "--stage", "pose-ae", "--nproc", 2)
-        self.assert_same_training("pose_one", "pose_two", None, "pose-ae")
+        self.train(config, small, "pose_twin", "--stage", "pose-ae", "--threads", 2)
+        self.assert_same_training("pose_one", "pose_two", "pose_twin", "pose-ae")
         # The GAN stage from one pose autoencoder: the frozen encoder writes the memory's values.
         start = self.dir / "pose_one" / "checkpoint.safetensors"
         self.train(config, small, "gan_one", "--init-pose-autoencoder", start, "--threads", 1)
@@ -227,6 +226,36 @@ class DataParallelTraining(unittest.TestCase):
         a, b = tensors(self.dir / "whole" / "model.safetensors"), tensors(self.dir / "stopped" / "model.safetensors")
         for name in a:
             np.testing.assert_array_equal(a[name], b[name], err_msg=name)
+
+    def test_a_two_rank_checkpoint_resumes_in_one_process(self):
+        # The checkpoint counts global batches, so the world size may change between runs.
+        config = write_config(self.dir, pose_ae_epochs=1, gan_epochs=3, adversarial_start_epoch=1)
+        process, _ = self.start_nproc(config, "moved")
+        self.wait_for_gan_batches("moved", process)
+        process.send_signal(signal.SIGINT)
+        process.communicate(timeout=120)
+        self.assertEqual(process.returncode, 0)
+        stopped_at = json.loads((self.dir / "moved" / "log.jsonl").read_text().splitlines()[-1])
+        self.assertEqual(stopped_at["event"], "stopped")
+        r = self.train(config, data("large"), "moved", "--resume", "--threads", 1)
+        self.assertIn("model:", r.stdout)
+        steps = [line["step"] for line in batch_lines(self.dir / "moved")]
+        self.assertEqual(steps, list(range(len(steps))), "every global step once, none repeated or skipped")
+
+    def test_ranks_reading_different_datasets_are_stopped_before_training(self):
+        config = write_config(self.dir, pose_ae_epochs=1, gan_epochs=1, batch_size=4)
+        port = free_port()
+        ranks = []
+        for rank, dataset in ((0, data("large")), (1, data("small"))):
+            env = dict(os.environ, MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port), WORLD_SIZE="2", RANK=str(rank))
+            ranks.append(subprocess.Popen([str(CLI), "train", "--config", str(config), "--data", str(dataset),
+                                           "--out", str(self.dir / f"mixed{rank}"), "--threads", "1"],
+                                          env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+        for p in ranks:
+            _, err = p.communicate(timeout=120)
+            self.assertEqual(p.returncode, 1, err)
+            self.assertIn("rank 1's number of training segments is 4 but rank 0's is", err)
+        self.assertFalse((self.dir / "mixed0" / "checkpoint.safetensors").exists())
 
     def test_a_batch_the_ranks_cannot_share_and_a_bad_rank_are_refused(self):
         config = write_config(self.dir, pose_ae_epochs=1, gan_epochs=1)  # batch_size 8

@@ -17,6 +17,7 @@
 #include "core/model/compute_device.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/text_featuriser.h"
+#include "core/train/adam_state.h"
 #include "core/train/checkpoint.h"
 #include "core/train/data_parallel.h"
 #include "core/train/evaluation_network.h"
@@ -36,34 +37,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 const char* stage_name(TrainingStage s) { return s == TrainingStage::PoseAutoencoder ? "pose-ae" : "gan"; }
 
-// ---- optimiser and RNG state as tensors (resume) -------------------------------------------
-
-void put_adam(std::map<std::string, torch::Tensor>& out, torch::optim::Adam& adam, const std::string& prefix) {
-  const auto& params = adam.param_groups().at(0).params();
-  for (size_t i = 0; i < params.size(); ++i) {
-    auto it = adam.state().find(c10::guts::to_string(params[i].unsafeGetTensorImpl()));
-    if (it == adam.state().end()) continue;
-    auto& state = static_cast<torch::optim::AdamParamState&>(*it->second);
-    const std::string name = prefix + std::to_string(i);
-    out[name + ".exp_avg"] = state.exp_avg();
-    out[name + ".exp_avg_sq"] = state.exp_avg_sq();
-    out[name + ".step"] = torch::tensor({state.step()}, torch::kInt64);
-  }
-}
-
-void take_adam(const std::map<std::string, torch::Tensor>& in, torch::optim::Adam& adam, const std::string& prefix) {
-  const auto& params = adam.param_groups().at(0).params();
-  for (size_t i = 0; i < params.size(); ++i) {
-    const std::string name = prefix + std::to_string(i);
-    auto avg = in.find(name + ".exp_avg");
-    if (avg == in.end()) continue;
-    auto state = std::make_unique<torch::optim::AdamParamState>();
-    state->step(in.at(name + ".step").item<int64_t>());
-    state->exp_avg(avg->second.clone().to(params[i].device()));
-    state->exp_avg_sq(in.at(name + ".exp_avg_sq").clone().to(params[i].device()));
-    adam.state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(state);
-  }
-}
+// ---- the RNG state as a tensor (resume) -----------------------------------------------------
 
 torch::Tensor torch_rng_state() {
   at::Generator generator = at::detail::getDefaultCPUGenerator();

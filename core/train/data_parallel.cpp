@@ -98,19 +98,20 @@ void DataParallelGroup::average_gradients(const std::vector<torch::Tensor>& para
   std::vector<torch::Tensor> pieces;
   for (const auto& parameter : parameters)
     pieces.push_back(parameter.grad().defined() ? parameter.grad().reshape({-1}) : torch::zeros({parameter.numel()}, parameter.options()));
-  torch::Tensor given = torch::zeros({int64_t(parameters.size())}, parameters[0].options());
-  for (size_t i = 0; i < parameters.size(); ++i)
-    if (parameters[i].grad().defined()) given[int64_t(i)] = 1;
-  pieces.push_back(given);
+  std::vector<float> given;
+  for (const auto& parameter : parameters) given.push_back(parameter.grad().defined() ? 1.0f : 0.0f);
+  pieces.push_back(torch::tensor(given, parameters[0].options()));
   std::vector<at::Tensor> flat{torch::cat(pieces)};
   wait_for(backend_->group->allreduce(flat), layout_, "the gradient all-reduce", collective_seconds_["gradients"]);
-  const torch::Tensor flags = flat[0].narrow(0, flat[0].numel() - int64_t(parameters.size()), int64_t(parameters.size())).cpu();
+  const torch::Tensor flags =
+      flat[0].narrow(0, flat[0].numel() - int64_t(parameters.size()), int64_t(parameters.size())).to(torch::kCPU, torch::kFloat32);
+  const auto any_rank_had = flags.accessor<float, 1>();
   flat[0].div_(double(layout_.world));
   int64_t offset = 0;
   for (size_t i = 0; i < parameters.size(); ++i) {
     torch::Tensor parameter = parameters[i];
     const int64_t size = parameter.numel();
-    if (flags[int64_t(i)].item<double>() > 0) {
+    if (any_rank_had[int64_t(i)] > 0) {
       if (!parameter.grad().defined()) parameter.mutable_grad() = torch::zeros_like(parameter);
       parameter.mutable_grad().copy_(flat[0].narrow(0, offset, size).view_as(parameter));
     }

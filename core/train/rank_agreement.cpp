@@ -14,27 +14,32 @@ std::string hex(uint64_t value) {
   return text;
 }
 
+// Every rank's value and the first rank whose value differs from rank 0's (0: none does).
+std::pair<std::vector<int64_t>, size_t> gathered_with_first_difference(DataParallelGroup& group, int64_t value) {
+  std::vector<int64_t> all = group.gather_values(value);
+  for (size_t r = 1; r < all.size(); ++r)
+    if (all[r] != all[0]) return {std::move(all), r};
+  return {std::move(all), 0};
+}
+
 // The same fingerprint on every rank, or the error every rank throws.
 uint64_t agreed_fingerprint(DataParallelGroup& group, uint64_t local, const char* what, const std::string& when) {
-  const std::vector<int64_t> all = group.gather_values(static_cast<int64_t>(local));
-  for (size_t r = 1; r < all.size(); ++r)
-    if (all[r] != all[0])
-      throw std::runtime_error("data-parallel training: rank " + std::to_string(r) + "'s " + what +
-                               " differ from rank 0's " + when + " (fingerprints " + hex(uint64_t(all[r])) + " and " +
-                               hex(uint64_t(all[0])) +
-                               "); the ranks must start from the same config, dataset and checkpoint");
+  const auto [all, r] = gathered_with_first_difference(group, static_cast<int64_t>(local));
+  if (r != 0)
+    throw std::runtime_error("data-parallel training: rank " + std::to_string(r) + "'s " + what +
+                             " differ from rank 0's " + when + " (fingerprints " + hex(uint64_t(all[r])) + " and " +
+                             hex(uint64_t(all[0])) + "); the ranks must start from the same config, dataset and checkpoint");
   return local;
 }
 
 }  // namespace
 
 void require_same_on_every_rank(DataParallelGroup& group, int64_t value, const std::string& what) {
-  const std::vector<int64_t> all = group.gather_values(value);
-  for (size_t r = 1; r < all.size(); ++r)
-    if (all[r] != all[0])
-      throw std::runtime_error("data-parallel training: rank " + std::to_string(r) + "'s " + what + " is " +
-                               std::to_string(all[r]) + " but rank 0's is " + std::to_string(all[0]) +
-                               "; every rank must read the same dataset and checkpoint");
+  const auto [all, r] = gathered_with_first_difference(group, value);
+  if (r != 0)
+    throw std::runtime_error("data-parallel training: rank " + std::to_string(r) + "'s " + what + " is " +
+                             std::to_string(all[r]) + " but rank 0's is " + std::to_string(all[0]) +
+                             "; every rank must read the same dataset and checkpoint");
 }
 
 nlohmann::json check_ranks_agree(DataParallelGroup& group, GestureNetwork& network, const std::string& when) {

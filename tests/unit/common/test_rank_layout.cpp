@@ -4,8 +4,8 @@
 #include <map>
 #include <string>
 
-#include "core/common/input_error.h"
 #include "core/common/rank_layout.h"
+#include "test_support/input_error_of.h"
 
 using namespace gesturegen;
 
@@ -19,12 +19,17 @@ RankLayout layout_of(const std::map<std::string, std::string>& variables) {
 }
 
 std::string error_of(const std::map<std::string, std::string>& variables) {
-  try {
-    layout_of(variables);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return test::input_error_of([&] { layout_of(variables); });
+}
+
+// Every field of a layout against the expected one, so a failure shows all that differ.
+void expect_layout(const RankLayout& got, const RankLayout& want) {
+  EXPECT_EQ(got.world, want.world);
+  EXPECT_EQ(got.rank, want.rank);
+  EXPECT_EQ(got.local_rank, want.local_rank);
+  EXPECT_EQ(got.master_address, want.master_address);
+  EXPECT_EQ(got.master_port, want.master_port);
+  EXPECT_EQ(got.source, want.source);
 }
 
 }  // namespace
@@ -40,23 +45,13 @@ TEST(RankLayout, TorchrunVariables) {
   const RankLayout layout = layout_of({{"MASTER_ADDR", "10.0.0.7"}, {"MASTER_PORT", "29611"}, {"WORLD_SIZE", "8"},
                                        {"RANK", "5"}, {"LOCAL_RANK", "1"}});
   EXPECT_TRUE(layout.distributed());
-  EXPECT_EQ(layout.world, 8);
-  EXPECT_EQ(layout.rank, 5);
-  EXPECT_EQ(layout.local_rank, 1);
-  EXPECT_EQ(layout.master_address, "10.0.0.7");
-  EXPECT_EQ(layout.master_port, 29611);
-  EXPECT_EQ(layout.source, "torchrun variables");
+  expect_layout(layout, {5, 8, 1, "10.0.0.7", 29611, "torchrun variables"});
 }
 
 TEST(RankLayout, SlurmVariablesTakeTheFirstHostAndTorchrunsDefaultPort) {
   const RankLayout layout = layout_of({{"SLURM_NTASKS", "4"}, {"SLURM_PROCID", "3"}, {"SLURM_LOCALID", "1"},
                                        {"SLURM_JOB_NODELIST", "gpu[07-08,11],cpu1"}});
-  EXPECT_EQ(layout.world, 4);
-  EXPECT_EQ(layout.rank, 3);
-  EXPECT_EQ(layout.local_rank, 1);
-  EXPECT_EQ(layout.master_address, "gpu07");
-  EXPECT_EQ(layout.master_port, 29500);
-  EXPECT_EQ(layout.source, "Slurm");
+  expect_layout(layout, {3, 4, 1, "gpu07", 29500, "Slurm"});
   // A MASTER_ADDR beside Slurm's variables wins over the node list.
   EXPECT_EQ(layout_of({{"SLURM_NTASKS", "2"}, {"SLURM_PROCID", "0"}, {"MASTER_ADDR", "head"}}).master_address, "head");
 }

@@ -2,20 +2,15 @@
 // names refused with the option named.
 #include <gtest/gtest.h>
 
-#include "core/common/input_error.h"
 #include "core/model/compute_device.h"
+#include "test_support/input_error_of.h"
 
 using namespace gesturegen;
 
 namespace {
 
 std::string refusal(const std::string& name) {
-  try {
-    compute_device(name);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return test::input_error_of([&] { compute_device(name); });
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "core/model/audio_encoder.h"
 
 #include "core/data/dataset.h"
+#include "core/model/batch_dropout_layers.h"
 
 namespace gesturegen {
 
@@ -46,7 +47,7 @@ class TokenTransformerImpl : public nn::Module {
   }
   torch::Tensor forward(const torch::Tensor& tokens_btc) {
     auto x = input_->forward(tokens_btc).transpose(0, 1) + positions_;  // T × B × D
-    x = norm_->forward(encoder_->forward(x));
+    x = norm_->forward(transformer_with_batch_dropout(encoder_, x));
     return output_->forward(x.transpose(0, 1));
   }
  private:

@@ -2,6 +2,7 @@
 
 #include "core/data/dataset.h"
 #include "core/model/audio_encoder.h"
+#include "core/model/batch_dropout_layers.h"
 #include "core/skeleton/ted10.h"
 
 namespace gesturegen {
@@ -40,7 +41,7 @@ torch::Tensor JointEmbeddingBaselineImpl::encode_poses(const torch::Tensor& pose
 torch::Tensor JointEmbeddingBaselineImpl::decode(const torch::Tensor& embedding, const SegmentInputs& inputs) {
   const int64_t batch = embedding.size(0);
   auto per_frame = embedding.unsqueeze(1).expand({batch, kSegmentFrames, embedding.size(1)});
-  auto [out, state] = decoder_->forward(torch::cat({per_frame, seed_track(inputs)}, 2));
+  auto [out, state] = gru_with_batch_dropout(decoder_, torch::cat({per_frame, seed_track(inputs)}, 2));
   return output_->forward(sum_directions(out, config_.hidden));
 }
 

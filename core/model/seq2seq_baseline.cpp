@@ -2,6 +2,7 @@
 
 #include "core/data/dataset.h"
 #include "core/model/audio_encoder.h"
+#include "core/model/batch_dropout_layers.h"
 #include "core/skeleton/ted10.h"
 #include "core/text/word_token.h"
 
@@ -23,7 +24,7 @@ Seq2SeqBaselineImpl::Seq2SeqBaselineImpl(const ModelConfig& config) : config_(co
 
 torch::Tensor Seq2SeqBaselineImpl::forward(const SegmentInputs& inputs) {
   const int64_t batch = inputs.word_tokens.size(0), hidden = config_.hidden, layers = config_.layers;
-  auto [encoded, encoder_state] = encoder_->forward(words_->forward(inputs.word_tokens));
+  auto [encoded, encoder_state] = gru_with_batch_dropout(encoder_, words_->forward(inputs.word_tokens));
   encoded = sum_directions(encoded, hidden);                                  // B × 34 × H
   auto keys = attention_keys_->forward(encoded);                              // computed once
   // h_n is (layers · 2) × B × H, layer-major: sum each layer's forward and backward state.
@@ -43,7 +44,7 @@ torch::Tensor Seq2SeqBaselineImpl::forward(const SegmentInputs& inputs) {
     auto query = attention_query_->forward(state[layers - 1]).unsqueeze(1);      // B × 1 × H
     auto weights = torch::softmax(attention_score_->forward(torch::tanh(keys + query)), 1);  // B × 34 × 1
     auto context = (weights * encoded).sum(1);                                    // B × H
-    auto [out, next_state] = decoder_->forward(torch::cat({x, context}, 1).unsqueeze(1), state);
+    auto [out, next_state] = gru_with_batch_dropout(decoder_, torch::cat({x, context}, 1).unsqueeze(1), state);
     state = next_state;
     previous = output_->forward(out.squeeze(1));
     frames.push_back(previous);

@@ -2,42 +2,6 @@
 
 namespace gesturegen {
 
-namespace {
-
-CrossRankSum* g_batch_statistics_sum = nullptr;
-
-// The all-reduce as an autograd node: every rank's output is the sum of every rank's input,
-// so the gradient reaching one rank's input is the sum of every rank's output gradient.
-struct SumOverRanks : torch::autograd::Function<SumOverRanks> {
-  static torch::Tensor forward(torch::autograd::AutogradContext* context, const torch::Tensor& local,
-                               CrossRankSum* sum) {
-    context->saved_data["sum"] = reinterpret_cast<int64_t>(sum);
-    torch::Tensor total = local.clone();
-    sum->sum_in_place(total);
-    return total;
-  }
-  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* context,
-                                                 torch::autograd::variable_list gradients) {
-    auto* sum = reinterpret_cast<CrossRankSum*>(context->saved_data["sum"].toInt());
-    torch::Tensor total = gradients[0].contiguous().clone();
-    sum->sum_in_place(total);
-    return {total, torch::Tensor()};
-  }
-};
-
-}  // namespace
-
-CrossRankSum* batch_statistics_sum() { return g_batch_statistics_sum; }
-
-BatchStatisticsSumScope::BatchStatisticsSumScope(CrossRankSum* sum) : previous_(g_batch_statistics_sum) {
-  g_batch_statistics_sum = sum;
-}
-BatchStatisticsSumScope::~BatchStatisticsSumScope() { g_batch_statistics_sum = previous_; }
-
-torch::Tensor sum_over_ranks(const torch::Tensor& local, CrossRankSum& sum) {
-  return SumOverRanks::apply(local, &sum);
-}
-
 SyncedBatchNorm1dImpl::SyncedBatchNorm1dImpl(int64_t features) : features_(features) { reset(); }
 
 void SyncedBatchNorm1dImpl::reset() {
@@ -54,8 +18,8 @@ void SyncedBatchNorm1dImpl::pretty_print(std::ostream& stream) const {
 
 torch::Tensor SyncedBatchNorm1dImpl::forward(const torch::Tensor& input) {
   TORCH_CHECK(input.dim() == 2 || input.dim() == 3, "SyncedBatchNorm1d: expected 2-D or 3-D input (got ", input.dim(), "-D)");
-  CrossRankSum* sum = batch_statistics_sum();
-  if (!is_training() || sum == nullptr) {
+  BatchShards* shards = batch_shards();
+  if (!is_training() || shards == nullptr) {
     // What torch::nn::BatchNorm1d does, step for step.
     if (is_training()) num_batches_tracked += 1;
     return torch::nn::functional::detail::batch_norm(input, running_mean, running_var, weight, bias, is_training(),
@@ -65,11 +29,11 @@ torch::Tensor SyncedBatchNorm1dImpl::forward(const torch::Tensor& input) {
   const std::vector<int64_t> axes = input.dim() == 3 ? std::vector<int64_t>{0, 2} : std::vector<int64_t>{0};
   auto per_channel = [&](const torch::Tensor& t) { return input.dim() == 3 ? t.view({1, features_, 1}) : t.view({1, features_}); };
   // Every rank holds an equal shard (the trainer refuses a batch that does not divide).
-  const double n = double(input.numel() / features_) * sum->ranks();
+  const double n = double(input.numel() / features_) * shards->ranks();
   // One exchange per pass: Σx and Σx² together. Summed in float64, E[x²] − E[x]² keeps the
   // variance as accurate as one process's two-pass float32 one.
   const torch::Tensor x = input.to(torch::kFloat64);
-  const torch::Tensor sums = sum_over_ranks(torch::cat({x.sum(axes), x.pow(2).sum(axes)}), *sum);
+  const torch::Tensor sums = sum_over_ranks(torch::cat({x.sum(axes), x.pow(2).sum(axes)}), *shards);
   const torch::Tensor mean64 = sums.narrow(0, 0, features_) / n;
   const torch::Tensor variance64 = (sums.narrow(0, features_, features_) / n - mean64.pow(2)).clamp_min(0);
   const torch::Tensor mean = mean64.to(input.scalar_type()), variance = variance64.to(input.scalar_type());

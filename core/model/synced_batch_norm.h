@@ -7,33 +7,9 @@
 #include <ostream>
 #include <torch/torch.h>
 
+#include "core/model/batch_shards.h"
+
 namespace gesturegen {
-
-// Sums a tensor over every rank of the run, in place (data_parallel.h implements it). Every
-// rank must call it the same number of times in the same order.
-class CrossRankSum {
- public:
-  virtual ~CrossRankSum() = default;
-  virtual void sum_in_place(torch::Tensor& tensor) = 0;
-  virtual int ranks() const = 0;  // how many ranks hold an equal share of the batch
-};
-
-// The run's CrossRankSum while a data-parallel training runs in this process; nullptr otherwise.
-CrossRankSum* batch_statistics_sum();
-// Sets it for the lifetime of the guard.
-class BatchStatisticsSumScope {
- public:
-  explicit BatchStatisticsSumScope(CrossRankSum* sum);
-  ~BatchStatisticsSumScope();
-  BatchStatisticsSumScope(const BatchStatisticsSumScope&) = delete;
-  BatchStatisticsSumScope& operator=(const BatchStatisticsSumScope&) = delete;
-
- private:
-  CrossRankSum* previous_;
-};
-
-// Σ over ranks of `local`; its gradient is Σ over ranks of the output's gradient.
-torch::Tensor sum_over_ranks(const torch::Tensor& local, CrossRankSum& sum);
 
 // torch::nn::BatchNorm1d's parameters and buffers under its names (weight, bias, running_mean,
 // running_var, num_batches_tracked), its defaults (momentum 0.1, eps 1e-5) and, unsynchronised,

@@ -2,6 +2,8 @@
 
 #include "core/data/dataset.h"
 #include "core/model/audio_encoder.h"
+#include "core/model/batch_draws.h"
+#include "core/model/batch_dropout_layers.h"
 #include "core/skeleton/ted10.h"
 #include "core/text/word_token.h"
 #include "core/model/synced_batch_norm.h"
@@ -25,8 +27,8 @@ class TemporalBlockImpl : public nn::Module {
     auto conv = [&](int64_t from) {
       return nn::Conv1d(nn::Conv1dOptions(from, out, kernel).dilation(dilation).padding(padding));
     };
-    body_ = register_module("body", nn::Sequential(conv(in), nn::ReLU(), nn::Dropout(dropout),
-                                                   conv(out), nn::ReLU(), nn::Dropout(dropout)));
+    body_ = register_module("body", nn::Sequential(conv(in), nn::ReLU(), BatchDropout(dropout),
+                                                   conv(out), nn::ReLU(), BatchDropout(dropout)));
     if (in != out) shortcut_ = register_module("shortcut", nn::Conv1d(nn::Conv1dOptions(in, out, 1)));
   }
   torch::Tensor forward(const torch::Tensor& x) {
@@ -85,7 +87,7 @@ TrimodalBaselineImpl::Speaker TrimodalBaselineImpl::encode_speaker(const torch::
   auto embedded = speakers_->forward(torch::where(known, speaker, torch::zeros_like(speaker)));
   Speaker out;
   auto mu = speaker_mu_->forward(embedded), log_variance = speaker_log_variance_->forward(embedded);
-  auto z = sample ? mu + torch::exp(0.5 * log_variance) * torch::randn_like(mu) : mu;
+  auto z = sample ? mu + torch::exp(0.5 * log_variance) * batch_randn_like(mu) : mu;
   // The average training speaker, for unknown speakers (a plain mean before any training).
   auto all_mu = speaker_mu_->forward(speakers_->weight);                       // count × S
   auto frequency = speaker_frequency_.sum().item<double>() > 0 ? speaker_frequency_ : torch::ones_like(speaker_frequency_);
@@ -101,7 +103,7 @@ torch::Tensor TrimodalBaselineImpl::decode(const SegmentInputs& inputs, const to
   const int64_t batch = inputs.audio.size(0);
   auto speaker = speaker_z.unsqueeze(1).expand({batch, kSegmentFrames, speaker_z.size(1)});
   auto per_frame = torch::cat({seed_track(inputs), encode_audio(inputs.audio), encode_text(inputs.word_tokens), speaker}, 2);
-  auto [out, state] = decoder_->forward(per_frame);
+  auto [out, state] = gru_with_batch_dropout(decoder_, per_frame);
   return output_->forward(sum_directions(out, config_.hidden));
 }
 

@@ -19,7 +19,7 @@
 #include <torch/torch.h>
 
 #include "core/common/rank_layout.h"
-#include "core/model/synced_batch_norm.h"
+#include "core/model/batch_shards.h"
 
 namespace gesturegen {
 
@@ -28,7 +28,7 @@ class RankLost : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class DataParallelGroup : public CrossRankSum {
+class DataParallelGroup : public BatchShards {
  public:
   // Joins the run; rank 0 waits up to `timeout` for every other rank to arrive, the others
   // as long for rank 0's store. Throws RankLost when the rendezvous fails.
@@ -37,7 +37,7 @@ class DataParallelGroup : public CrossRankSum {
   DataParallelGroup(const DataParallelGroup&) = delete;
   DataParallelGroup& operator=(const DataParallelGroup&) = delete;
 
-  int rank() const { return layout_.rank; }
+  int rank() const override { return layout_.rank; }
   int world() const { return layout_.world; }
   const RankLayout& layout() const { return layout_; }
 

@@ -238,7 +238,7 @@ TrainResult train_model(const ModelConfig& requested, const Dataset& stored_data
     shard_size = batch_size / world;
     shard_begin = shard_size * options.ranks.rank;
   }
-  const BatchStatisticsSumScope synced_batch_norm(group.get());
+  const BatchShardsScope global_batch_layers(group.get());
   const bool writes_run = !group || group->rank() == 0;
   std::ostream* const progress = writes_run ? options.progress : nullptr;
   if (group && options.progress)

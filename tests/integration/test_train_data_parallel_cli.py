@@ -49,6 +49,25 @@ def write_config(folder, **training):
     return path
 
 
+def dropout_config(folder, family):
+    """A tiny config of `family` whose networks drop out: the AST encoder's transformer, or a
+    baseline's GRUs (and the Trimodal's text TCN and speaker sample)."""
+    config = json.loads((SOURCE_DIR / "assets" / "configs" / "tiny.json").read_text())
+    config["name"] = f"tiny-{family}-dropout"
+    config["training"].update(pose_ae_epochs=1, gan_epochs=2, adversarial_start_epoch=0)
+    if family == "ast":
+        config["generator"]["backbone"] = "ast"
+        config["generator"]["ast"].update(layers=2, dropout=0.3)
+    else:
+        config["family"] = family
+        config["dictionary"] = {"enabled": False}
+        config["baseline"] = {"hidden": 16, "layers": 2, "dropout": 0.3, "word_embedding_dims": 16,
+                              "text_channels": 16, "text_levels": 2, "embedding_dims": 8}
+    path = folder / f"{family}.json"
+    path.write_text(json.dumps(config))
+    return path
+
+
 def tensors(path):
     """The network tensors of a safetensors file, read with the format's own layout."""
     raw = pathlib.Path(path).read_bytes()
@@ -115,17 +134,20 @@ class DataParallelTraining(unittest.TestCase):
     def train(self, config, dataset, out, *extra):
         return run_cli("train", "--config", config, "--data", dataset, "--out", self.dir / out, *extra)
 
+    def assert_same_first_steps(self, one, two, what):
+        """The first two steps of two runs' batch lines: the same forward pass over the global
+        batch, then the same update (averaged gradients, global batch-norm statistics). Later
+        steps drift apart as two thread counts of one process do."""
+        for x, y in zip(one[:2], two[:2]):
+            for key, value in x.items():
+                if isinstance(value, float):
+                    self.assertAlmostEqual(y[key], value, delta=1e-5 * max(1.0, abs(value)), msg=f"{what} {key}")
+
     def assert_same_training(self, one, two, threads_twin, stage):
         """Rank-parallel run `two` against one-process run `one` (and its twin on 2 threads)."""
         a, b = batch_lines(self.dir / one), batch_lines(self.dir / two)
         self.assertEqual(len(a), len(b))
-        # The first two steps: the same forward pass over the global batch, then the same update
-        # (averaged gradients, global batch-norm statistics). Later steps drift apart as two
-        # thread counts of one process do.
-        for x, y in zip(a[:2], b[:2]):
-            for key, value in x.items():
-                if isinstance(value, float):
-                    self.assertAlmostEqual(y[key], value, delta=1e-5 * max(1.0, abs(value)), msg=f"{stage} {key}")
+        self.assert_same_first_steps(a, b, stage)
         model = "checkpoint.safetensors" if stage == "pose-ae" else "model.safetensors"
         single, ranks = tensors(self.dir / one / model), tensors(self.dir / two / model)
         self.assertEqual(sorted(single), sorted(ranks))
@@ -162,6 +184,21 @@ class DataParallelTraining(unittest.TestCase):
         self.train(config, small, "gan_two", "--init-pose-autoencoder", start, "--nproc", 2)
         self.train(config, small, "gan_twin", "--init-pose-autoencoder", start, "--threads", 2)
         self.assert_same_training("gan_one", "gan_two", "gan_twin", "gan")
+
+    def test_dropout_follows_the_rows_not_the_ranks(self):
+        # Every dropout mask (and the Trimodal's speaker sample) is drawn for the global batch:
+        # two ranks see the numbers one process sees, so their first GAN steps agree as closely
+        # as the dropout-free model's do. Drawn per rank, the masks would differ at once.
+        for family in ("ast", "trimodal", "seq2seq"):
+            with self.subTest(family=family):
+                config = dropout_config(self.dir, family)
+                self.train(config, data("small"), f"{family}_one", "--threads", 1)
+                self.train(config, data("small"), f"{family}_two", "--nproc", 2)
+                one = [line for line in batch_lines(self.dir / f"{family}_one") if line["stage"] == "gan"]
+                two = [line for line in batch_lines(self.dir / f"{family}_two") if line["stage"] == "gan"]
+                self.assertEqual(len(one), 2)
+                self.assertEqual(len(two), 2)
+                self.assert_same_first_steps(one, two, family)
 
     def test_torchrun_variables_make_the_same_run_as_nproc(self):
         config = write_config(self.dir, pose_ae_epochs=1, gan_epochs=2, adversarial_start_epoch=0)

@@ -14,7 +14,7 @@ using namespace gesturegen;
 namespace {
 
 // Two threads playing two ranks: each call returns the sum of both threads' tensors.
-class TwoThreadSum : public CrossRankSum {
+class TwoThreadSum : public BatchShards {
  public:
   void sum_in_place(torch::Tensor& tensor) override {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -30,6 +30,8 @@ class TwoThreadSum : public CrossRankSum {
     tensor.copy_(result_);
   }
   int ranks() const override { return 2; }
+  int rank() const override { return rank_of_this_thread; }
+  static thread_local int rank_of_this_thread;
 
  private:
   std::mutex mutex_;
@@ -38,6 +40,7 @@ class TwoThreadSum : public CrossRankSum {
   int64_t generation_ = 0;
   torch::Tensor pending_, result_;
 };
+thread_local int TwoThreadSum::rank_of_this_thread = 0;
 
 void expect_near(const torch::Tensor& a, const torch::Tensor& b, double tolerance, const char* what) {
   ASSERT_EQ(a.sizes(), b.sizes()) << what;
@@ -56,11 +59,12 @@ void check_two_ranks_match_the_whole_batch(std::vector<int64_t> shape) {
   (y_whole * readout).sum().backward();
 
   TwoThreadSum sum;
-  const BatchStatisticsSumScope scope(&sum);
+  const BatchShardsScope scope(&sum);
   SyncedBatchNorm1d ranks[2] = {SyncedBatchNorm1d(channels), SyncedBatchNorm1d(channels)};
   torch::Tensor y[2], x_grad[2];
   const int64_t half = shape[0] / 2;
   auto run = [&](int r) {
+    TwoThreadSum::rank_of_this_thread = r;
     ranks[r]->train();
     torch::Tensor x_r = x.narrow(0, r * half, half).clone().requires_grad_(true);
     y[r] = ranks[r]->forward(x_r);
@@ -112,11 +116,12 @@ TEST(SyncedBatchNorm, TwoRanksOfSequencesMatchTheWholeBatch) { check_two_ranks_m
 TEST(SyncedBatchNorm, TwoRanksOfVectorsMatchTheWholeBatch) { check_two_ranks_match_the_whole_batch({6, 5}); }
 
 TEST(SyncedBatchNorm, EvalModeNeverCallsTheRanks) {
-  struct Refusing : CrossRankSum {
+  struct Refusing : BatchShards {
     void sum_in_place(torch::Tensor&) override { FAIL() << "eval mode must not exchange statistics"; }
     int ranks() const override { return 2; }
+    int rank() const override { return 0; }
   } refusing;
-  const BatchStatisticsSumScope scope(&refusing);
+  const BatchShardsScope scope(&refusing);
   SyncedBatchNorm1d synced(3);
   synced->eval();
   EXPECT_EQ(synced->forward(torch::ones({2, 3, 4})).sizes(), (std::vector<int64_t>{2, 3, 4}));

@@ -1,8 +1,7 @@
 #include "core/common/rank_layout.h"
 
-#include <charconv>
-
 #include "core/common/input_error.h"
+#include "core/common/whole_number.h"
 
 namespace gesturegen {
 
@@ -11,10 +10,9 @@ namespace {
 int integer_variable(const EnvironmentLookup& lookup, const char* name, int minimum, int maximum) {
   const char* text = lookup(name);
   const std::string value = text ? text : "";
-  int number = 0;
-  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-  if (value.empty() || error != std::errc() || end != value.data() + value.size())
-    throw InputError("environment", name, "is '" + value + "', not a whole number");
+  const std::optional<int> parsed = whole_number(value);
+  if (!parsed) throw InputError("environment", name, "is '" + value + "', not a whole number");
+  const int number = *parsed;
   if (number < minimum || number > maximum)
     throw InputError("environment", name,
                      "is " + value + "; it must be " + std::to_string(minimum) + " to " + std::to_string(maximum));

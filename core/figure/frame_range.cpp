@@ -1,8 +1,7 @@
 #include "core/figure/frame_range.h"
 
-#include <charconv>
-
 #include "core/common/input_error.h"
+#include "core/common/whole_number.h"
 
 namespace gesturegen::figure {
 
@@ -15,11 +14,9 @@ std::vector<int> FrameRange::frames() const {
 namespace {
 
 int parse_int(std::string_view part, const std::string& source, std::string_view whole) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-  if (part.empty() || error != std::errc() || end != part.data() + part.size())
-    throw InputError(source, "", "'" + std::string(whole) + "' is not a:b or a:b:step with whole numbers");
-  return value;
+  const std::optional<int> value = whole_number(part);
+  if (!value) throw InputError(source, "", "'" + std::string(whole) + "' is not a:b or a:b:step with whole numbers");
+  return *value;
 }
 
 }  // namespace

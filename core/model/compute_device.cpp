@@ -1,8 +1,7 @@
 #include "core/model/compute_device.h"
 
-#include <charconv>
-
 #include "core/common/input_error.h"
+#include "core/common/whole_number.h"
 
 namespace gesturegen {
 
@@ -11,12 +10,10 @@ torch::Device compute_device(const std::string& name) {
   int index = 0;
   if (name != "cuda") {
     const std::string prefix = "cuda:";
-    const char* first = name.data() + prefix.size();
-    const char* last = name.data() + name.size();
-    const auto [end, error] = name.rfind(prefix, 0) == 0 ? std::from_chars(first, last, index)
-                                                         : std::from_chars_result{first, std::errc::invalid_argument};
-    if (error != std::errc() || end != last || first == last || index < 0)
-      throw InputError("--device", "", "is '" + name + "'; use cpu, cuda or cuda:N");
+    const std::optional<int> given = name.rfind(prefix, 0) == 0 ? whole_number(std::string_view(name).substr(prefix.size()))
+                                                                : std::nullopt;
+    if (!given || *given < 0) throw InputError("--device", "", "is '" + name + "'; use cpu, cuda or cuda:N");
+    index = *given;
   }
   if (!torch::cuda::is_available())
     throw InputError("--device", "",

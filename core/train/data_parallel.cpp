@@ -8,6 +8,8 @@
 
 #include <cstdlib>
 
+#include "core/text/fnv1a_hash.h"
+
 namespace gesturegen {
 
 struct DataParallelGroup::Backend {
@@ -146,12 +148,10 @@ std::map<std::string, double> DataParallelGroup::take_collective_seconds() {
 }
 
 uint64_t bytes_fingerprint(const std::vector<torch::Tensor>& tensors) {
-  uint64_t hash = 1469598103934665603ull;
+  uint64_t hash = kFnv1a64OffsetBasis;
   for (const auto& tensor : tensors) {
     const torch::Tensor bytes = tensor.detach().to(torch::kCPU).contiguous();
-    const auto* data = static_cast<const unsigned char*>(bytes.data_ptr());
-    for (size_t i = 0, n = size_t(bytes.numel()) * bytes.element_size(); i < n; ++i)
-      hash = (hash ^ data[i]) * 1099511628211ull;
+    hash = fnv1a_64({static_cast<const char*>(bytes.data_ptr()), size_t(bytes.numel()) * bytes.element_size()}, hash);
   }
   return hash;
 }

@@ -69,7 +69,7 @@ class DataParallelGroup : public BatchShards {
   std::map<std::string, double> collective_seconds_;
 };
 
-// A 64-bit FNV-1a hash of the tensors' bytes: equal on two ranks exactly when their bytes are
+// The 64-bit FNV-1a hash (fnv1a_hash.h) of the tensors' bytes: equal on two ranks exactly when their bytes are
 // (up to a hash collision), for checking that every rank holds the same weights and memory.
 uint64_t bytes_fingerprint(const std::vector<torch::Tensor>& tensors);
 

@@ -76,22 +76,26 @@ double mean_abs_error_on(GestureNetwork& network, const Dataset& data, Split spl
   return count ? sum / double(count) : -1;
 }
 
+namespace {
+
+// The batch with `change` applied to each of its defined tensors.
+SegmentBatch with_each_tensor(SegmentBatch batch, const std::function<torch::Tensor(const torch::Tensor&)>& change) {
+  for (torch::Tensor* tensor : {&batch.poses, &batch.segment, &batch.clip})
+    if (tensor->defined()) *tensor = change(*tensor);
+  batch.inputs = gesturegen::with_each_tensor(batch.inputs, change);
+  return batch;
+}
+
+}  // namespace
+
 SegmentBatch rows_of(const SegmentBatch& batch, int64_t begin, int64_t count) {
-  auto rows = [&](const torch::Tensor& t) { return t.defined() ? t.narrow(0, begin, count) : t; };
-  SegmentBatch shard;
-  shard.poses = rows(batch.poses);
-  shard.segment = rows(batch.segment);
-  shard.clip = rows(batch.clip);
+  SegmentBatch shard = with_each_tensor(batch, [&](const torch::Tensor& t) { return t.narrow(0, begin, count); });
   shard.words.assign(batch.words.begin() + begin, batch.words.begin() + begin + count);
-  shard.inputs = with_each_tensor(batch.inputs, rows);
   return shard;
 }
 
 SegmentBatch on_device(SegmentBatch batch, torch::Device device) {
-  auto move = [&](const torch::Tensor& t) { return t.defined() ? t.to(device) : t; };
-  batch.poses = move(batch.poses), batch.segment = move(batch.segment), batch.clip = move(batch.clip);
-  batch.inputs = with_each_tensor(batch.inputs, move);
-  return batch;
+  return with_each_tensor(std::move(batch), [&](const torch::Tensor& t) { return t.to(device); });
 }
 
 }  // namespace gesturegen

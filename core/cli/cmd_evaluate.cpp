@@ -59,8 +59,8 @@ void print_summary(const nlohmann::json& report) {
                report["seconds"].get<double>(), report["segments_per_s"].get<double>(),
                report["memory"].get<std::string>());
   else
-    fmt::print("{} clips ({} frames) generated long-form in {:.2f} s\n", report["clips"].get<int>(),
-               report["frames"].get<int64_t>(), report["seconds"].get<double>());
+    fmt::print("{} clips ({} frames) generated long-form in {:.2f} s, memory {}\n", report["clips"].get<int>(),
+               report["frames"].get<int64_t>(), report["seconds"].get<double>(), report["memory"].get<std::string>());
   if (report.contains("fgd"))
     fmt::print("e_syn {:.5f}   FGD {}   joint MAE {:.5f}\n", g["e_syn"].get<double>(),
                number_or_na(report["fgd"], "{:.4f}"), report["joint_mae"].get<double>());
@@ -97,27 +97,38 @@ void add_evaluate_command(CLI::App& app) {
   sub->add_option("--data", options->data, "Dataset folder (gesturegen dataset build)");
   sub->add_option("--corpus", options->corpus,
                   "Corpus folder (gesturegen corpus synth, or any dataset source form): long-form");
-  sub->add_option("--split", options->split, "train, val, test (default) or all (--data)");
+  // The options only one mode reads; the other refuses them (a silently ignored option gives a
+  // report the user did not ask for).
+  CLI::Option* split = sub->add_option("--split", options->split, "train, val, test (default) or all (--data)");
   sub->add_option("--threshold", options->thresholds, "Angle threshold δ in degrees; repeat for several (default 90 and 120)");
   sub->add_option("--out", options->out, "Report to write (JSON)")->required();
   sub->add_option("--save-clips", options->save_clips,
                   "Folder for the clips: SPLIT-INDEX.generated/.reference.clip.json per segment (--data),\n"
                   "NAME.generated.clip.json per clip (--corpus)");
-  sub->add_option("--feature-model", options->feature_model,
+  CLI::Option* feature_model = sub->add_option("--feature-model", options->feature_model,
                   "Model whose pose autoencoder gives FGD's features (default: the evaluated model's own); "
                   "use one model for every system you compare (--data)");
-  sub->add_option("--batch-size", options->batch_size, "Segments per forward pass (default 64)")->check(CLI::PositiveNumber);
+  CLI::Option* batch_size =
+      sub->add_option("--batch-size", options->batch_size, "Segments per forward pass (default 64) (--data)")
+          ->check(CLI::PositiveNumber);
   sub->add_option("--memory", options->memory,
-                  "normal (default), shuffled (each segment gets the value retrieved for a segment of another clip)\n"
-                  "or zeroed (a zero value): does the generator use the dictionary? (--data)");
-  sub->add_option("--provenance", options->provenance,
-                  "Folder of the clips' NAME.clip.json with gesture provenance (default: the dataset's source folder)");
-  sub->add_option("--max-clips", options->max_clips, "Only the first N clips of the corpus (--corpus)");
+                  "normal (default), shuffled (each segment (--data) or long-form unit (--corpus) gets the value\n"
+                  "retrieved for one of another clip) or zeroed (a zero value): does the generator use the dictionary?");
+  CLI::Option* provenance = sub->add_option(
+      "--provenance", options->provenance,
+      "Folder of the clips' NAME.clip.json with gesture provenance (default: the dataset's source folder) (--data)");
+  CLI::Option* max_clips = sub->add_option("--max-clips", options->max_clips, "Only the first N clips of the corpus (--corpus)");
   add_device_option(sub, options->device);
 #if defined(GESTUREGEN_HAVE_MODEL)
-  sub->callback([options] {
+  sub->callback([options, split, feature_model, batch_size, provenance, max_clips] {
     if (options->data.empty() == options->corpus.empty())
       throw InputError("arguments", "--data/--corpus", "give exactly one: a dataset folder or a corpus folder");
+    const char* mode = options->corpus.empty() ? "--data" : "--corpus";
+    const std::vector<CLI::Option*> unused = options->corpus.empty() ? std::vector<CLI::Option*>{max_clips}
+                                                                     : std::vector<CLI::Option*>{split, feature_model, batch_size, provenance};
+    for (const CLI::Option* option : unused)
+      if (option->count() > 0)
+        throw InputError("arguments", option->get_name(), std::string("is not read by ") + mode + " evaluation; leave it out");
     const std::filesystem::path model = options->model.empty() ? networks().default_model_path() : std::filesystem::path(options->model);
     nlohmann::json report;
     if (!options->corpus.empty()) {
@@ -126,6 +137,7 @@ void add_evaluate_command(CLI::App& app) {
       evaluation.save_clips = options->save_clips;
       evaluation.max_clips = options->max_clips;
       evaluation.device = options->device;
+      evaluation.memory = parse_memory(options->memory);
       report = networks().corpus_evaluation_to_json(networks().evaluate_corpus(model, options->corpus, evaluation));
       report["corpus"] = options->corpus;
     } else {

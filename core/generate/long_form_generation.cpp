@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "core/audio/audio_io.h"
 #include "core/audio/log_mel.h"
@@ -21,13 +23,10 @@ int generated_frame_count(size_t sample_count) {
   return std::max(1, int(std::ceil(seconds * 15.0 - 1e-9)));
 }
 
-namespace {
 int unit_count(int frames) {
-  // Enough units that the last one reaches the final frame.
   if (frames <= kSegmentFrames) return 1;
   return 1 + int(std::ceil(double(frames - kSegmentFrames) / kGenerationStride));
 }
-}  // namespace
 
 float cross_fade_weight(int overlap_frame) {
   const float x = float(overlap_frame + 1) / float(kCrossFadeFrames + 1);
@@ -87,6 +86,52 @@ SegmentInputs all_unit_inputs(const std::vector<float>& samples, const LogMelSpe
   return in;
 }
 
+// How an input is cut into units: frame counts, and each unit's 34 words (one per frame).
+struct UnitPlan {
+  int frames = 0, units = 0;
+  int covered_frames = 0;  // what the units reach, past the end of the speech for the last one
+  std::vector<std::vector<std::string>> words;
+};
+
+UnitPlan plan_units(const GenerationInput& input) {
+  if (input.samples.empty()) throw InputError("audio", "", "is empty: there is no speech to gesture to");
+  UnitPlan plan;
+  plan.frames = generated_frame_count(input.samples.size());
+  plan.units = unit_count(plan.frames);
+  plan.covered_frames = (plan.units - 1) * kGenerationStride + kSegmentFrames;
+  const std::vector<std::string> words = words_per_frame(input.words, plan.covered_frames);
+  plan.words.resize(size_t(plan.units));
+  for (int u = 0; u < plan.units; ++u)
+    plan.words[size_t(u)].assign(words.begin() + u * kGenerationStride, words.begin() + u * kGenerationStride + kSegmentFrames);
+  return plan;
+}
+
+// Each unit's text feature (zeros for a network that reads none). Batched: every unit at once;
+// sequential: unit by unit at batch 1, as a lone unit is featurised.
+std::vector<TextFeature> unit_text_features(const ModelConfig& config, const TextFeaturiser& featuriser,
+                                            const UnitPlan& plan, bool batched) {
+  if (reads_text_features(config) && to_string(config.text_features) != featuriser.name())
+    throw InputError("model", "text_features",
+                     "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
+                         featuriser.name() + "\" features");
+  std::vector<TextFeature> features(size_t(plan.units), TextFeature{});
+  if (!reads_text_features(config)) return features;
+  if (batched) return featuriser.featurise_all(plan.words);
+  for (int u = 0; u < plan.units; ++u) features[size_t(u)] = featuriser.featurise(plan.words[size_t(u)]);
+  return features;
+}
+
+// Gives `in` the memory ablation's rows when `input` has them (a row per unit, checked).
+void attach_memory_override(SegmentInputs& in, const GenerationInput& input, int64_t units) {
+  if (!input.value_override.defined()) return;
+  if (input.value_override.size(0) != units ||
+      (input.value_words_override.defined() && input.value_words_override.size(0) != units))
+    throw std::invalid_argument("generate_gestures: the memory override has " + std::to_string(input.value_override.size(0)) +
+                                " rows for " + std::to_string(units) + " units");
+  in.value_override = input.value_override;
+  in.value_words_override = input.value_words_override;
+}
+
 // Unit u's row of every input, copied into tensors of its own (batch 1, as a lone unit's are).
 SegmentInputs unit_row(const SegmentInputs& all, int u) {
   SegmentInputs in;
@@ -98,6 +143,8 @@ SegmentInputs unit_row(const SegmentInputs& all, int u) {
   in.seed = all.seed.narrow(0, u, 1).clone();
   in.seed_mask = all.seed_mask.narrow(0, u, 1).clone();
   if (all.word_features.defined()) in.word_features = all.word_features.narrow(0, u, 1).clone();
+  if (all.value_override.defined()) in.value_override = all.value_override.narrow(0, u, 1).clone();
+  if (all.value_words_override.defined()) in.value_words_override = all.value_words_override.narrow(0, u, 1).clone();
   return in;
 }
 
@@ -116,42 +163,42 @@ PoseSequence to_pose_sequence(const torch::Tensor& poses /* 1 × 34 × 27, conti
 
 }  // namespace
 
+DictionaryLookup read_unit_memory(GestureNetwork& network, const GenerationInput& input,
+                                  const TextFeaturiser& featuriser) {
+  if (!network->dictionary()) throw std::invalid_argument("read_unit_memory: the network has no dictionary");
+  const UnitPlan plan = plan_units(input);
+  const std::vector<TextFeature> features = unit_text_features(network->config(), featuriser, plan, true);
+  torch::Tensor x = torch::empty({plan.units, kTextFeatureDims});
+  for (int u = 0; u < plan.units; ++u)
+    std::memcpy(x[u].data_ptr<float>(), features[size_t(u)].data(), sizeof(float) * kTextFeatureDims);
+  torch::NoGradGuard no_grad;
+  network->eval();
+  return network->dictionary()->lookup(x.to(device_of(*network)));
+}
+
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input, const TextFeaturiser& featuriser,
                                UnitSchedule schedule) {
-  if (input.samples.empty()) throw InputError("audio", "", "is empty: there is no speech to gesture to");
-  const int frames = generated_frame_count(input.samples.size());
-  const int units = unit_count(frames);
+  const UnitPlan plan = plan_units(input);
+  const int frames = plan.frames, units = plan.units, covered_frames = plan.covered_frames;
   // Pad the audio with silence to cover the last unit's window, so every unit's mel slice is
   // real spectrogram (the dataset builder pads past a clip's end by mirroring; silence is the
   // honest answer for speech that has ended).
-  const int covered_frames = (units - 1) * kGenerationStride + kSegmentFrames;
   std::vector<float> samples = input.samples;
   samples.resize(std::max(samples.size(), size_t(std::ceil(covered_frames / 15.0 * kModelSampleRate))), 0.f);
   const LogMelSpectrogram clip_mel = log_mel(samples);
-  const std::vector<std::string> words = words_per_frame(input.words, covered_frames);
+  const std::vector<std::vector<std::string>>& unit_words = plan.words;
 
   const ModelConfig& config = network->config();
-  std::vector<std::vector<std::string>> unit_words(static_cast<size_t>(units));
-  for (int u = 0; u < units; ++u)
-    unit_words[size_t(u)].assign(words.begin() + u * kGenerationStride, words.begin() + u * kGenerationStride + kSegmentFrames);
-  if (reads_text_features(config) && to_string(config.text_features) != featuriser.name())
-    throw InputError("model", "text_features",
-                     "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
-                         featuriser.name() + "\" features");
   // The text side: batched, every unit's text feature and per-frame word features at once (they
-  // do not depend on the seeds chained below); sequential, unit by unit at batch 1, as a lone
-  // unit is featurised.
+  // do not depend on the seeds chained below); sequential, unit by unit at batch 1.
   const bool batched = schedule == UnitSchedule::Batched;
-  std::vector<TextFeature> text_features(static_cast<size_t>(units), TextFeature{});
-  if (reads_text_features(config)) {
-    if (batched) text_features = featuriser.featurise_all(unit_words);
-    else for (int u = 0; u < units; ++u) text_features[size_t(u)] = featuriser.featurise(unit_words[size_t(u)]);
-  }
+  const std::vector<TextFeature> text_features = unit_text_features(config, featuriser, plan, batched);
 
   torch::NoGradGuard no_grad;
   network->eval();
   const int64_t seed_frames = config.generator.seed_frames;
   SegmentInputs all = all_unit_inputs(samples, clip_mel, unit_words, text_features, covered_frames, seed_frames);
+  attach_memory_override(all, input, units);
   if (config.generator.word_feature_dims > 0) {
     const WordRetrieval retrieval = word_retrieval_of(config);
     if (batched) {

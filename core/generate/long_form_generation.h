@@ -46,7 +46,14 @@ enum class UnitSchedule { Batched, Sequential };
 struct GenerationInput {
   std::vector<float> samples;     // 16 kHz mono speech
   Transcript words;               // may be empty: the text side then sees pads only
+  // The memory ablation (evaluate --memory, memory_readout.h): given to the generator INSTEAD of
+  // each unit's own dictionary read — units × value_dims values and units × 34 int64 word tokens
+  // (a row per unit, unit_count rows). Undefined: the units' own reads.
+  torch::Tensor value_override, value_words_override;
 };
+
+// Units of 34 frames at stride 30 that cover `frames` frames: the last one reaches the final frame.
+int unit_count(int frames);
 
 // Frames generated for `sample_count` samples at 16 kHz: ceil(duration · 15), at least 1.
 int generated_frame_count(size_t sample_count);
@@ -56,6 +63,12 @@ int generated_frame_count(size_t sample_count);
 // (core/train/text_featuriser_choice.h); hashed for a network that reads none. Throws InputError
 // naming the config for a MiniLM model without MiniLM weights. Lives as long as the process.
 const TextFeaturiser& text_featuriser_for(const GestureNetwork& network);
+
+// What the dictionary returns for every unit of `input` (a row per unit), read exactly as
+// generate_gestures reads it (memory-gan with a dictionary only; never changes the memory).
+// Throws as generate_gestures does.
+DictionaryLookup read_unit_memory(GestureNetwork& network, const GenerationInput& input,
+                                  const TextFeaturiser& featuriser);
 
 // Throws InputError("audio", …) for empty audio, and for a featuriser that is not the one the
 // network was trained with (naming both).

@@ -4,8 +4,6 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
-#include <numeric>
-#include <random>
 
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
@@ -98,36 +96,7 @@ std::filesystem::path provenance_folder_of(const Dataset& data, const Evaluation
   return {};
 }
 
-// Shuffled readout: segment i gets the value retrieved for segment order[i], never one of its
-// own clip (where the split has another clip to take it from). Seeded, so reruns agree.
-std::vector<int64_t> cross_clip_permutation(const std::vector<int32_t>& clips) {
-  const int64_t n = int64_t(clips.size());
-  std::vector<int64_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937_64 rng(12345);
-  std::shuffle(order.begin(), order.end(), rng);
-  for (int64_t i = 0; i < n; ++i) {
-    if (clips[size_t(order[i])] != clips[size_t(i)]) continue;
-    for (int tries = 0; tries < 64; ++tries) {
-      const int64_t j = int64_t(rng() % uint64_t(n));
-      if (clips[size_t(order[j])] != clips[size_t(i)] && clips[size_t(order[i])] != clips[size_t(j)]) {
-        std::swap(order[i], order[j]);
-        break;
-      }
-    }
-  }
-  return order;
-}
-
 }  // namespace
-
-const char* memory_readout_name(MemoryReadout readout) {
-  switch (readout) {
-    case MemoryReadout::Shuffled: return "shuffled";
-    case MemoryReadout::Zeroed: return "zeroed";
-    default: return "normal";
-  }
-}
 
 nlohmann::json to_json(const EvaluationReport& report) {
   nlohmann::json out;
@@ -167,9 +136,7 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   const nlohmann::json model_provenance = {{"config", network->config().name}};
 
   // The memory readout: the values every segment retrieves, permuted across clips or zeroed.
-  if (options.memory != MemoryReadout::Normal && !network->dictionary())
-    throw InputError("arguments", "--memory", std::string("is ") + memory_readout_name(options.memory) +
-                                                  " but the model has no dictionary (" + network->config().name + ")");
+  check_memory_readout(options.memory, bool(network->dictionary()), network->config().name);
   // split → the N × latent values (and N × 34 words) given to the generator instead of its own reads
   std::map<Split, std::pair<torch::Tensor, torch::Tensor>> readout;
   if (options.memory != MemoryReadout::Normal) {

@@ -38,11 +38,9 @@
 #include "core/data/dataset.h"
 #include "core/metrics/diversity_metrics.h"
 #include "core/metrics/semantic_error.h"
+#include "core/train/memory_readout.h"
 
 namespace gesturegen {
-
-enum class MemoryReadout { Normal, Shuffled, Zeroed };
-const char* memory_readout_name(MemoryReadout readout);  // "normal", "shuffled", "zeroed"
 
 struct EvaluationOptions {
   std::vector<Split> splits = {Split::Test};         // several: their segments pooled ("all")

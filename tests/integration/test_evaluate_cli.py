@@ -2,8 +2,10 @@
 model: the report's numbers (the paper's metrics, the jitter ratio, the semantic error from the
 corpus's gesture provenance) equal their recomputation here (numpy, straight from the
 definitions) from the clips it saved; the ground truth scores e_syn = 0 against itself; the
-memory readouts change what the generator makes; the long-form corpus evaluation scores exactly
-what `gesturegen generate` makes; an empty split and a bad split name are refused.
+memory readouts change what the generator makes, per segment and long-form (where a shuffled unit
+takes the read of another clip's unit, each once); the long-form corpus evaluation scores exactly
+what `gesturegen generate` makes; an empty split, a bad split name and an option the mode does not
+read are refused.
 `gesturegen bench --quick` reports every measurement."""
 import json
 import pathlib
@@ -185,6 +187,60 @@ class Evaluate(unittest.TestCase):
         self.assertAlmostEqual(report["jitter_ratio"], np.mean(jitter["g"]) / np.mean(jitter["t"]), places=5)
         r = run_cli("evaluate", "--data", DATA_DIR, "--corpus", CORPUS_DIR, "--out", self.dir / "x.json", check=False)
         self.assertEqual(r.returncode, 2, r.stderr)
+
+    def test_long_form_memory_readouts_take_another_clips_reads_or_none(self):
+        clips_of, reports = {}, {}
+        for mode in ("normal", "shuffled", "zeroed"):
+            out, folder = self.dir / f"long-{mode}.json", self.dir / f"long-{mode}"
+            run_cli("evaluate", "--corpus", CORPUS_DIR, "--memory", mode, "--max-clips", "3", "--out", out,
+                    "--save-clips", folder)
+            reports[mode] = json.loads(out.read_text())
+            self.assertEqual(reports[mode]["memory"], mode)
+            clips_of[mode] = {p.name[:-len(".generated.clip.json")]: json.loads(p.read_text())
+                              for p in sorted(folder.glob("*.generated.clip.json"))}
+        names = sorted(clips_of["normal"])
+        self.assertEqual(len(names), 3)
+        self.assertNotIn("memory_readout", clips_of["normal"][names[0]]["provenance"])
+        # Shuffled: every unit of every clip takes the read of a unit of another clip, and the
+        # reads taken are exactly the units there are, each once (a permutation).
+        units, taken = [], []
+        for name in names:
+            readout = clips_of["shuffled"][name]["provenance"]["memory_readout"]
+            self.assertEqual(readout["mode"], "shuffled")
+            frames = len(clips_of["shuffled"][name]["dir_vecs"])
+            self.assertGreaterEqual(len(readout["units"]), 1 + max(0, int(np.ceil((frames - 34) / 30))))
+            self.assertEqual([u["unit"] for u in readout["units"]], list(range(len(readout["units"]))))
+            for u in readout["units"]:
+                self.assertNotEqual(u["from_clip"], name)
+                units.append((name, u["unit"]))
+                taken.append((u["from_clip"], u["from_unit"]))
+        self.assertEqual(sorted(units), sorted(taken))
+        for name in names:
+            self.assertEqual(clips_of["zeroed"][name]["provenance"]["memory_readout"], {"mode": "zeroed"})
+        # Each readout changes what the generator makes.
+        motion = {mode: np.concatenate([np.asarray(clips_of[mode][n]["dir_vecs"]) for n in names])
+                  for mode in clips_of}
+        self.assertFalse(np.allclose(motion["normal"], motion["shuffled"]))
+        self.assertFalse(np.allclose(motion["normal"], motion["zeroed"]))
+        # A corpus of one clip has no other clip to shuffle with.
+        r = run_cli("evaluate", "--corpus", CORPUS_DIR, "--memory", "shuffled", "--max-clips", "1",
+                    "--out", self.dir / "one.json", check=False)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--memory", r.stderr)
+        self.assertFalse((self.dir / "one.json").exists())
+
+    def test_an_option_the_mode_does_not_read_is_refused(self):
+        for mode, option in ((("--corpus", CORPUS_DIR), ("--split", "val")),
+                             (("--corpus", CORPUS_DIR), ("--batch-size", "8")),
+                             (("--corpus", CORPUS_DIR), ("--feature-model", DEMO_MODEL)),
+                             (("--corpus", CORPUS_DIR), ("--provenance", CORPUS_DIR)),
+                             (("--data", DATA_DIR), ("--max-clips", "2"))):
+            out = self.dir / "refused.json"
+            r = run_cli("evaluate", *mode, *option, "--out", out, check=False)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(option[0], r.stderr)
+            self.assertIn(f"not read by {mode[0]}", r.stderr)
+            self.assertFalse(out.exists())
 
     def test_fgd_of_a_model_measured_in_its_own_feature_space_is_the_default(self):
         a, b = self.dir / "a.json", self.dir / "b.json"

@@ -153,3 +153,46 @@ TEST(LongFormGeneration, TheDecodersLastFramesComeFromItsReachAlone) {
   EXPECT_TRUE(torch::allclose(last_frames(reach), whole.narrow(1, 34 - n, n), 1e-6, 1e-6));
   EXPECT_FALSE(torch::allclose(last_frames(reach - 1), whole.narrow(1, 34 - n, n), 1e-6, 1e-6));
 }
+
+namespace {
+GenerationInput worded_speech(double seconds) {
+  GenerationInput input;
+  input.samples = test::speechlike(seconds);
+  input.words = {{"so", 0.3, 0.5}, {"this", 0.6, 0.9}, {"is", 1.0, 1.2}, {"where", 2.4, 2.8}, {"we", 4.0, 4.2},
+                 {"start", 6.1, 6.7}, {"and", 8.8, 9.0}};
+  return input;
+}
+}  // namespace
+
+TEST(LongFormGeneration, HandingTheUnitsTheirOwnMemoryReadsGivesTheSameClip) {
+  // read_unit_memory reads exactly what generation reads, unit for unit: given back as the
+  // override (evaluate --memory), they change nothing, in either schedule.
+  ModelConfig config = tiny();
+  config.generator.retrieved_motion = true;  // the words of the read reach the decoder too
+  GestureNetwork net(config);
+  const HashedTextFeaturiser featuriser;
+  GenerationInput input = worded_speech(9.0);  // 135 frames → 5 units
+  const DictionaryLookup own = read_unit_memory(net, input, featuriser);
+  ASSERT_EQ(own.value.size(0), unit_count(135));
+  for (UnitSchedule schedule : {UnitSchedule::Batched, UnitSchedule::Sequential}) {
+    GenerationInput overridden = input;
+    overridden.value_override = own.value;
+    overridden.value_words_override = own.words;
+    const PoseSequence a = generate_gestures(net, input, featuriser, schedule);
+    const PoseSequence b = generate_gestures(net, overridden, featuriser, schedule);
+    EXPECT_TRUE(a.isApprox(b, 0.f)) << (schedule == UnitSchedule::Batched ? "batched" : "sequential");
+  }
+}
+
+TEST(LongFormGeneration, AnotherMemoryReadoutChangesTheClipAndAWrongRowCountIsRefused) {
+  GestureNetwork net(tiny());
+  const HashedTextFeaturiser featuriser;
+  GenerationInput input = worded_speech(9.0);
+  const DictionaryLookup own = read_unit_memory(net, input, featuriser);
+  torch::manual_seed(3);
+  GenerationInput other = input;
+  other.value_override = torch::randn_like(own.value);
+  EXPECT_FALSE(generate_gestures(net, input, featuriser).isApprox(generate_gestures(net, other, featuriser), 1e-5f));
+  other.value_override = torch::randn({own.value.size(0) - 1, own.value.size(1)});
+  EXPECT_THROW(generate_gestures(net, other, featuriser), std::invalid_argument);
+}

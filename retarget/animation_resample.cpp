@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "retarget/rotation_math.h"
+
 namespace gesturegen {
 
 JointAnimation resample_animation(const JointAnimation& animation, double fps) {
@@ -24,9 +26,8 @@ JointAnimation resample_animation(const JointAnimation& animation, double fps) {
     const float t = static_cast<float>(source - static_cast<double>(i));
     std::vector<Eigen::Quaternionf> row;
     for (size_t j = 0; j < animation.joints.size(); ++j) {
-      Eigen::Quaternionf q = animation.rotations[i][j].slerp(t, animation.rotations[next][j]).normalized();
-      if (!out.rotations.empty() && q.dot(out.rotations.back()[j]) < 0) q.coeffs() = -q.coeffs();
-      row.push_back(q);
+      const Eigen::Quaternionf q = animation.rotations[i][j].slerp(t, animation.rotations[next][j]).normalized();
+      row.push_back(out.rotations.empty() ? q : in_hemisphere_of(q, out.rotations.back()[j]));
     }
     out.rotations.push_back(std::move(row));
   }

@@ -8,6 +8,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "retarget/rotation_math.h"
 
 namespace gesturegen {
 
@@ -16,7 +17,6 @@ using Eigen::Vector3f;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 template <typename... Args>
 std::string format(const char* pattern, Args... args) {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/skeleton/bone_map.h"
+#include "retarget/rotation_math.h"
 
 namespace gesturegen {
 
@@ -26,7 +27,7 @@ struct JointSpec {
 
 // A-pose arm: from the shoulder, 40° below horizontal, slightly forward.
 Vector3f arm_point(float side, float along) {
-  const float angle = 40.0f * 3.14159265f / 180;
+  const float angle = 40.0f * static_cast<float>(kPi) / 180;
   return Vector3f(side * (0.175f + along * std::cos(angle)), 1.43f - along * std::sin(angle), -0.01f + 0.03f * along);
 }
 

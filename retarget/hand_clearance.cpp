@@ -5,6 +5,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "retarget/rotation_math.h"
+
 namespace gesturegen {
 
 using Eigen::Quaternionf;
@@ -209,12 +211,9 @@ HandClearanceReport HandClearance::apply(JointAnimation& animation) const {
     for (int side = 0; side < 2; ++side) turned = std::max(turned, clear_arm(side, torso, local, previous[side]));
     if (turned <= 0) continue;
     ++report.frames_adjusted;
-    report.largest_turn_deg = std::max(report.largest_turn_deg, turned * 180.0f / 3.14159265f);
-    for (size_t k = 0; k < animation.joints.size(); ++k) {
-      Quaternionf q = local[animation.joints[k]];
-      if (q.dot(animation.rotations[f][k]) < 0) q.coeffs() = -q.coeffs();  // keep the hemisphere
-      animation.rotations[f][k] = q;
-    }
+    report.largest_turn_deg = std::max(report.largest_turn_deg, turned * 180.0f / static_cast<float>(kPi));
+    for (size_t k = 0; k < animation.joints.size(); ++k)
+      animation.rotations[f][k] = in_hemisphere_of(local[animation.joints[k]], animation.rotations[f][k]);
   }
   return report;
 }

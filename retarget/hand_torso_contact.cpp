@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "retarget/rotation_math.h"
 #include "retarget/torso_volume.h"
 
 namespace gesturegen {
@@ -12,7 +13,6 @@ using Eigen::Vector3f;
 namespace {
 
 constexpr size_t kPointsPerPart = 64;
-constexpr double kPi = 3.14159265358979323846;
 
 // Solid angle of triangle (a, b, c) seen from the origin (van Oosterom & Strackee 1983).
 double solid_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {

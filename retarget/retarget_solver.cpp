@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/input_error.h"
+#include "retarget/rotation_math.h"
 
 namespace gesturegen {
 
@@ -20,9 +21,7 @@ constexpr float kHingeNoneDeg = 8.0f;
 constexpr float kHingeFullDeg = 25.0f;
 // A rest elbow bent less than this is treated as straight (its bend axis is noise).
 constexpr float kRestBendDeg = 10.0f;
-constexpr float kPi = 3.14159265358979f;
-
-float degrees(float radians) { return radians * 180.0f / kPi; }
+float degrees(float radians) { return radians * 180.0f / static_cast<float>(kPi); }
 
 Quaternionf rotation_of(const Eigen::Affine3f& transform) {
   return Quaternionf(transform.rotation()).normalized();
@@ -276,12 +275,9 @@ JointAnimation RetargetSolver::solve(const FramedPoses& poses) const {
     const std::vector<Quaternionf> local = solve_frame(poses, f);
     std::vector<Quaternionf> row;
     for (size_t k = 0; k < animated_.size(); ++k) {
-      Quaternionf q = local[animated_[k]];
-      // One hemisphere frame to frame: the sign nearest the previous frame's (or the rest's).
       const Quaternionf& previous =
           animation.rotations.empty() ? rig_.joints[animated_[k]].rest_rotation : animation.rotations.back()[k];
-      if (q.dot(previous) < 0) q.coeffs() = -q.coeffs();
-      row.push_back(q);
+      row.push_back(in_hemisphere_of(local[animated_[k]], previous));
     }
     animation.rotations.push_back(std::move(row));
   }

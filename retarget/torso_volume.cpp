@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
+
+#include "retarget/rotation_math.h"
 
 namespace gesturegen {
 
@@ -19,7 +22,7 @@ constexpr size_t kMinSliceVertices = 12;
 constexpr float kFallbackHalfWidth = 0.42f, kFallbackHalfDepth = 0.28f, kFallbackForward = 0.0f;
 constexpr float kFallbackBelowSpine = 0.45f;  // bottom of the torso below the spine joint, × spine→neck
 
-constexpr float kTwoPi = 6.28318530717958647f;
+constexpr float kTwoPi = 2 * static_cast<float>(kPi);
 
 // An ellipse's radius towards `angle` (from the first semi-axis).
 float ellipse_radius(float half_width, float half_depth, float angle) {
@@ -31,6 +34,175 @@ float percentile(std::vector<float> values, float q) {
   const size_t k = std::min(values.size() - 1, static_cast<size_t>(q * static_cast<float>(values.size() - 1) + 0.5f));
   std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
   return values[k];
+}
+
+// Rig world → the body frame of the retargeting (left, up, forward) about the spine joint, rest pose.
+struct BodyFrame {
+  Eigen::Matrix3f axes;  // columns left, up, forward
+  Vector3f origin;
+  Vector3f operator()(const Vector3f& p) const { return axes.transpose() * (p - origin); }
+};
+
+// A mesh vertex skinned mostly to a torso joint: where it is (body frame) and that joint.
+struct TorsoSample {
+  Vector3f q;
+  int joint;
+};
+
+std::vector<TorsoSample> torso_samples(const SkinnedMesh& mesh, const RetargetSolver& solver, const BodyFrame& body) {
+  std::vector<bool> is_torso(solver.rig().joints.size(), false);
+  for (int j : TorsoVolume::torso_joints(solver)) is_torso[j] = true;
+  std::vector<TorsoSample> samples;
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const int j = mesh.dominant_joint(v);
+    if (j >= 0 && is_torso[j]) samples.push_back({body(mesh.rest_positions[v]), j});
+  }
+  return samples;
+}
+
+// The torso's height range from its vertices, up to the neck at most.
+std::pair<float, float> mesh_height_range(const std::vector<TorsoSample>& samples, float neck_height) {
+  float low = samples[0].q.y(), high = low;
+  for (const TorsoSample& s : samples) {
+    low = std::min(low, s.q.y());
+    high = std::max(high, s.q.y());
+  }
+  return {low, std::min(high, neck_height)};
+}
+
+// The (left, forward) points of slice k's vertices, and per torso joint how many it carries.
+struct SliceVertices {
+  std::vector<Eigen::Vector2f> points;
+  std::map<int, int> votes;
+};
+
+SliceVertices slice_vertices(const std::vector<TorsoSample>& samples, int k, int slice_count, float low, float spacing) {
+  SliceVertices out;
+  for (const TorsoSample& s : samples) {
+    const int bin = std::clamp(static_cast<int>((s.q.y() - low) / spacing), 0, slice_count - 1);
+    if (bin != k) continue;
+    out.points.emplace_back(s.q.x(), s.q.z());
+    ++out.votes[s.joint];
+  }
+  return out;
+}
+
+// Each sector's farthest point from `centre`; -1 where a sector has none.
+std::array<float, TorsoSlice::kSectors> farthest_per_sector(const std::vector<Eigen::Vector2f>& points,
+                                                            const Eigen::Vector2f& centre) {
+  std::array<float, TorsoSlice::kSectors> radius;
+  radius.fill(-1);
+  for (const auto& p : points) {
+    const Eigen::Vector2f d = p - centre;
+    float angle = std::atan2(d.y(), d.x());
+    if (angle < 0) angle += kTwoPi;
+    const int sector = static_cast<int>(std::lround(angle / kTwoPi * TorsoSlice::kSectors)) % TorsoSlice::kSectors;
+    radius[sector] = std::max(radius[sector], d.norm());
+  }
+  return radius;
+}
+
+// Sectors without a vertex (radius ≤ 0), interpolated by angle between their nearest known
+// neighbours on each side. Needs at least one known sector.
+std::array<float, TorsoSlice::kSectors> fill_empty_sectors(const std::array<float, TorsoSlice::kSectors>& radius) {
+  constexpr int n = TorsoSlice::kSectors;
+  std::array<float, n> filled{};
+  for (int i = 0; i < n; ++i) {
+    if (radius[i] > 0) {
+      filled[i] = radius[i];
+      continue;
+    }
+    int before = 1, after = 1;  // distances to the nearest known sectors on each side
+    while (radius[(i - before + n) % n] <= 0) ++before;
+    while (radius[(i + after) % n] <= 0) ++after;
+    const float a = radius[(i - before + n) % n];
+    const float b = radius[(i + after) % n];
+    filled[i] = a + (b - a) * static_cast<float>(before) / static_cast<float>(before + after);
+  }
+  return filled;
+}
+
+// One pass of a circular [1 2 1] / 4 filter, never below a sector's own farthest vertex:
+// vertex-to-vertex noise would make the outline's slope, and so the push direction, jump
+// from sector to sector.
+std::array<float, TorsoSlice::kSectors> smooth_outline(const std::array<float, TorsoSlice::kSectors>& raw) {
+  constexpr int n = TorsoSlice::kSectors;
+  std::array<float, n> smooth{};
+  for (int i = 0; i < n; ++i)
+    smooth[i] = std::max(raw[i], 0.25f * raw[(i + n - 1) % n] + 0.5f * raw[i] + 0.25f * raw[(i + 1) % n]);
+  return smooth;
+}
+
+// Shapes `slice` around its vertices; false when they are too few (or cover under 3 sectors)
+// to give an outline.
+bool shape_slice_from_vertices(const SliceVertices& vertices, TorsoSlice& slice) {
+  const std::vector<Eigen::Vector2f>& points = vertices.points;
+  if (points.size() < kMinSliceVertices) return false;
+  std::vector<float> left, forward;
+  for (const auto& p : points) {
+    left.push_back(p.x());
+    forward.push_back(p.y());
+  }
+  slice.centre_left = 0.5f * (percentile(left, 0.03f) + percentile(left, 0.97f));
+  slice.centre_forward = 0.5f * (percentile(forward, 0.03f) + percentile(forward, 0.97f));
+  const std::array<float, TorsoSlice::kSectors> farthest =
+      farthest_per_sector(points, Eigen::Vector2f(slice.centre_left, slice.centre_forward));
+  int known = 0;
+  for (float r : farthest) known += r > 0 ? 1 : 0;
+  if (known < 3) return false;
+  slice.radius = smooth_outline(fill_empty_sectors(farthest));
+  slice.joint = std::max_element(vertices.votes.begin(), vertices.votes.end(),
+                                 [](auto& a, auto& b) { return a.second < b.second; })->first;
+  return true;
+}
+
+// Every slice from the vertices at its height; one with too few takes its nearest shaped
+// neighbour's outline (and joint), keeping its own height.
+void shape_slices_from_mesh(std::vector<TorsoSlice>& slices, const std::vector<TorsoSample>& samples, float low,
+                            float spacing) {
+  const int n = static_cast<int>(slices.size());
+  std::vector<bool> shaped(n, false);
+  for (int k = 0; k < n; ++k) shaped[k] = shape_slice_from_vertices(slice_vertices(samples, k, n, low, spacing), slices[k]);
+  for (int k = 0; k < n; ++k) {
+    if (shaped[k]) continue;
+    for (int d = 1; d < n; ++d) {
+      const int pick = k - d >= 0 && shaped[k - d] ? k - d : (k + d < n && shaped[k + d] ? k + d : -1);
+      if (pick < 0) continue;
+      const float height = slices[k].height;
+      slices[k] = slices[pick];
+      slices[k].height = height;
+      break;
+    }
+  }
+}
+
+// Without a mesh: elliptic slices of the fallback proportions, each moving with the chain joint
+// whose segment holds its height (the hips below the spine joint).
+void shape_slices_from_bones(std::vector<TorsoSlice>& slices, const RetargetSolver& solver, const BodyFrame& body,
+                             const std::vector<Eigen::Affine3f>& rest_world, float shoulder_width) {
+  const Rig& rig = solver.rig();
+  const int spine = solver.joint_of(ted10::kSpine), neck = solver.joint_of(ted10::kNeck);
+  std::vector<int> chain;
+  for (int j = rig.joints[neck].parent; j >= 0; j = rig.joints[j].parent) {
+    chain.push_back(j);
+    if (j == spine) break;
+  }
+  const int hips = rig.joints[spine].parent;
+  for (TorsoSlice& slice : slices) {
+    for (int i = 0; i < TorsoSlice::kSectors; ++i)
+      slice.radius[i] = ellipse_radius(kFallbackHalfWidth * shoulder_width, kFallbackHalfDepth * shoulder_width,
+                                       kTwoPi * static_cast<float>(i) / TorsoSlice::kSectors);
+    slice.centre_forward = kFallbackForward * shoulder_width;
+    slice.joint = slice.height < 0 && hips >= 0 ? hips : spine;
+    float best = -std::numeric_limits<float>::infinity();
+    for (int j : chain) {
+      const float h = body(rest_world[j].translation()).y();
+      if (h <= slice.height && h > best) {
+        best = h;
+        slice.joint = j;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -83,138 +255,28 @@ TorsoVolume TorsoVolume::fit(const RetargetSolver& solver, const SkinnedMesh* me
   volume.rest_world_ = world_transforms(rig);
   volume.body_axes_ = solver.body_axes();
   const auto position = [&](int j) -> Vector3f { return volume.rest_world_[j].translation(); };
-  const int spine = solver.joint_of(ted10::kSpine), neck = solver.joint_of(ted10::kNeck);
-  volume.origin_ = position(spine);
+  volume.origin_ = position(solver.joint_of(ted10::kSpine));
   volume.shoulder_width_ =
       (position(solver.joint_of(ted10::kLeftShoulder)) - position(solver.joint_of(ted10::kRightShoulder))).norm();
-  const auto body = [&](const Vector3f& p) -> Vector3f { return volume.body_axes_.transpose() * (p - volume.origin_); };
-  const float neck_height = body(position(neck)).y();
-  const std::vector<int> torso = torso_joints(solver);
-  std::vector<bool> is_torso(rig.joints.size(), false);
-  for (int j : torso) is_torso[j] = true;
+  const BodyFrame body{volume.body_axes_, volume.origin_};
+  const float neck_height = body(position(solver.joint_of(ted10::kNeck))).y();
+  const std::vector<TorsoSample> samples = mesh ? torso_samples(*mesh, solver, body) : std::vector<TorsoSample>();
+  volume.from_mesh_ = samples.size() >= kMinTorsoVertices;
 
-  struct Sample {
-    Vector3f q;  // body frame
-    int joint;
-  };
-  std::vector<Sample> samples;
-  if (mesh)
-    for (size_t v = 0; v < mesh->vertex_count(); ++v) {
-      const int j = mesh->dominant_joint(v);
-      if (j >= 0 && is_torso[j]) samples.push_back({body(mesh->rest_positions[v]), j});
-    }
+  const auto [low, high] = volume.from_mesh_ ? mesh_height_range(samples, neck_height)
+                                             : std::pair<float, float>(-kFallbackBelowSpine * neck_height, neck_height);
+  const int slice_count = volume.from_mesh_ ? std::clamp(static_cast<int>(samples.size() / kVerticesPerSlice),
+                                                         kFewestSlices, kMostSlices)
+                                            : kMostSlices;
+  volume.spacing_ = (high - low) / static_cast<float>(slice_count);
+  volume.slices_.resize(slice_count);
+  for (int k = 0; k < slice_count; ++k)
+    volume.slices_[k].height = low + (static_cast<float>(k) + 0.5f) * volume.spacing_;
 
-  float low = 0, high = neck_height;
-  if (samples.size() >= kMinTorsoVertices) {
-    volume.from_mesh_ = true;
-    low = samples[0].q.y();
-    high = low;
-    for (const Sample& s : samples) {
-      low = std::min(low, s.q.y());
-      high = std::max(high, s.q.y());
-    }
-    high = std::min(high, neck_height);
-  } else {
-    low = -kFallbackBelowSpine * neck_height;
-  }
-  const int kSlices = volume.from_mesh_ ? std::clamp(static_cast<int>(samples.size() / kVerticesPerSlice),
-                                                      kFewestSlices, kMostSlices)
-                                        : kMostSlices;
-  volume.spacing_ = (high - low) / static_cast<float>(kSlices);
-  volume.slices_.resize(kSlices);
-  for (int k = 0; k < kSlices; ++k) volume.slices_[k].height = low + (static_cast<float>(k) + 0.5f) * volume.spacing_;
-
-  if (volume.from_mesh_) {
-    std::vector<bool> filled(kSlices, false);
-    for (int k = 0; k < kSlices; ++k) {
-      TorsoSlice& slice = volume.slices_[k];
-      std::vector<Eigen::Vector2f> points;  // (left, forward)
-      std::map<int, int> votes;
-      for (const Sample& s : samples) {
-        const int bin = std::clamp(static_cast<int>((s.q.y() - low) / volume.spacing_), 0, kSlices - 1);
-        if (bin != k) continue;
-        points.emplace_back(s.q.x(), s.q.z());
-        ++votes[s.joint];
-      }
-      if (points.size() < kMinSliceVertices) continue;
-      std::vector<float> left, forward;
-      for (const auto& p : points) {
-        left.push_back(p.x());
-        forward.push_back(p.y());
-      }
-      slice.centre_left = 0.5f * (percentile(left, 0.03f) + percentile(left, 0.97f));
-      slice.centre_forward = 0.5f * (percentile(forward, 0.03f) + percentile(forward, 0.97f));
-      // Each sector's radius: its farthest vertex; sectors without one, from their neighbours.
-      std::array<float, TorsoSlice::kSectors> radius;
-      radius.fill(-1);
-      for (const auto& p : points) {
-        const Eigen::Vector2f d = p - Eigen::Vector2f(slice.centre_left, slice.centre_forward);
-        float angle = std::atan2(d.y(), d.x());
-        if (angle < 0) angle += kTwoPi;
-        const int sector = static_cast<int>(std::lround(angle / kTwoPi * TorsoSlice::kSectors)) % TorsoSlice::kSectors;
-        radius[sector] = std::max(radius[sector], d.norm());
-      }
-      int known = 0;
-      for (float r : radius) known += r > 0 ? 1 : 0;
-      if (known < 3) continue;
-      for (int i = 0; i < TorsoSlice::kSectors; ++i) {
-        if (radius[i] > 0) {
-          slice.radius[i] = radius[i];
-          continue;
-        }
-        int before = 1, after = 1;  // distances to the nearest known sectors on each side
-        while (radius[(i - before + TorsoSlice::kSectors) % TorsoSlice::kSectors] <= 0) ++before;
-        while (radius[(i + after) % TorsoSlice::kSectors] <= 0) ++after;
-        const float a = radius[(i - before + TorsoSlice::kSectors) % TorsoSlice::kSectors];
-        const float b = radius[(i + after) % TorsoSlice::kSectors];
-        slice.radius[i] = a + (b - a) * static_cast<float>(before) / static_cast<float>(before + after);
-      }
-      // One pass of a circular [1 2 1] / 4 filter, never below a sector's own farthest vertex:
-      // vertex-to-vertex noise would make the outline's slope, and so the push direction, jump
-      // from sector to sector.
-      const std::array<float, TorsoSlice::kSectors> raw = slice.radius;
-      for (int i = 0; i < TorsoSlice::kSectors; ++i)
-        slice.radius[i] = std::max(raw[i], 0.25f * raw[(i + TorsoSlice::kSectors - 1) % TorsoSlice::kSectors] +
-                                               0.5f * raw[i] + 0.25f * raw[(i + 1) % TorsoSlice::kSectors]);
-      slice.joint = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
-      filled[k] = true;
-    }
-    // A slice with too few vertices takes its nearest filled neighbour's ellipse.
-    for (int k = 0; k < kSlices; ++k) {
-      if (filled[k]) continue;
-      for (int d = 1; d < kSlices; ++d) {
-        const int pick = k - d >= 0 && filled[k - d] ? k - d : (k + d < kSlices && filled[k + d] ? k + d : -1);
-        if (pick < 0) continue;
-        const float height = volume.slices_[k].height;
-        volume.slices_[k] = volume.slices_[pick];
-        volume.slices_[k].height = height;
-        break;
-      }
-    }
-  } else {
-    // Bone lengths: each slice moves with the chain joint whose segment holds its height.
-    std::vector<int> chain;
-    for (int j = rig.joints[neck].parent; j >= 0; j = rig.joints[j].parent) {
-      chain.push_back(j);
-      if (j == spine) break;
-    }
-    const int hips = rig.joints[spine].parent;
-    for (TorsoSlice& slice : volume.slices_) {
-      for (int i = 0; i < TorsoSlice::kSectors; ++i)
-        slice.radius[i] = ellipse_radius(kFallbackHalfWidth * volume.shoulder_width_, kFallbackHalfDepth * volume.shoulder_width_,
-                                         kTwoPi * static_cast<float>(i) / TorsoSlice::kSectors);
-      slice.centre_forward = kFallbackForward * volume.shoulder_width_;
-      slice.joint = slice.height < 0 && hips >= 0 ? hips : spine;
-      float best = -std::numeric_limits<float>::infinity();
-      for (int j : chain) {
-        const float h = body(position(j)).y();
-        if (h <= slice.height && h > best) {
-          best = h;
-          slice.joint = j;
-        }
-      }
-    }
-  }
+  if (volume.from_mesh_)
+    shape_slices_from_mesh(volume.slices_, samples, low, volume.spacing_);
+  else
+    shape_slices_from_bones(volume.slices_, solver, body, volume.rest_world_, volume.shoulder_width_);
   return volume;
 }
 

@@ -47,7 +47,10 @@ bool JsonFields::boolean(const std::string& key, bool fallback) const {
 
 double JsonFields::number(const std::string& key, double fallback) const {
   const nlohmann::json* value = find(key, &nlohmann::json::is_number, "a number");
-  return value ? value->get<double>() : fallback;
+  if (!value) return fallback;
+  const double v = value->get<double>();
+  if (!std::isfinite(v)) throw InputError(source_, field(key), "must be a finite number");
+  return v;
 }
 
 int64_t JsonFields::integer(const std::string& key, int64_t fallback, int64_t minimum, int64_t maximum) const {
@@ -78,6 +81,11 @@ std::string JsonFields::required_text(const std::string& key) const {
   return text(key, "");
 }
 
+double JsonFields::required_number(const std::string& key) const {
+  require(key);
+  return number(key, 0.0);
+}
+
 int64_t JsonFields::required_integer(const std::string& key, int64_t minimum, int64_t maximum) const {
   require(key);
   return integer(key, 0, minimum, maximum);
@@ -95,6 +103,40 @@ const nlohmann::json& JsonFields::array(const std::string& key) const {
 const nlohmann::json& JsonFields::object(const std::string& key) const {
   const nlohmann::json* value = find(key, &nlohmann::json::is_object, "an object");
   return value ? *value : empty_object();
+}
+
+namespace {
+
+bool is_decimal_text(const std::string& text) {
+  return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+}
+
+bool is_version(const nlohmann::json& value, int64_t version) {
+  if (value.is_number()) return value.get<double>() == double(version);
+  return value.is_string() && value.get<std::string>() == std::to_string(version);
+}
+
+}  // namespace
+
+void check_format(const JsonFields& fields, const std::string& name, int64_t version, const FormatFields& where) {
+  const nlohmann::json& object = fields.object_;
+  const auto format = object.find("format");
+  if (format == object.end()) {
+    if (!where.may_be_left_out) fields.require("format");
+  } else if (*format != name) {
+    throw InputError(fields.source_, fields.field("format"), "must be \"" + name + "\", found " + format->dump());
+  }
+  const auto found = object.find(where.version_key);
+  if (found == object.end()) {
+    if (!where.may_be_left_out) fields.require(where.version_key);
+    return;
+  }
+  if (!is_version(*found, version)) {
+    const bool decimal_text = found->is_string() && is_decimal_text(found->get<std::string>());
+    throw InputError(fields.source_, fields.field(where.version_key),
+                     "is " + (decimal_text ? found->get<std::string>() : found->dump()) +
+                         "; this gesturegen reads version " + std::to_string(version));
+  }
 }
 
 }  // namespace gesturegen

@@ -5,6 +5,7 @@
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/text/transcript_json.h"
 
 namespace gesturegen {
@@ -27,13 +28,6 @@ const json& require(const json& document, const char* key, const std::string& so
   return *it;
 }
 
-double finite_number(const json& value, const std::string& source, const std::string& field) {
-  if (!value.is_number()) throw InputError(source, field, "must be a number");
-  const double number = value.get<double>();
-  if (!std::isfinite(number)) throw InputError(source, field, "must be a finite number");
-  return number;
-}
-
 }  // namespace
 
 void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source) {
@@ -51,17 +45,11 @@ void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source) {
 
 Clip parse_clip(const json& document, const std::string& source) {
   if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
-  const json& format = require(document, "format", source);
-  if (format != "gesturegen-clip")
-    throw InputError(source, "format", "must be \"gesturegen-clip\", found " + format.dump());
-  const json& version = require(document, "version", source);
-  if (!version.is_number_integer() || version.get<int>() != kClipFormatVersion)
-    throw InputError(source, "version",
-                     "is " + version.dump() + "; this gesturegen reads version " +
-                         std::to_string(kClipFormatVersion));
+  const JsonFields fields(document, source, "");
+  check_format(fields, "gesturegen-clip", kClipFormatVersion);
 
   Clip clip;
-  clip.fps = finite_number(require(document, "fps", source), source, "fps");
+  clip.fps = fields.required_number("fps");
   if (clip.fps <= 0) throw InputError(source, "fps", "must be positive");
 
   const json& skeleton = require(document, "skeleton", source);
@@ -101,7 +89,7 @@ Clip parse_clip(const json& document, const std::string& source) {
     if (!it->is_object() || !it->contains("path") || !(*it)["path"].is_string())
       throw InputError(source, "audio", "must be an object with a \"path\" string");
     AudioReference audio{(*it)["path"].get<std::string>(), 0.0};
-    if (it->contains("offset_s")) audio.offset_s = finite_number((*it)["offset_s"], source, "audio.offset_s");
+    audio.offset_s = JsonFields(*it, source, "audio").number("offset_s", 0.0);
     clip.audio = audio;
   }
   if (auto it = document.find("transcript"); it != document.end() && !it->is_null())

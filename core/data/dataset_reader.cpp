@@ -48,10 +48,7 @@ class MappedDataset : public Dataset {
     manifest_ = read_json_file(manifest_path);
     const std::string source = manifest_path.string();
     const JsonFields fields(manifest_, source, "");
-    if (fields.text("format", "") != kDatasetFormat)
-      throw InputError(source, "format", std::string("must be \"") + kDatasetFormat + "\"");
-    if (fields.integer("version", -1, INT64_MIN, INT64_MAX) != kDatasetFormatVersion)
-      throw InputError(source, "version", "is not " + std::to_string(kDatasetFormatVersion) + ", the version this gesturegen reads");
+    check_format(fields, kDatasetFormat, kDatasetFormatVersion);
     auto expect_int = [&](const char* key, int64_t value) {
       if (fields.required_integer(key, INT64_MIN, INT64_MAX) != value) throw InputError(source, key, "must be " + std::to_string(value));
     };

@@ -48,8 +48,7 @@ void check_every_wav_has_a_transcript(const fs::path& folder) {
 // The clip list of an index file (corpus.json / ted_export.json): {"clips": [{"name", "speaker"}]}.
 std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char* expected_format) {
   const nlohmann::json index = read_json_file(index_path);
-  if (JsonFields(index, index_path.string(), "").text("format", "") != expected_format)
-    throw InputError(index_path.string(), "format", std::string("must be \"") + expected_format + "\"");
+  check_format(JsonFields(index, index_path.string(), ""), expected_format, 1);
   if (!index.contains("clips") || !index["clips"].is_array())
     throw InputError(index_path.string(), "clips", "must be a list of {\"name\", \"speaker\"}");
   std::vector<SourceClipRef> clips;

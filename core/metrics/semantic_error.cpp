@@ -22,12 +22,7 @@ double angle_between_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-// A time of the gesture phrase, as a frame index clamped to [0, frames - 1] before any cast to int.
-double seconds_field(const JsonFields& g, const char* key) {
-  if (!g.has(key)) throw InputError(g.source(), g.field(key), "is missing: a number of seconds is needed");
-  return g.number(key, 0.0);
-}
-
+// A time of the gesture phrase, as a frame index clamped to [-1, frames] before any cast to int.
 int frame_at(double seconds, double fps, int frames, bool round_up) {
   const double frame = round_up ? std::ceil(seconds * fps - 1e-9) : std::floor(seconds * fps + 1e-9);
   return int(std::clamp(frame, -1.0, double(frames)));
@@ -49,7 +44,7 @@ std::vector<HoldWindow> hold_windows(const nlohmann::json& provenance, int frame
     const std::string arms = g.text("arms", "both");
     if (arms != "left" && arms != "right" && arms != "both")
       throw InputError(source, g.field("arms"), "is '" + arms + "'; use left, right or both");
-    const double start = seconds_field(g, "stroke_end"), end = seconds_field(g, "hold_end");
+    const double start = g.required_number("stroke_end"), end = g.required_number("hold_end");
     if (end < start) throw InputError(source, g.field("hold_end"), "is before stroke_end");
     HoldWindow w;
     w.gesture = gesture;

@@ -5,6 +5,7 @@
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
@@ -24,6 +25,8 @@ class ObjectReader {
   }
   std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& source() const { return source_; }
+  // A key checked elsewhere (format and version: check_format).
+  void checked_elsewhere(const std::string& key) { known_.insert(key); }
 
   template <typename T>
   void number(const std::string& key, T& target, double minimum, double maximum) {
@@ -214,13 +217,10 @@ bool reads_text_features(const ModelConfig& config) {
 ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source) {
   ModelConfig c;
   ObjectReader r(document, source, "");
-  std::string format = "gesturegen-model-config";
-  r.text("format", format);
-  if (format != "gesturegen-model-config")
-    throw InputError(source, "format", "must be \"gesturegen-model-config\", got \"" + format + "\"");
-  int64_t version = 1;
-  r.number("version", version, 1, 1e9);
-  if (version != 1) throw InputError(source, "version", "is " + std::to_string(version) + "; this build reads version 1");
+  // Configs are written by hand: one that leaves out format and version is this build's.
+  check_format(JsonFields(document, source, ""), "gesturegen-model-config", 1, {"version", true});
+  r.checked_elsewhere("format");
+  r.checked_elsewhere("version");
   r.text("name", c.name);
   r.text("description", c.description);
   r.choice("family", c.family, kFamilies);

@@ -8,6 +8,7 @@
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen {
 
@@ -29,16 +30,7 @@ bool bone_map_joint_required(int ted10_joint) {
 
 BoneMap parse_bone_map(const json& document, const std::string& source) {
   if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
-  auto format = document.find("format");
-  if (format == document.end()) throw InputError(source, "format", "is missing");
-  if (*format != "gesturegen-bonemap")
-    throw InputError(source, "format", "must be \"gesturegen-bonemap\", found " + format->dump());
-  auto version = document.find("version");
-  if (version == document.end()) throw InputError(source, "version", "is missing");
-  if (!version->is_number_integer() || version->get<int>() != kBoneMapFormatVersion)
-    throw InputError(source, "version",
-                     "is " + version->dump() + "; this gesturegen reads version " +
-                         std::to_string(kBoneMapFormatVersion));
+  check_format(JsonFields(document, source, ""), "gesturegen-bonemap", kBoneMapFormatVersion);
   auto joints = document.find("joints");
   if (joints == document.end()) throw InputError(source, "joints", "is missing");
   if (!joints->is_object())

@@ -8,6 +8,7 @@
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen::study {
 
@@ -23,13 +24,7 @@ double PairTally::first_percent() const { return answered() ? 100.0 * first_coun
 double PairTally::second_percent() const { return answered() ? 100.0 * second_count / answered() : 0.0; }
 
 RaterAnswers parse_rater_answers(const json& document, const std::string& source, const StudyKey& key) {
-  // json::value() throws type_error when the field is there with another type: test the type first.
-  const bool is_answers = document.is_object() && document.contains("format") && document.at("format").is_string() &&
-                          document.at("format").get<std::string>() == "gesturegen-study-answers";
-  if (!is_answers) throw InputError(source, "format", "must be \"gesturegen-study-answers\"");
-  if (!document.contains("version") || !document.at("version").is_number_integer() ||
-      document.at("version").get<int64_t>() != 1)
-    throw InputError(source, "version", "must be 1");
+  check_format(JsonFields(document, source, ""), "gesturegen-study-answers", 1);
   RaterAnswers answers;
   answers.source = source;
   if (document.contains("rater") && document["rater"].is_string()) answers.rater = document["rater"];

@@ -79,8 +79,7 @@ json study_key_to_json(const StudyKey& key) {
 
 StudyKey parse_study_key(const json& document, const std::string& source) {
   const JsonFields fields(document, source, "");
-  if (fields.text("format", "") != "gesturegen-study-key") throw InputError(source, "format", "must be \"gesturegen-study-key\"");
-  if (fields.integer("version", 0, INT64_MIN, INT64_MAX) != 1) throw InputError(source, "version", "must be 1");
+  check_format(fields, "gesturegen-study-key", 1);
   StudyKey key;
   if (document.contains("seed") && document["seed"].is_number_unsigned()) key.seed = document["seed"].get<std::uint64_t>();
   if (!document.contains("conditions") || !document["conditions"].is_array())

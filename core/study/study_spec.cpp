@@ -1,12 +1,12 @@
 #include "core/study/study_spec.h"
 
-#include <cmath>
 #include <regex>
 #include <set>
 
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 
 namespace gesturegen::study {
 
@@ -38,13 +38,6 @@ std::string string_field(const json& value, const std::string& source, const std
   return value.get<std::string>();
 }
 
-double number_field(const json& value, const std::string& source, const std::string& field) {
-  if (!value.is_number()) throw InputError(source, field, "must be a number");
-  const double number = value.get<double>();
-  if (!std::isfinite(number)) throw InputError(source, field, "must be finite");
-  return number;
-}
-
 fs::path resolve(const fs::path& base_dir, const std::string& path) {
   const fs::path p(path);
   return p.is_absolute() || base_dir.empty() ? p : base_dir / p;
@@ -54,11 +47,8 @@ fs::path resolve(const fs::path& base_dir, const std::string& path) {
 
 StudySpec parse_study_spec(const json& document, const std::string& source, const fs::path& base_dir) {
   if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
-  if (required(document, "format", source, "") != "gesturegen-study")
-    throw InputError(source, "format", "must be \"gesturegen-study\"");
-  const json& version = required(document, "version", source, "");
-  if (!version.is_number_integer() || version.get<int>() != kStudyFormatVersion)
-    throw InputError(source, "version", "must be " + std::to_string(kStudyFormatVersion) + " (this gesturegen reads version 1)");
+  const JsonFields fields(document, source, "");
+  check_format(fields, "gesturegen-study", kStudyFormatVersion);
 
   StudySpec spec;
   spec.audio = resolve(base_dir, string_field(required(document, "audio", source, ""), source, "audio"));
@@ -84,7 +74,7 @@ StudySpec parse_study_spec(const json& document, const std::string& source, cons
     condition.clip = resolve(base_dir, string_field(required(entry, "clip", source, where), source, where + ".clip"));
     condition.label = entry.contains("label") ? string_field(entry["label"], source, where + ".label") : condition.name;
     if (entry.contains("e_div")) {
-      const double e_div = number_field(entry["e_div"], source, where + ".e_div");
+      const double e_div = JsonFields(entry, source, where).number("e_div", 0.0);
       if (e_div < 0) throw InputError(source, where + ".e_div", "must not be negative");
       condition.e_div = e_div;
     }
@@ -128,7 +118,7 @@ StudySpec parse_study_spec(const json& document, const std::string& source, cons
       throw InputError(source, "engine", "'" + spec.engine + "' is not BLENDER_WORKBENCH or BLENDER_EEVEE");
   }
   if (document.contains("fps")) {
-    const double fps = number_field(document["fps"], source, "fps");
+    const double fps = fields.number("fps", 0.0);
     if (fps <= 0 || fps > 120) throw InputError(source, "fps", "must be in (0, 120]");
     spec.fps = fps;
   }

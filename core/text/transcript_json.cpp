@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/text/utf8_text.h"
 
@@ -27,13 +28,6 @@ void check_word_times(const TimedWord& word, double previous_start, const std::s
     throw InputError(source, field + ".start",
                      "times run backwards: " + std::to_string(word.start_s) +
                          " s is before the previous word's start " + std::to_string(previous_start) + " s");
-}
-
-double time_field(const json& entry, const char* key, const std::string& source, const std::string& field) {
-  const auto it = entry.find(key);
-  if (it == entry.end()) throw InputError(source, field + "." + key, "is missing");
-  if (!it->is_number()) throw InputError(source, field + "." + key, "must be a number of seconds, found " + it->dump());
-  return it->get<double>();
 }
 
 }  // namespace
@@ -60,11 +54,9 @@ Transcript parse_transcript_json(const std::string& text, const std::string& sou
     const json& entry = (*entries)[i];
     if (!entry.is_object())
       throw InputError(source, field, "must be an object {\"word\", \"start\", \"end\"}, found " + entry.dump());
-    const auto word_it = entry.find("word");
-    if (word_it == entry.end()) throw InputError(source, field + ".word", "is missing");
-    if (!word_it->is_string()) throw InputError(source, field + ".word", "must be a string, found " + word_it->dump());
-    TimedWord word{std::string(trim_separators(word_it->get_ref<const std::string&>())),
-                   time_field(entry, "start", source, field), time_field(entry, "end", source, field)};
+    const JsonFields fields(entry, source, field);
+    TimedWord word{std::string(trim_separators(fields.required_text("word"))), fields.required_number("start"),
+                   fields.required_number("end")};
     check_word_times(word, previous_start, source, field);
     previous_start = word.start_s;
     if (word.word.empty()) continue;  // silence

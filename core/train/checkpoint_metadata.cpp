@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/skeleton/ted10.h"
 
@@ -56,14 +57,8 @@ nlohmann::json checkpoint_metadata_json(const CheckpointMetadata& metadata, cons
 }
 
 ModelConfig check_checkpoint_metadata(const CheckpointMetadata& metadata, const std::string& source) {
-  const std::string& format = required(metadata, source, "format");
-  if (format != kCheckpointFormat)
-    throw InputError(source, "__metadata__.format", "is \"" + format + "\", not \"" + kCheckpointFormat + "\"");
-  const std::string& version = required(metadata, source, "format_version");
-  if (version != std::to_string(kCheckpointFormatVersion))
-    throw InputError(source, "__metadata__.format_version",
-                     "is " + version + " but this build reads version " + std::to_string(kCheckpointFormatVersion) +
-                         " checkpoints; retrain or convert the model");
+  check_format(JsonFields(nlohmann::json(metadata), source, "__metadata__"), kCheckpointFormat, kCheckpointFormatVersion,
+               {"format_version"});
   const std::string& skeleton = required(metadata, source, "skeleton");
   if (skeleton != "ted10")
     throw InputError(source, "__metadata__.skeleton", "is \"" + skeleton + "\"; only ted10 is supported");

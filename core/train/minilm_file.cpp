@@ -3,6 +3,7 @@
 #include <set>
 
 #include "core/common/input_error.h"
+#include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/train/safetensors.h"
 
@@ -38,10 +39,7 @@ MiniLmFile load_minilm_file(const std::filesystem::path& path) {
   const std::string source = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(source, "", "MiniLM weights file does not exist");
   SafetensorsFile file = read_safetensors(path);
-  if (metadata(file, source, "format") != kTextEncoderFormat)
-    throw InputError(source, "__metadata__.format", "is \"" + metadata(file, source, "format") + "\", not \"" + kTextEncoderFormat + "\"");
-  if (metadata(file, source, "format_version") != "1")
-    throw InputError(source, "__metadata__.format_version", "is " + metadata(file, source, "format_version") + "; this build reads 1");
+  check_format(JsonFields(nlohmann::json(file.metadata), source, "__metadata__"), kTextEncoderFormat, 1, {"format_version"});
   if (metadata(file, source, "pooling") != "mean" || metadata(file, source, "normalise") != "l2")
     throw InputError(source, "__metadata__.pooling", "the encoder implements mean pooling with L2 normalisation only");
 

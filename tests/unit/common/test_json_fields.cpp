@@ -1,6 +1,8 @@
 // Typed reads of outside JSON (core/common/json_fields.h) and the one JSON parse
 // (core/common/json_file.h): a field of the wrong type or out of range is an InputError naming
 // the file and the field's path, never nlohmann's type_error or an undefined cast.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/common/input_error.h"
@@ -57,6 +59,15 @@ TEST(JsonFields, IntegersAreWholeAndInRangeBeforeAnyCast) {
   EXPECT_NE(input_error_of([&] { fields.integer("edge", 0, INT64_MIN, INT64_MAX); }).find("edge: must lie in"), std::string::npos);
   EXPECT_EQ(input_error_of([&] { fields.required_integer("absent", 0, 1); }), "f.json: absent: is missing");
   EXPECT_EQ(input_error_of([&] { fields.required_text("absent"); }), "f.json: absent: is missing");
+}
+
+TEST(JsonFields, NumbersAreFiniteAndRequiredOnesThere) {
+  // A document built in memory (Python's write_clip checks what it writes) can hold NaN.
+  const json object = {{"fps", 15}, {"offset_s", std::nan("")}};
+  const JsonFields fields(object, "a.clip.json", "audio");
+  EXPECT_DOUBLE_EQ(fields.required_number("fps"), 15.0);
+  EXPECT_EQ(input_error_of([&] { fields.number("offset_s", 0.0); }), "a.clip.json: audio.offset_s: must be a finite number");
+  EXPECT_EQ(input_error_of([&] { fields.required_number("start"); }), "a.clip.json: audio.start: is missing");
 }
 
 TEST(JsonParse, ErrorsNameTheLineAndThePlaceInsideALargerFile) {

@@ -7,6 +7,7 @@
 
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
+#include "core/cli/speech_options.h"
 #include "core/cli/transcribe_step.h"
 #include "core/common/atomic_file.h"
 #include "core/common/child_process.h"
@@ -55,8 +56,9 @@ void render_video(const fs::path& glb, const fs::path& wav, const fs::path& mp4)
 
 void add_demo_command(CLI::App& app) {
   struct Options {
-    std::string out = "out/demo", text, model, rig, audio, transcript;
-    bool no_video = false, no_transcribe = false;
+    std::string out = "out/demo", model, rig;
+    SpeechOptions speech;
+    bool no_video = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -67,13 +69,7 @@ void add_demo_command(CLI::App& app) {
       "installed, demo.mp4 (a headless render with sound). With --audio your own speech is used instead\n"
       "of the voice; without a timed --transcript its words are aligned or recognised (demo.words.json).");
   sub->add_option("--out", options->out, "Folder for the results (default out/demo)");
-  auto* text = sub->add_option("--text", options->text, "Sentence to speak instead of the bundled one");
-  auto* audio = sub->add_option("--audio", options->audio, "Your speech audio instead of the voice (any rate, any channels)");
-  audio->excludes(text);
-  sub->add_option("--transcript", options->transcript,
-                  "Transcript of --audio: timed (JSON or TextGrid), or plain text to align to it")->needs(audio);
-  sub->add_flag("--no-transcribe", options->no_transcribe,
-                "Do not transcribe --audio: a plain-text or missing transcript gives the model no words");
+  add_speech_options(sub, options->speech, "Sentence for the built-in voice to speak instead of the bundled one");
   sub->add_option("--model", options->model, "Model file (default: the bundled demo model)");
   sub->add_option("--rig", options->rig, "Character .glb/.gltf (default: assets/rigs/default.glb)");
   sub->add_flag("--no-video", options->no_video, "Skip the Blender render");
@@ -84,12 +80,13 @@ void add_demo_command(CLI::App& app) {
     ClipRequest request;
     request.model = options->model;
     const fs::path clip_path = out / "demo.clip.json";
-    if (!options->audio.empty()) {
-      request.audio = options->audio;
-      if (!options->transcript.empty()) request.transcript = options->transcript;
-      transcribe_request(request, clip_path, options->no_transcribe, "demo");
+    const SpeechOptions& speech = options->speech;
+    if (!speech.audio.empty()) {
+      request.audio = speech.audio;
+      if (!speech.transcript.empty()) request.transcript = speech.transcript;
+      transcribe_request(request, clip_path, speech.no_transcribe, "demo");
     } else {
-      request.text = options->text.empty() ? bundled_sentence() : options->text;
+      request.text = speech.text.empty() ? bundled_sentence() : speech.text;
       fmt::print("demo: speaking \"{}\"\n", *request.text);
     }
     GeneratedClip generated = networks().generate_clip(request);

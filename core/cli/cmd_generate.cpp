@@ -4,6 +4,7 @@
 #include "core/cli/commands.h"
 #include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
+#include "core/cli/speech_options.h"
 #include "core/cli/transcribe_step.h"
 #include "core/common/input_error.h"
 #include "core/data/clip.h"
@@ -15,8 +16,8 @@ namespace gesturegen::cli {
 
 void add_generate_command(CLI::App& app) {
   struct Options {
-    std::string model, audio, transcript, text, out, device = "cpu";
-    bool no_transcribe = false;
+    std::string model, out, device = "cpu";
+    SpeechOptions speech;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -27,13 +28,7 @@ void add_generate_command(CLI::App& app) {
       "transcribe): the script is aligned to the speech, or the words are recognised; the timed words are\n"
       "written beside the clip (CLIP.words.json).");
   sub->add_option("--model", options->model, "Model file (model.safetensors from gesturegen train; default: the bundled demo model)");
-  auto* audio = sub->add_option("--audio", options->audio, "Speech audio (WAV, FLAC, OGG; any rate, any channels)");
-  sub->add_option("--transcript", options->transcript,
-                  "Transcript of --audio: timed (JSON or TextGrid), or plain text to align to it")->needs(audio);
-  sub->add_flag("--no-transcribe", options->no_transcribe,
-                "Do not transcribe: a plain-text or missing transcript gives the model no words");
-  auto* text = sub->add_option("--text", options->text, "Text to speak with the built-in voice instead of --audio");
-  audio->excludes(text);
+  add_speech_options(sub, options->speech, "Text to speak with the built-in voice instead of --audio");
   sub->add_option("--out", options->out, "Clip to write (.clip.json)")->required();
   add_device_option(sub, options->device);
 #if defined(GESTUREGEN_HAVE_MODEL)
@@ -41,12 +36,13 @@ void add_generate_command(CLI::App& app) {
     ClipRequest request;
     request.model = options->model;
     request.device = options->device;
-    if (!options->audio.empty()) request.audio = options->audio;
-    if (!options->transcript.empty()) request.transcript = options->transcript;
-    if (!options->text.empty()) request.text = options->text;
+    const SpeechOptions& speech = options->speech;
+    if (!speech.audio.empty()) request.audio = speech.audio;
+    if (!speech.transcript.empty()) request.transcript = speech.transcript;
+    if (!speech.text.empty()) request.text = speech.text;
     if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
     const std::filesystem::path out = options->out;
-    transcribe_request(request, out, options->no_transcribe, "generate");
+    transcribe_request(request, out, speech.no_transcribe, "generate");
     GeneratedClip generated = networks().generate_clip(request);
     networks().save_generated_clip(out, generated, request);
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),

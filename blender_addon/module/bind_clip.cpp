@@ -17,19 +17,7 @@ py::dict clip_to_dict(Clip&& clip) {
   } else {
     result["audio"] = py::none();
   }
-  if (clip.transcript) {
-    py::list words;
-    for (const TimedWord& w : *clip.transcript) {
-      py::dict word;
-      word["word"] = w.word;
-      word["start"] = w.start_s;
-      word["end"] = w.end_s;
-      words.append(word);
-    }
-    result["transcript"] = words;
-  } else {
-    result["transcript"] = py::none();
-  }
+  result["transcript"] = clip.transcript ? py::object(transcript_dicts(*clip.transcript)) : py::none();
   result["provenance"] = py::module_::import("json").attr("loads")(clip.provenance.dump());
   result["dir_vecs"] = to_numpy(std::move(clip.dir_vecs));
   return result;
@@ -56,15 +44,7 @@ void bind_clip(py::module_& m) {
         if (clip.dir_vecs.rows() == 0) throw InputError("dir_vecs", "", "has no frames");
         validate_dir_vecs(clip.dir_vecs, "dir_vecs");
         if (audio) clip.audio = AudioReference{*audio, audio_offset_s};
-        if (transcript) {
-          Transcript words;
-          for (const py::handle& item : *transcript) {
-            auto entry = item.cast<py::dict>();
-            words.push_back({entry["word"].cast<std::string>(), entry["start"].cast<double>(),
-                             entry["end"].cast<double>()});
-          }
-          clip.transcript = std::move(words);
-        }
+        if (transcript) clip.transcript = transcript_from_python(*transcript);
         if (provenance) {
           const std::string text = py::module_::import("json").attr("dumps")(*provenance).cast<std::string>();
           clip.provenance = nlohmann::json::parse(text);

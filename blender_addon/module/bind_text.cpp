@@ -17,48 +17,6 @@ namespace gesturegen::python {
 
 namespace {
 
-py::list transcript_to_python(const TranscriptFile& file) {
-  py::list words;
-  for (const TimedWord& w : file.words) {
-    py::dict word;
-    word["word"] = w.word;
-    word["start"] = file.has_times() ? py::object(py::float_(w.start_s)) : py::none();
-    word["end"] = file.has_times() ? py::object(py::float_(w.end_s)) : py::none();
-    words.append(word);
-  }
-  return words;
-}
-
-double time_from_python(const py::dict& entry, const char* key, const std::string& field) {
-  if (!entry.contains(key)) throw InputError("transcript", field + "." + key, "is missing");
-  const py::handle value = entry[key];
-  if (value.is_none())
-    throw InputError("transcript", field + "." + key,
-                     "is None: the words have no times (a plain-text transcript; time it with the voice first)");
-  if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
-    throw InputError("transcript", field + "." + key, "must be a number of seconds");
-  return value.cast<double>();
-}
-
-Transcript transcript_from_python(const py::handle& transcript) {
-  if (py::isinstance<py::str>(transcript) || !py::isinstance<py::sequence>(transcript))
-    throw InputError("transcript", "", "must be a list of {\"word\", \"start\", \"end\"} dicts");
-  Transcript words;
-  const auto sequence = py::reinterpret_borrow<py::sequence>(transcript);
-  for (size_t i = 0; i < sequence.size(); ++i) {
-    const std::string field = "[" + std::to_string(i) + "]";
-    const py::handle item = sequence[i];
-    if (!py::isinstance<py::dict>(item))
-      throw InputError("transcript", field, "must be a dict {\"word\", \"start\", \"end\"}");
-    const auto entry = py::reinterpret_borrow<py::dict>(item);
-    if (!entry.contains("word") || !py::isinstance<py::str>(entry["word"]))
-      throw InputError("transcript", field + ".word", "must be a string");
-    words.push_back({entry["word"].cast<std::string>(), time_from_python(entry, "start", field),
-                     time_from_python(entry, "end", field)});
-  }
-  return words;
-}
-
 std::vector<std::string> frame_words_from_python(const py::handle& words) {
   if (py::isinstance<py::str>(words) || !py::isinstance<py::sequence>(words))
     throw InputError("words", "", "must be a list of words, one per frame ('' or None for silence)");
@@ -81,7 +39,8 @@ std::vector<std::string> frame_words_from_python(const py::handle& words) {
 
 void bind_text(py::module_& m) {
   m.def(
-      "read_transcript", [](const std::filesystem::path& path) { return transcript_to_python(read_transcript(path)); },
+      "read_transcript", [](const std::filesystem::path& path) { const TranscriptFile file = read_transcript(path);
+        return transcript_dicts(file.words, file.has_times()); },
       py::arg("path"),
       "Reads a transcript: JSON [{'word','start','end'}] or {'words': [...]}, a Praat TextGrid (long or short "
       "text form, UTF-8 or UTF-16; the 'words' tier, else the first interval tier; silence dropped) or plain "

@@ -48,7 +48,11 @@ const gesturegen::NetworksLibrary& python_networks();
 // A 1-D array of samples (any numeric dtype, converted to float32); `what` names it in errors.
 std::vector<float> samples_from_numpy(const py::handle& object, const char* what);
 
-// [{"word", "start", "end"}] dicts, times in seconds.
-py::list transcript_dicts(const Transcript& transcript);
+// Transcripts cross to and from Python as lists of {"word", "start", "end"} dicts, times in
+// seconds; these two are the only places that build or read such a dict. `timed` false: start
+// and end are None (the untimed words of a plain-text transcript).
+py::list transcript_dicts(const Transcript& transcript, bool timed = true);
+// Reads such a list; InputError naming the entry for anything else (a time that is None too).
+Transcript transcript_from_python(const py::handle& transcript);
 
 }  // namespace gesturegen::python

@@ -13,16 +13,50 @@ std::vector<float> samples_from_numpy(const py::handle& object, const char* what
   return std::vector<float>(array.data(), array.data() + array.size());
 }
 
-py::list transcript_dicts(const Transcript& transcript) {
+py::list transcript_dicts(const Transcript& transcript, bool timed) {
   py::list out;
   for (const TimedWord& w : transcript) {
     py::dict word;
     word["word"] = w.word;
-    word["start"] = w.start_s;
-    word["end"] = w.end_s;
+    word["start"] = timed ? py::object(py::float_(w.start_s)) : py::none();
+    word["end"] = timed ? py::object(py::float_(w.end_s)) : py::none();
     out.append(word);
   }
   return out;
+}
+
+namespace {
+
+double time_from_python(const py::dict& entry, const char* key, const std::string& field) {
+  if (!entry.contains(key)) throw InputError("transcript", field + "." + key, "is missing");
+  const py::handle value = entry[key];
+  if (value.is_none())
+    throw InputError("transcript", field + "." + key,
+                     "is None: the words have no times (a plain-text transcript; time it with the voice first)");
+  if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
+    throw InputError("transcript", field + "." + key, "must be a number of seconds");
+  return value.cast<double>();
+}
+
+}  // namespace
+
+Transcript transcript_from_python(const py::handle& transcript) {
+  if (py::isinstance<py::str>(transcript) || !py::isinstance<py::sequence>(transcript))
+    throw InputError("transcript", "", "must be a list of {\"word\", \"start\", \"end\"} dicts");
+  Transcript words;
+  const auto sequence = py::reinterpret_borrow<py::sequence>(transcript);
+  for (size_t i = 0; i < sequence.size(); ++i) {
+    const std::string field = "[" + std::to_string(i) + "]";
+    const py::handle item = sequence[i];
+    if (!py::isinstance<py::dict>(item))
+      throw InputError("transcript", field, "must be a dict {\"word\", \"start\", \"end\"}");
+    const auto entry = py::reinterpret_borrow<py::dict>(item);
+    if (!entry.contains("word") || !py::isinstance<py::str>(entry["word"]))
+      throw InputError("transcript", field + ".word", "must be a string");
+    words.push_back({entry["word"].cast<std::string>(), time_from_python(entry, "start", field),
+                     time_from_python(entry, "end", field)});
+  }
+  return words;
 }
 
 py::array_t<float> to_numpy(PoseSequence&& poses) {

@@ -15,19 +15,6 @@ namespace gesturegen::cli {
 
 namespace {
 
-// "talk.clip.json" → "talk": the label drawn above a row.
-std::string clip_label(const std::filesystem::path& path) {
-  std::string name = path.filename().string();
-  for (const char* suffix : {".clip.json", ".json"}) {
-    const std::string s = suffix;
-    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
-      name.resize(name.size() - s.size());
-      break;
-    }
-  }
-  return name;
-}
-
 std::string lower_extension(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -68,7 +55,7 @@ void add_figure_command(CLI::App& app) {
     std::vector<Eigen::Index> lengths;
     for (const std::string& path : options->clips) {
       const Clip clip = read_clip(path);
-      rows.push_back(figure::strip_row(clip, clip_label(path)));
+      rows.push_back(figure::strip_row(clip, clip_stem(path)));  // "talk.clip.json" → "talk"
       lengths.push_back(clip.frame_count());
     }
     const figure::FrameRange range =

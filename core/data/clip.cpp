@@ -139,14 +139,18 @@ json clip_to_json(const Clip& clip) {
   return document;
 }
 
-std::filesystem::path file_beside_clip(const std::filesystem::path& clip_path, const std::string& suffix) {
+std::string clip_stem(const std::filesystem::path& clip_path) {
   std::string name = clip_path.filename().string();
   for (const std::string ending : {".clip.json", ".json"})
     if (name.size() > ending.size() && name.compare(name.size() - ending.size(), std::string::npos, ending) == 0) {
       name.resize(name.size() - ending.size());
       break;
     }
-  return clip_path.parent_path() / (name + suffix);
+  return name;
+}
+
+std::filesystem::path file_beside_clip(const std::filesystem::path& clip_path, const std::string& suffix) {
+  return clip_path.parent_path() / (clip_stem(clip_path) + suffix);
 }
 
 void write_clip(const std::filesystem::path& path, const Clip& clip) {

@@ -54,6 +54,9 @@ Clip read_clip(const std::filesystem::path& path);
 nlohmann::json clip_to_json(const Clip& clip);
 void write_clip(const std::filesystem::path& path, const Clip& clip);
 
+// The clip's file name without ".clip.json" (or ".json"): take.clip.json → "take".
+std::string clip_stem(const std::filesystem::path& clip_path);
+
 // A file that belongs beside a clip: take.clip.json (or take.json) with suffix ".wav" →
 // take.wav in the same folder (the voice's speech, a recognised transcript ".words.json").
 std::filesystem::path file_beside_clip(const std::filesystem::path& clip_path, const std::string& suffix);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/common/input_error.h"
+#include "core/metrics/vector_angle.h"
 
 namespace gesturegen {
 
@@ -14,13 +15,6 @@ namespace {
 // zero and no rounding noise is mistaken for a direction.
 Eigen::Vector3d velocity(const PoseSequence& y, Eigen::Index p, int bone) {
   return (bone_vector(y, p, bone) - bone_vector(y, p - 1, bone)).cast<double>();
-}
-
-double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double norms = a.norm() * b.norm();
-  if (norms == 0.0) return 0.0;  // no direction: counts as no change
-  const double cosine = std::clamp(a.dot(b) / norms, -1.0, 1.0);
-  return std::acos(cosine) * 180.0 / M_PI;
 }
 
 }  // namespace
@@ -34,7 +28,7 @@ double absolute_diversity(const PoseSequence& y, double threshold_deg) {
   for (int j = 0; j < ted10::kBoneCount; ++j) {
     int changes = 0;
     for (Eigen::Index t = 2; t < l; ++t)
-      if (angle_deg(velocity(y, t, j), velocity(y, t - 1, j)) > threshold_deg) ++changes;
+      if (angle_between_deg(velocity(y, t, j), velocity(y, t - 1, j), 0.0) > threshold_deg) ++changes;
     sum_over_bones += static_cast<double>(changes) / static_cast<double>(l - 2);
   }
   return sum_over_bones / ted10::kBoneCount;

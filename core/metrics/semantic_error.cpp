@@ -5,21 +5,14 @@
 
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/metrics/vector_angle.h"
 
 namespace gesturegen {
 
 namespace {
 
-constexpr int kArmBones[4] = {4, 5, 7, 8};  // l upper arm, l forearm, r upper arm, r forearm
-
 Eigen::Vector3d bone_of(const PoseFrame& frame, int bone) {
   return Eigen::Vector3d(frame[3 * bone], frame[3 * bone + 1], frame[3 * bone + 2]);
-}
-
-double angle_between_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double norms = a.norm() * b.norm();
-  if (norms == 0.0) return 90.0;  // a zero vector has no direction: as far as orthogonal
-  return std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
 // A time of the gesture phrase, as a frame index clamped to [0, frames - 1] before any cast to int.
@@ -63,7 +56,8 @@ std::vector<HoldWindow> hold_windows(const nlohmann::json& provenance, int frame
 
 double arm_angle_deg(const PoseFrame& a, const PoseFrame& b) {
   double sum = 0;
-  for (int bone : kArmBones) sum += angle_between_deg(bone_of(a, bone), bone_of(b, bone));
+  // A zero vector has no direction: as far as orthogonal.
+  for (int bone : ted10::kArmBones) sum += angle_between_deg(bone_of(a, bone), bone_of(b, bone), 90.0);
   return sum / 4.0;
 }
 

@@ -12,6 +12,10 @@ std::optional<CoordinateFrame> parse_frame_name(std::string_view name) {
   return std::nullopt;
 }
 
+Eigen::Vector3f up_direction(CoordinateFrame frame) {
+  return frame == CoordinateFrame::Dataset ? Eigen::Vector3f(0.0f, -1.0f, 0.0f) : Eigen::Vector3f(0.0f, 1.0f, 0.0f);
+}
+
 Eigen::Matrix3f frame_rotation(CoordinateFrame from, CoordinateFrame to) {
   if (from == to) return Eigen::Matrix3f::Identity();
   // 180° about z, in either direction.

@@ -16,6 +16,9 @@ enum class CoordinateFrame { Dataset, Gltf };
 std::string_view frame_name(CoordinateFrame frame);                 // "dataset" / "gltf"
 std::optional<CoordinateFrame> parse_frame_name(std::string_view name);
 
+// The unit vector pointing up in `frame`: (0, −1, 0) in the dataset frame, (0, 1, 0) in glTF.
+Eigen::Vector3f up_direction(CoordinateFrame frame);
+
 // The rotation taking vectors of frame `from` to frame `to` (identity when equal).
 Eigen::Matrix3f frame_rotation(CoordinateFrame from, CoordinateFrame to);
 

@@ -19,6 +19,11 @@ enum Joint : int {
   kRightShoulder = 7, kRightElbow = 8, kRightWrist = 9,
 };
 
+// Bone indices of the arms (bones() below: shoulder→elbow is the upper arm, elbow→wrist the
+// forearm). Bones 3 and 6 are the clavicles, neck→shoulder.
+constexpr int kLeftUpperArm = 4, kLeftForearm = 5, kRightUpperArm = 7, kRightForearm = 8;
+constexpr int kArmBones[4] = {kLeftUpperArm, kLeftForearm, kRightUpperArm, kRightForearm};
+
 struct Bone {
   int parent;
   int child;

@@ -35,6 +35,28 @@ py::dict clip_to_dict(Clip&& clip) {
   return result;
 }
 
+FramedPoses clip_from_argument(const py::handle& argument) {
+  if (py::isinstance<py::str>(argument) || py::hasattr(argument, "__fspath__"))
+    return read_clip(py::str(argument).cast<std::string>()).framed_poses();
+  if (!py::isinstance<py::dict>(argument))
+    throw InputError("clip", "", "must be a .clip.json path or a dict with dir_vecs, fps and frame");
+  const auto clip = argument.cast<py::dict>();
+  if (!clip.contains("dir_vecs")) throw InputError("clip", "dir_vecs", "is missing");
+  FramedPoses input;
+  input.dir_vecs = pose_sequence_from_numpy(clip["dir_vecs"], "clip.dir_vecs");
+  if (input.dir_vecs.rows() == 0) throw InputError("clip", "dir_vecs", "has no frames");
+  validate_dir_vecs(input.dir_vecs, "clip.dir_vecs");
+  if (clip.contains("fps")) input.fps = clip["fps"].cast<double>();
+  if (!(input.fps > 0)) throw InputError("clip", "fps", "must be positive");
+  if (clip.contains("frame")) {
+    const auto name = clip["frame"].cast<std::string>();
+    const auto frame = parse_frame_name(name);
+    if (!frame) throw InputError("clip", "frame", "must be 'dataset' or 'gltf', got '" + name + "'");
+    input.frame = *frame;
+  }
+  return input;
+}
+
 void bind_clip(py::module_& m) {
   m.def(
       "read_clip",

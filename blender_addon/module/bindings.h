@@ -36,6 +36,11 @@ PoseSequence pose_sequence_from_numpy(const py::handle& array, const char* what)
 // audio_offset_s, transcript, provenance, dir_vecs (frames, 9, 3).
 py::dict clip_to_dict(Clip&& clip);
 
+// A clip argument of a Python call: a .clip.json path (str or os.PathLike), or a dict as read_clip
+// returns it (dir_vecs; fps and frame optional: 15 and 'dataset'). Vectors are checked as the
+// clip reader checks them.
+FramedPoses clip_from_argument(const py::handle& argument);
+
 // A 1-D float32 array that owns `values` (moved in; no copy).
 py::array_t<float> to_numpy(std::vector<float>&& values);
 

@@ -6,6 +6,7 @@
 namespace gesturegen::cli {
 
 void add_metrics_command(CLI::App& app);
+void add_motion_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_import_bvh_command(CLI::App& app);

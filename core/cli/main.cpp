@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   cli::add_metrics_command(app);
+  cli::add_motion_command(app);
   cli::add_train_command(app);
   cli::add_generate_command(app);
   cli::add_import_bvh_command(app);

@@ -22,6 +22,7 @@ nlohmann::json to_json(const CorpusEvaluationReport& report) {
                         {"ground_truth", to_json(report.ground_truth)},
                         {"jitter_ratio", report.jitter_ratio ? nlohmann::json(*report.jitter_ratio) : nlohmann::json(nullptr)}};
   if (report.semantic) out["semantic"] = to_json(*report.semantic);
+  out["motion"] = to_json(report.motion);
   return out;
 }
 
@@ -74,8 +75,12 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
   SemanticErrorAccumulator semantic(mean_pose_of(truths));
   DiversityAccumulator generated(options.thresholds_deg), truth(options.thresholds_deg);
   double generated_jitter = 0, truth_jitter = 0;
+  MotionSamples generated_motion, truth_motion;
   CorpusEvaluationReport report;
   for (const auto& c : clips) {
+    const std::string name = "clip " + std::to_string(&c - clips.data());
+    generated_motion.add({c.generated, CoordinateFrame::Dataset, kMotionFps}, "generated " + name);
+    truth_motion.add({c.truth, CoordinateFrame::Dataset, kMotionFps}, "ground truth of " + name);
     generated.add(c.generated, c.truth);
     truth.add(c.truth, c.truth);
     generated_jitter += absolute_diversity(c.generated, kJitterThresholdDeg);
@@ -88,6 +93,7 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
   report.ground_truth = truth.report();
   if (truth_jitter > 0) report.jitter_ratio = generated_jitter / truth_jitter;
   if (!semantic.empty()) report.semantic = semantic.report();
+  report.motion = compare_motion(generated_motion, truth_motion);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

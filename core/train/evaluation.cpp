@@ -142,6 +142,7 @@ nlohmann::json to_json(const EvaluationReport& report) {
   out["jitter_ratio"] = report.jitter_ratio ? nlohmann::json(*report.jitter_ratio) : nlohmann::json(nullptr);
   out["memory"] = memory_readout_name(report.memory);
   if (report.semantic) out["semantic"] = to_json(*report.semantic);
+  out["motion"] = to_json(report.motion);
   return out;
 }
 
@@ -205,6 +206,7 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
 
   DiversityAccumulator generated_metrics(options.thresholds_deg), truth_metrics(options.thresholds_deg);
   double generated_jitter = 0, truth_jitter = 0;
+  MotionSamples generated_motion, truth_motion;
   std::vector<float> generated_latents, truth_latents;
   double abs_error_sum = 0, model_space_error_sum = 0;
   int64_t abs_error_count = 0, model_space_error_count = 0;
@@ -227,6 +229,9 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
         truth_metrics.add(truth.back(), truth.back());
         generated_jitter += absolute_diversity(generated.back(), kJitterThresholdDeg);
         truth_jitter += absolute_diversity(truth.back(), kJitterThresholdDeg);
+        const std::string segment_name = std::string(split_name(split)) + " segment " + std::to_string(first + i);
+        generated_motion.add({generated.back(), CoordinateFrame::Dataset, kMotionFps}, "generated " + segment_name);
+        truth_motion.add({truth.back(), CoordinateFrame::Dataset, kMotionFps}, segment_name);
         const SegmentView view = data.segment(split, first + i);
         semantic.add(generated.back(), truth.back(), clip_windows.of(view.clip), view.first_frame, int(seed_frames));
         const auto after_seed = kSegmentFrames - seed_frames;
@@ -260,6 +265,7 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   report.l1 = model_space_error_count ? model_space_error_sum / double(model_space_error_count) : 0.0;
   if (truth_jitter > 0) report.jitter_ratio = generated_jitter / truth_jitter;
   if (!semantic.empty()) report.semantic = semantic.report();
+  report.motion = compare_motion(generated_motion, truth_motion);
   report.memory = options.memory;
   if (total >= 2) report.fgd = frechet_distance(as_matrix(generated_latents, latent_dims), as_matrix(truth_latents, latent_dims));
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

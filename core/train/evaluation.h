@@ -24,6 +24,11 @@
 //                            for a segment of another clip: a seeded permutation over the whole
 //                            split) or "zeroed" (a zero latent whose words match nothing) — if
 //                            the numbers do not move, the generator does not use the memory;
+//   motion                   how human the motion is (motion_comparison.h; docs/evaluation.md):
+//                            arm speed, upper-arm raise, rest and jitter over the segments pooled
+//                            (34 frames each, seed frames included), the ground truth's as the
+//                            reference — the long-form report (corpus_evaluation.h) has the same
+//                            figures over whole clips, which is how a user sees the motion;
 //   seconds, segments_per_s  wall time of generation and scoring for the split.
 // Scores are taken on what a user gets: the model's output with the mean pose added back and
 // every bone rescaled to unit length (add_mean_pose), exactly what --save-clips writes, so the
@@ -37,6 +42,7 @@
 
 #include "core/data/dataset.h"
 #include "core/metrics/diversity_metrics.h"
+#include "core/metrics/motion_comparison.h"
 #include "core/metrics/semantic_error.h"
 
 namespace gesturegen {
@@ -65,6 +71,7 @@ struct EvaluationReport {
   double l1 = 0;
   std::optional<double> jitter_ratio;               // nullopt when the ground truth has no reversal
   std::optional<SemanticErrorReport> semantic;      // nullopt without gesture provenance
+  MotionComparison motion;                          // generated segments against the ground truth's
   MemoryReadout memory = MemoryReadout::Normal;
   int64_t segments = 0;
   double seconds = 0;
@@ -72,7 +79,8 @@ struct EvaluationReport {
 
 // {"segments", "seconds", "segments_per_s", "generated": {e_syn, e_absdiv, e_div},
 //  "ground_truth": {…}, "fgd", "joint_mae", "l1", "jitter_ratio", "memory",
-//  "semantic": {error_deg, mean_pose_error_deg, ratio, windows, frames, classes} (when known)}
+//  "semantic": {error_deg, mean_pose_error_deg, ratio, windows, frames, classes} (when known),
+//  "motion": {generated, reference, ratios, pose_frechet_distance}}
 nlohmann::json to_json(const EvaluationReport& report);
 
 // Loads the model file (and the feature model) and evaluates it. Throws InputError for a

@@ -173,6 +173,29 @@ class MotionPython(unittest.TestCase):
             gesturegen.motion_statistics({"dir_vecs": wobbling_dir_vecs(2, seed=1)})
 
 
+class MotionInEvaluate(unittest.TestCase):
+    def test_the_long_form_report_has_the_motion_of_its_saved_clips(self):
+        if not has_generator():
+            self.skipTest("gesturegen was built without libtorch")
+        folder = scratch(self)
+        run_cli("corpus", "synth", "--out", folder / "corpus", "--clips", "2", "--seed", "3", "--speakers", "1")
+        run_cli("evaluate", "--corpus", folder / "corpus", "--out", folder / "report.json",
+                "--save-clips", folder / "clips", "--max-clips", "1")
+        motion = json.loads((folder / "report.json").read_text())["motion"]
+        # The saved clip is the generated one cut to the ground truth's length; the ground truth
+        # is at most that long, so `motion` on the two files must give the report's numbers.
+        saved = folder / "clips" / "synth_00000.generated.clip.json"
+        truth = folder / "corpus" / "synth_00000.clip.json"
+        if len(json.loads(truth.read_text())["dir_vecs"]) > len(json.loads(saved.read_text())["dir_vecs"]):
+            self.skipTest("this clip's ground truth is longer than its generated motion")
+        cli = json.loads(run_cli("motion", saved, "--reference", truth, "--json").stdout)
+        for side in ("generated", "reference", "ratios"):
+            for key, value in cli[side].items():
+                self.assertAlmostEqual(motion[side][key], value, places=6, msg=f"{side}.{key}")
+        self.assertAlmostEqual(motion["pose_frechet_distance"], cli["pose_frechet_distance"], places=6)
+        self.assertGreater(motion["generated"]["arm_speed_deg_s"], 0.0)
+
+
 @unittest.skipUnless(SHARED_DATA and (SHARED_DATA / "speech").is_dir(), "no ../shared/data/speech")
 class RealSpeech(unittest.TestCase):
     def test_generated_motion_on_real_speech_is_measured(self):

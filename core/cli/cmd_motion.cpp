@@ -140,7 +140,8 @@ void add_motion_command(CLI::App& app) {
   sub->add_flag("--json", options->json, "Print one JSON object instead of a table");
   sub->add_option("--out", options->out, "Also write the JSON report to this file");
   sub->add_option("--strip", options->strip,
-                  "Write stick-figure strips (PNG): one row per motion, with every pose overlaid at the end");
+                  "Write stick-figure strips (PNG): one row per motion over the shorter one's length, its poses "
+                  "overlaid at the end");
   sub->add_option("--plot", options->plot,
                   "Write the distributions side by side (PNG): histograms of arm speed and upper-arm raise");
   sub->callback([options] { run(*options); });

@@ -20,7 +20,8 @@
 // Run folder: config.json, log.jsonl (one JSON object per batch and per validation),
 // checkpoint.safetensors (everything, for --resume; rewritten atomically after every epoch and
 // on a stop request), model.safetensors (the inference model, no training state).
-// This header is torch-free so the CLI can include it; segment_batch.h has the tensor helpers.
+// This header is torch-free so the CLI can include it; segment_batch.h has the tensor helpers,
+// training_run.h the steps train_model takes.
 // With several ranks (TrainOptions::ranks) every rank reads RUN/checkpoint.safetensors to resume,
 // so RUN must be the same folder for all (one machine, or a shared file system).
 // Resuming from checkpoint.safetensors continues at the exact batch: shuffles derive from

@@ -313,10 +313,13 @@ void TrainingRun::discriminator_step(const SegmentBatch& batch, GeneratorStep& g
                                      const std::string& where) {
   const auto& t = config_.training;
   auto& discriminator = network_->discriminator();
-  // Which of the two forward passes runs first is the compiler's choice (the operands of +); the
-  // trainer's fingerprint test (tests/fixtures/trainer_fingerprints.json) pins what GCC does.
-  auto loss_d = adversarial_target_loss(discriminator->forward(batch.poses), true, t.adversarial_loss) +
-                adversarial_target_loss(discriminator->forward(g.poses.detach()), false, t.adversarial_loss);
+  // The generated poses pass through the discriminator first, then the real ones: the order in
+  // which GCC evaluated the two operands of `real + fake` when that was one expression, and the
+  // order its batch norms' running statistics (and tests/fixtures/trainer_fingerprints.json)
+  // depend on. Spelled out, it no longer rests on the compiler.
+  const auto loss_fake = adversarial_target_loss(discriminator->forward(g.poses.detach()), false, t.adversarial_loss);
+  const auto loss_real = adversarial_target_loss(discriminator->forward(batch.poses), true, t.adversarial_loss);
+  auto loss_d = loss_real + loss_fake;
   const double loss_d_value = global_means({loss_d.item<double>()})[0];
   check_finite(loss_d_value, "the discriminator loss", where);
   descend(*optimisers_->discriminator, loss_d);

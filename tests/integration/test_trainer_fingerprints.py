@@ -9,8 +9,8 @@ out; everything else came out the same in two trainings of the recipe.
 The recipe: the tiny config at one libtorch thread, 2 pose-ae and 3 GAN epochs of five batches,
 adversarial terms from GAN epoch 1, weights averaged over the last 2 epochs, the word-audio swap
 on, a validation split; trained whole, stopped at the stage boundary and resumed, and as two
-data-parallel ranks. The bytes depend on the libtorch build and the machine's float kernels (a
-change of threads changes them); re-record, only when training is meant to change and saying why:
+data-parallel ranks. The bytes depend on the libtorch build and the machine's float kernels (a run
+on more threads may round differently); re-record, only when training is meant to change, saying why:
     GESTUREGEN_CLI=build/bin/gesturegen /usr/bin/python3 tests/integration/test_trainer_fingerprints.py --record
 which trains the recipe twice and refuses to write unless both trainings agree."""
 import hashlib

@@ -15,6 +15,7 @@ on more threads may round differently); re-record, only when training is meant t
 which trains the recipe twice and refuses to write unless both trainings agree."""
 import hashlib
 import json
+import os
 import pathlib
 import struct
 import sys
@@ -140,12 +141,35 @@ def train_recipe(root):
     return observed
 
 
+# What decides how the float kernels round: the processor and the vector instructions OpenBLAS
+# and libtorch pick from it. A fixture recorded on another kind of processor cannot be met bit for
+# bit here, so the test skips there, naming both (re-record on the new kind with --record).
+_KERNEL_FLAGS = ("avx", "avx2", "fma", "avx512f", "avx512bw", "avx512vl", "avx512_vnni", "avx512_bf16", "amx_tile")
+
+
+def float_kernels():
+    model, flags = "unknown", set()
+    for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+        key, _, value = line.partition(":")
+        if key.strip() == "model name":
+            model = value.strip()
+        elif key.strip() == "flags":
+            flags = set(value.split())
+            break
+    return {"cpu": model, "flags": [f for f in _KERNEL_FLAGS if f in flags],
+            "openblas_coretype": os.environ.get("OPENBLAS_CORETYPE", "")}
+
+
 _OBSERVED = None
 _SCRATCH = None
 
 
 def setUpModule():
     global _OBSERVED, _SCRATCH
+    recorded_on = json.loads(FIXTURE.read_text())["recipe"].get("float_kernels")
+    if recorded_on != float_kernels():
+        raise unittest.SkipTest(f"the fixture was recorded on {recorded_on}; this machine is {float_kernels()}: "
+                                "re-record with --record to check the trainer here")
     _SCRATCH = tempfile.TemporaryDirectory(prefix="gesturegen-it-fingerprints-")
     _OBSERVED = train_recipe(pathlib.Path(_SCRATCH.name))
 
@@ -211,7 +235,7 @@ def record():
         sys.exit(1)
     document = {"recipe": {"config": "assets/configs/tiny.json", "training": TRAINING,
                            "dataset": "corpus synth --clips 6 --seed 4 --speakers 2; dataset build --val 0.2 --test 0",
-                           "runs": RUNS},
+                           "runs": RUNS, "float_kernels": float_kernels()},
                 "runs": {name: recorded(observed, name) for name, observed in runs[0].items()}}
     FIXTURE.write_text(json.dumps(document, indent=1, sort_keys=True) + "\n")
     print(f"wrote {FIXTURE} ({FIXTURE.stat().st_size} bytes)")

@@ -70,6 +70,52 @@ TEST(JsonFields, NumbersAreFiniteAndRequiredOnesThere) {
   EXPECT_EQ(input_error_of([&] { fields.required_number("start"); }), "a.clip.json: audio.start: is missing");
 }
 
+TEST(JsonFields, RangesArePrintedAsTheNumbersAreWritten) {
+  const json object = {{"dropout", 1.5}, {"rate", -0.5}, {"size", 2048}, {"seed", -1}};
+  const JsonFields fields(object, "c.json", "ast");
+  EXPECT_EQ(input_error_of([&] { fields.number("dropout", 0.0, 0.0, 0.9); }), "c.json: ast.dropout: must lie in [0, 0.9], not 1.5");
+  EXPECT_EQ(input_error_of([&] { fields.number("rate", 0.0, 1e-3, 1e6); }), "c.json: ast.rate: must lie in [0.001, 1000000], not -0.5");
+  EXPECT_EQ(input_error_of([&] { fields.integer("size", 0, 1, 1024); }), "c.json: ast.size: must lie in [1, 1024], not 2048");
+  EXPECT_DOUBLE_EQ(fields.number("absent", 0.25, 0.0, 0.9), 0.25);
+  EXPECT_NE(input_error_of([&] { fields.unsigned_integer("seed", 0); }).find("ast.seed: must lie in [0, 18446744073709551615], not -1"),
+            std::string::npos);
+  EXPECT_EQ(JsonFields(json::parse(R"({"seed": 18446744073709551615})"), "c.json", "").unsigned_integer("seed", 0), UINT64_MAX);
+}
+
+enum class Colour { Red, Green };
+const EnumNames<Colour> kColours{{{Colour::Red, "red"}, {Colour::Green, "green"}}};
+
+TEST(JsonFields, EnumNamesAreReadAndWrittenThroughOneTable) {
+  const json object = {{"good", "green"}, {"bad", "blue"}, {"number", 3}};
+  const JsonFields fields(object, "c.json", "");
+  EXPECT_EQ(fields.choice("good", Colour::Red, kColours), Colour::Green);
+  EXPECT_EQ(fields.choice("absent", Colour::Red, kColours), Colour::Red);
+  EXPECT_EQ(input_error_of([&] { fields.choice("bad", Colour::Red, kColours); }), "c.json: bad: must be one of red, green, not \"blue\"");
+  EXPECT_EQ(input_error_of([&] { fields.choice("number", Colour::Red, kColours); }), "c.json: number: must be one of red, green, not 3");
+  EXPECT_EQ(kColours.name(Colour::Green), "green");
+}
+
+TEST(JsonFields, ListsNameTheElementThatIsWrong) {
+  const json object = {{"channels", {32, 0}}, {"long", {1, 2, 3}}, {"words", {"big", ""}}, {"word", "big"}};
+  const JsonFields fields(object, "c.json", "unet");
+  EXPECT_EQ(fields.integer_list("absent", {7}, 1, 64, 1, 2), std::vector<int64_t>{7});
+  EXPECT_EQ(input_error_of([&] { fields.integer_list("channels", {}, 1, 64, 1, 2); }), "c.json: unet.channels[1]: must lie in [1, 64], not 0");
+  EXPECT_EQ(input_error_of([&] { fields.integer_list("long", {}, 1, 64, 1, 2); }),
+            "c.json: unet.long: must be a list of 1 to 2 whole numbers, not [1,2,3]");
+  EXPECT_EQ(input_error_of([&] { fields.text_list("words", {}, 10); }), "c.json: unet.words: must hold non-empty strings only; [1] is \"\"");
+  EXPECT_EQ(input_error_of([&] { fields.text_list("word", {}, 10); }), "c.json: unet.word: must be a list of at most 10 strings");
+}
+
+TEST(JsonFields, UnknownKeysAreRefusedOnceEveryFieldIsRead) {
+  const json object = {{"format", "gesturegen-model-config"}, {"version", 1}, {"name", "tiny"}, {"nmae", "typo"}};
+  const JsonFields fields(object, "c.json", "");
+  check_format(fields, "gesturegen-model-config", 1);
+  fields.text("name", "");
+  EXPECT_EQ(input_error_of([&] { fields.refuse_unknown_keys(); }), "c.json: nmae: is not a known setting");
+  fields.text("nmae", "");  // asked for, even though this reader ignores it
+  EXPECT_NO_THROW(fields.refuse_unknown_keys());
+}
+
 TEST(JsonParse, ErrorsNameTheLineAndThePlaceInsideALargerFile) {
   EXPECT_EQ(input_error_of([] { parse_json_text("{\n  \"a\": 1,\n  \"b\": ]\n}", "t.json"); }).rfind("t.json: line 3: is not valid JSON: ", 0), 0u);
   EXPECT_EQ(input_error_of([] { parse_json_text("{\"a\":\n1,,}", "m.safetensors", "header"); })

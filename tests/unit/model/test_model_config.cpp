@@ -1,9 +1,13 @@
 // Model configs: every preset parses and means what its name says; bad documents are refused
-// with the field named; JSON round trip.
+// with the field named; JSON round trip; every bundled config and the bundled model read as
+// they did before the one JSON reader.
 #include <gtest/gtest.h>
 
 #include "core/common/input_error.h"
+#include "core/common/json_file.h"
 #include "core/model/model_config.h"
+#include "core/train/checkpoint.h"
+#include "core/train/safetensors.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;
@@ -19,6 +23,13 @@ std::string error_of(const nlohmann::json& document) {
     return error.what();
   }
   return "";
+}
+// Whether every field of `part` is in `whole` with the same value (numbers compared by value).
+bool holds(const nlohmann::json& whole, const nlohmann::json& part) {
+  if (!part.is_object()) return whole == part;
+  for (const auto& [key, value] : part.items())
+    if (!whole.contains(key) || !holds(whole.at(key), value)) return false;
+  return true;
 }
 }  // namespace
 
@@ -164,4 +175,46 @@ TEST(ModelConfig, TextFeaturesAreHashedWhenAbsentMiniLmWhenSaidAndPartOfTheArchi
   ModelConfig speech2gesture = minilm;
   speech2gesture.dictionary.enabled = false;
   EXPECT_FALSE(reads_text_features(speech2gesture));
+}
+
+// tests/fixtures/model_config_writes.json holds what model_config_to_json wrote for each bundled
+// config before the reader and writer walked one list of fields (recorded from that build); the
+// bundled files are partial (defaults left out), so the written document holds each file.
+TEST(ModelConfig, EveryBundledConfigReadsAndWritesAsBeforeTheOneReader) {
+  const nlohmann::json before = read_json_file(test::source_dir() / "tests" / "fixtures" / "model_config_writes.json");
+  size_t configs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() / "assets" / "configs")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().stem().string();
+    const nlohmann::json written = model_config_to_json(read_model_config(entry.path()));
+    ASSERT_TRUE(before.contains(name)) << name << ": a new bundled config; add what it writes to the fixture";
+    EXPECT_EQ(written.dump(2), before.at(name).dump(2)) << name;
+    EXPECT_TRUE(holds(written, read_json_file(entry.path()))) << name;
+    EXPECT_EQ(model_config_to_json(parse_model_config(written, name)).dump(), written.dump()) << name;
+    ++configs;
+  }
+  EXPECT_EQ(configs, before.size());
+}
+
+TEST(ModelConfig, TheBundledModelStillLoadsWithTheConfigItWasSavedWith) {
+  const auto path = test::source_dir() / "assets" / "models" / "demo.safetensors";
+  const LoadedCheckpoint loaded = load_checkpoint(path);
+  const nlohmann::json saved = nlohmann::json::parse(read_safetensors(path).metadata.at("model_config"));
+  EXPECT_TRUE(holds(model_config_to_json(loaded.network->config()), saved));
+  EXPECT_EQ(architecture_json(loaded.network->config()), architecture_json(parse_model_config(saved, "saved")));
+}
+
+TEST(ModelConfig, AWholeNumberMayBeWrittenWithADecimalPointButAChannelOutOfRangeIsNamedByItsPlace) {
+  EXPECT_EQ(parse_model_config(nlohmann::json::parse(R"({"training": {"batch_size": 16.0}})"), "c.json").training.batch_size, 16);
+  EXPECT_NE(error_of({{"generator", {{"unet", {{"channels", {32, 0, 64}}}}}}})
+                .find("c.json: generator.unet.channels[1]: must lie in [1, 4096], not 0"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"generator", {{"ast", {{"dropout", 0.95}}}}}}).find("generator.ast.dropout: must lie in [0, 0.9], not 0.95"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"generator", {{"unet", {{"chanels", {32}}}}}}}).find("generator.unet.chanels: is not a known setting"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"dictionary", {{"memory_size", "all"}}}}).find("dictionary.memory_size: must be a number of slots or \"dataset\""),
+            std::string::npos);
+  EXPECT_EQ(parse_model_config({{"dictionary", {{"memory_size", "dataset"}}}}, "c.json").dictionary.memory_size,
+            kMemorySizedFromDataset);
 }

@@ -17,7 +17,8 @@ gesturegen_warnings(gesture_core)
 
 # libgesture_model: the neural parts. The only place that includes <torch/torch.h>
 # (≈20 s per translation unit), so it gets a precompiled header.
-file(GLOB GESTURE_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp train/*.cpp generate/*.cpp bench/*.cpp)
+file(GLOB GESTURE_MODEL_SOURCES CONFIGURE_DEPENDS
+  model/*.cpp model_files/*.cpp model_inputs/*.cpp train/*.cpp generate/*.cpp evaluate/*.cpp bench/*.cpp)
 if(GESTUREGEN_WITH_TORCH AND GESTURE_MODEL_SOURCES)
   add_library(gesture_model STATIC ${GESTURE_MODEL_SOURCES})
   target_link_libraries(gesture_model PUBLIC gesture_core PRIVATE ${TORCH_LIBRARIES} ${GLOO_LIBRARY})

@@ -23,11 +23,11 @@
 #include "core/generate/clip_generation.h"
 #include "core/generate/long_form_generation.h"
 #include "core/skeleton/normalisation.h"
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 #include "core/model/gesture_network.h"
 #include "core/data/synthetic_sentences.h"
 #include "core/text/text_featuriser.h"
-#include "core/train/text_featuriser_choice.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 
 namespace gesturegen {
 

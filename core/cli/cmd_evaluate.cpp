@@ -9,10 +9,10 @@
 #include "core/cli/exit_codes.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
+#include "core/evaluate/corpus_evaluation.h"
 #include "core/generate/clip_generation.h"
-#include "core/train/corpus_evaluation.h"
-#include "core/train/evaluation.h"
 #include "core/networks/networks_library.h"
+#include "core/train/evaluation.h"
 
 namespace gesturegen::cli {
 

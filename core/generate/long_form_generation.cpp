@@ -10,11 +10,11 @@
 #include "core/common/input_error.h"
 #include "core/data/dataset.h"
 #include "core/model/compute_device.h"
+#include "core/model_inputs/frame_word_features.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/skeleton/normalisation.h"
 #include "core/text/frame_alignment.h"
 #include "core/text/word_token.h"
-#include "core/train/frame_word_features.h"
-#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 
@@ -254,9 +254,9 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
 
 #include "core/audio/voice.h"
 #include "core/generate/clip_generation.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/text/transcript_io.h"
-#include "core/train/checkpoint.h"
-#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 

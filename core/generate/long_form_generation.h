@@ -60,7 +60,7 @@ int generated_frame_count(size_t sample_count);
 
 // The text featuriser whose features `network` reads (its dictionary's queries): the one place
 // generation and long-form evaluation get it from. The config's "text_features"
-// (core/train/text_featuriser_choice.h); hashed for a network that reads none. Throws InputError
+// (core/model_inputs/text_featuriser_choice.h); hashed for a network that reads none. Throws InputError
 // naming the config for a MiniLM model without MiniLM weights. Lives as long as the process.
 const TextFeaturiser& text_featuriser_for(const GestureNetwork& network);
 

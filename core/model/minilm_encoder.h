@@ -11,7 +11,7 @@
 // Inference only: no dropout, no pooler (sentence-transformers does not use BERT's pooler).
 // Parameters carry the Hugging Face names (embeddings.word_embeddings.weight,
 // encoder.layer.3.attention.self.query.bias, …), so weights load by name
-// (core/train/minilm_file.h). Device-agnostic: move it with ->to(device).
+// (core/model_files/minilm_file.h). Device-agnostic: move it with ->to(device).
 #include <cstdint>
 #include <string>
 

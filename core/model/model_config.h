@@ -81,7 +81,7 @@ struct GeneratorConfig {
   // the network (trained through). 0: none.
   double output_smoothing = 0.0;
   // > 0: the decoder also reads, per frame, the text feature of the word spoken at that frame
-  // (core/train/frame_word_features.h) through a linear map to this many channels: WHEN each
+  // (core/model_inputs/frame_word_features.h) through a linear map to this many channels: WHEN each
   // word is said, which the one-per-segment dictionary value cannot say (docs/model.md). 0: the
   // paper's decoder input only.
   int64_t word_feature_dims = 0;

@@ -14,11 +14,11 @@
 #include <string>
 
 #include "core/bench/benchmarks.h"
+#include "core/evaluate/corpus_evaluation.h"
 #include "core/generate/clip_generation.h"
 #include "core/model/model_config.h"
-#include "core/train/corpus_evaluation.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/train/evaluation.h"
-#include "core/train/text_featuriser_choice.h"
 #include "core/train/trainer.h"
 
 namespace gesturegen {

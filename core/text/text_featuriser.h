@@ -1,7 +1,7 @@
 #pragma once
 // Text features X ∈ R^384 for a segment's words (the dictionary network's query input).
 // Two featurisers fill this one interface, picked by the model config's "text_features"
-// (model_config.h; core/train/text_featuriser_choice.h makes them):
+// (model_config.h; core/model_inputs/text_featuriser_choice.h makes them):
 //   "minilm"  the paper's sentence encoder, all-MiniLM-L6-v2 run in libtorch
 //             (core/model/minilm_text_featuriser.h): words of like meaning give nearby vectors;
 //   "hashed"  below: words and word bigrams hashed into 384 signed buckets and L2-normalised;

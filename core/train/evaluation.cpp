@@ -9,14 +9,14 @@
 #include "core/common/json_fields.h"
 #include "core/common/json_file.h"
 #include "core/data/clip.h"
-#include "core/model/compute_device.h"
 #include "core/metrics/frechet_distance.h"
+#include "core/model/compute_device.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_inputs/frame_word_features.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/skeleton/normalisation.h"
-#include "core/train/checkpoint.h"
 #include "core/train/evaluation_network.h"
-#include "core/train/frame_word_features.h"
 #include "core/train/segment_batch.h"
-#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 

@@ -1,6 +1,6 @@
 #include "core/train/gan_losses.h"
 
-#include "core/train/frame_word_features.h"
+#include "core/model_inputs/frame_word_features.h"
 #include "core/train/motion_losses.h"
 
 namespace gesturegen {

@@ -1,7 +1,7 @@
 #include "core/train/pretrained_start.h"
 
 #include "core/common/input_error.h"
-#include "core/train/safetensors.h"
+#include "core/model_files/safetensors.h"
 
 namespace gesturegen {
 

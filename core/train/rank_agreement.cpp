@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 
 namespace gesturegen {
 

@@ -1,7 +1,7 @@
 #include "core/train/weight_average.h"
 
 #include "core/common/input_error.h"
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 
 namespace gesturegen {
 

@@ -12,7 +12,7 @@ set(GESTUREGEN_FUZZ_TARGETS
 # needs libtorch, which no fuzz build links).
 set(fuzz_extra_model_config ${PROJECT_SOURCE_DIR}/core/model/model_config.cpp)
 set(fuzz_extra_checkpoint ${PROJECT_SOURCE_DIR}/core/model/model_config.cpp
-    ${PROJECT_SOURCE_DIR}/core/train/safetensors_layout.cpp ${PROJECT_SOURCE_DIR}/core/train/checkpoint_metadata.cpp)
+    ${PROJECT_SOURCE_DIR}/core/model_files/safetensors_layout.cpp ${PROJECT_SOURCE_DIR}/core/model_files/checkpoint_metadata.cpp)
 
 foreach(name IN LISTS GESTUREGEN_FUZZ_TARGETS)
   set(target fuzz_${name})

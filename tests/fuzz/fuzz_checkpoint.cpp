@@ -1,8 +1,8 @@
 // safetensors checkpoints: the header (dtypes, shapes, offsets against the file's size) and the
 // gesturegen metadata checked before a network is built (format, version, normalisation, the
 // model config).
-#include "core/train/checkpoint_metadata.h"
-#include "core/train/safetensors_layout.h"
+#include "core/model_files/checkpoint_metadata.h"
+#include "core/model_files/safetensors_layout.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

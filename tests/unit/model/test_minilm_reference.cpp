@@ -11,9 +11,9 @@
 #include <fstream>
 
 #include "core/common/json_file.h"
+#include "core/model_files/minilm_file.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/text/frame_alignment.h"
-#include "core/train/minilm_file.h"
-#include "core/train/text_featuriser_choice.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;

@@ -6,8 +6,8 @@
 #include "core/common/input_error.h"
 #include "core/common/json_file.h"
 #include "core/model/model_config.h"
-#include "core/train/checkpoint.h"
-#include "core/train/safetensors.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_files/safetensors.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"
 

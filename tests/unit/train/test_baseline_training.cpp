@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "core/common/input_error.h"
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 #include "core/train/segment_batch.h"
 #include "core/train/trainer.h"
 #include "test_support/baseline_configs.h"

@@ -6,8 +6,8 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
-#include "core/train/checkpoint.h"
-#include "core/train/safetensors.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_files/safetensors.h"
 #include "test_support/model_inputs.h"
 #include "test_support/test_paths.h"
 

@@ -1,4 +1,4 @@
-// Per-frame word features (core/train/frame_word_features.h, generator.word_feature_dims):
+// Per-frame word features (core/model_inputs/frame_word_features.h, generator.word_feature_dims):
 // each frame gets its own word's feature, pads get zeros, and the decoder reading them places a
 // word's effect at that word's frames — a change of one frame's word moves only the outputs
 // within the decoder's receptive field (3 convolutions of width 3: ±3 frames), which is what
@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "core/model/gesture_network.h"
+#include "core/model_inputs/frame_word_features.h"
 #include "core/text/text_featuriser.h"
-#include "core/train/frame_word_features.h"
 #include "test_support/model_inputs.h"
 #include "test_support/test_paths.h"
 

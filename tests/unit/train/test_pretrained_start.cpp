@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "core/common/input_error.h"
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_files/safetensors.h"
 #include "core/train/pretrained_start.h"
-#include "core/train/safetensors.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;

@@ -8,8 +8,8 @@
 #include <set>
 
 #include "core/common/input_error.h"
-#include "core/train/checkpoint.h"
-#include "core/train/safetensors.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_files/safetensors.h"
 #include "core/train/segment_batch.h"
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"

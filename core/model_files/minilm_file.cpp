@@ -1,11 +1,11 @@
-#include "core/train/minilm_file.h"
+#include "core/model_files/minilm_file.h"
 
 #include <set>
 
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
 #include "core/common/json_file.h"
-#include "core/train/safetensors.h"
+#include "core/model_files/safetensors.h"
 
 namespace gesturegen {
 

@@ -1,4 +1,4 @@
-#include "core/train/safetensors_layout.h"
+#include "core/model_files/safetensors_layout.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "core/train/text_featuriser_choice.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -8,7 +8,7 @@
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
 #include "core/data/text_featured_dataset.h"
-#include "core/train/minilm_file.h"
+#include "core/model_files/minilm_file.h"
 
 namespace gesturegen {
 

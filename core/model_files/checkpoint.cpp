@@ -1,8 +1,8 @@
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 
 #include "core/common/input_error.h"
-#include "core/train/checkpoint_metadata.h"
-#include "core/train/safetensors.h"
+#include "core/model_files/checkpoint_metadata.h"
+#include "core/model_files/safetensors.h"
 
 namespace gesturegen {
 

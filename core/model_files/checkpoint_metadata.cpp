@@ -1,4 +1,4 @@
-#include "core/train/checkpoint_metadata.h"
+#include "core/model_files/checkpoint_metadata.h"
 
 #include <cmath>
 

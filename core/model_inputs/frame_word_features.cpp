@@ -1,4 +1,4 @@
-#include "core/train/frame_word_features.h"
+#include "core/model_inputs/frame_word_features.h"
 
 #include <algorithm>
 #include <map>
@@ -9,8 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/text/frame_alignment.h"
-#include "core/train/text_featuriser_choice.h"
 
 namespace gesturegen {
 

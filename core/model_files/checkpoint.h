@@ -16,7 +16,7 @@
 #include <torch/torch.h>
 
 #include "core/model/gesture_network.h"
-#include "core/train/checkpoint_metadata.h"
+#include "core/model_files/checkpoint_metadata.h"
 
 namespace gesturegen {
 

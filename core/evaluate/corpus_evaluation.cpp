@@ -1,4 +1,4 @@
-#include "core/train/corpus_evaluation.h"
+#include "core/evaluate/corpus_evaluation.h"
 
 #include <chrono>
 #include <numeric>
@@ -10,7 +10,7 @@
 #include "core/model/compute_device.h"
 #include "core/data/dataset_sources.h"
 #include "core/generate/long_form_generation.h"
-#include "core/train/checkpoint.h"
+#include "core/model_files/checkpoint.h"
 
 namespace gesturegen {
 

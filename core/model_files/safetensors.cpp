@@ -1,4 +1,4 @@
-#include "core/train/safetensors.h"
+#include "core/model_files/safetensors.h"
 
 #include <cstring>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/mapped_file.h"
-#include "core/train/safetensors_layout.h"
+#include "core/model_files/safetensors_layout.h"
 
 namespace gesturegen {
 

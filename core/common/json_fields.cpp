@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/input_error.h"
+#include "core/common/json_known_keys.h"
 
 namespace gesturegen {
 
@@ -152,10 +153,14 @@ void JsonFields::refuse_choice(const std::string& key, const nlohmann::json& val
   throw InputError(source_, field(key), "must be one of " + allowed + ", not " + value.dump());
 }
 
-void JsonFields::refuse_unknown_keys() const {
-  for (const auto& [key, value] : object_.items())
-    if (!asked_.count(key)) throw InputError(source_, field(key), "is not a known setting");
+void refuse_unknown_keys(const nlohmann::json& object, const std::set<std::string>& known, const std::string& source,
+                         const std::string& path) {
+  if (!object.is_object()) return;
+  for (const auto& [key, value] : object.items())
+    if (!known.count(key)) throw InputError(source, path.empty() ? key : path + "." + key, "is not a known setting");
 }
+
+void JsonFields::refuse_unknown_keys() const { gesturegen::refuse_unknown_keys(object_, asked_, source_, path_); }
 
 std::string JsonFields::required_text(const std::string& key) const {
   require(key);

@@ -6,6 +6,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 #include "core/text/transcript_json.h"
 
 namespace gesturegen {
@@ -47,6 +48,11 @@ Clip parse_clip(const json& document, const std::string& source) {
   if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
   const JsonFields fields(document, source, "");
   check_format(fields, "gesturegen-clip", kClipFormatVersion);
+  // Every key clip_to_json, Python's write_clip and scripts/export_ted.py have written; provenance
+  // is free-form (each tool that makes clips says where they came from in its own words).
+  refuse_unknown_keys(document,
+                      {"format", "version", "fps", "skeleton", "frame", "dir_vecs", "audio", "transcript", "provenance"},
+                      source, "");
 
   Clip clip;
   clip.fps = fields.required_number("fps");
@@ -88,6 +94,7 @@ Clip parse_clip(const json& document, const std::string& source) {
   if (auto it = document.find("audio"); it != document.end() && !it->is_null()) {
     if (!it->is_object() || !it->contains("path") || !(*it)["path"].is_string())
       throw InputError(source, "audio", "must be an object with a \"path\" string");
+    refuse_unknown_keys(*it, {"path", "offset_s"}, source, "audio");
     AudioReference audio{(*it)["path"].get<std::string>(), 0.0};
     audio.offset_s = JsonFields(*it, source, "audio").number("offset_s", 0.0);
     clip.audio = audio;

@@ -159,5 +159,29 @@ TEST(Clip, FailedWriteLeavesTheOldFileIntact) {
   EXPECT_EQ(read_whole_file(dir / "keep.clip.json"), before);
 }
 
+TEST(Clip, AnUnknownKeyIsRefusedNamingTheFileAndTheKey) {
+  json misspelled = minimal_clip(2);
+  misspelled["transcirpt"] = json::array();
+  EXPECT_EQ(error_of(misspelled), "bad.clip.json: transcirpt: is not a known setting");
+  json audio = minimal_clip(2);
+  audio["audio"] = {{"path", "a.wav"}, {"offset", 0.5}};
+  EXPECT_EQ(error_of(audio), "bad.clip.json: audio.offset: is not a known setting");
+}
+
+TEST(Clip, AClipAsExportTedWritesItLoadsWithItsFreeFormProvenance) {
+  // scripts/export_ted.py's clip: every optional field, and provenance keys of its own.
+  json document = minimal_clip(2);
+  document["audio"] = {{"path", "v_000.wav"}, {"offset_s", 0}};
+  document["transcript"] = json::array({{{"word", "so"}, {"start", 0.0}, {"end", 0.3}}});
+  document["provenance"] = {{"source", "ted-gesture"}, {"vid", "v"}, {"speaker", "v"}, {"clip", 0},
+                            {"start_time", 1.5}, {"end_time", 9.0}, {"any tool's own key", true}};
+  const Clip clip = parse_clip(document, "v_000.clip.json");
+  ASSERT_TRUE(clip.audio.has_value());
+  EXPECT_EQ(clip.audio->path, "v_000.wav");
+  ASSERT_TRUE(clip.transcript.has_value());
+  EXPECT_EQ(clip.transcript->size(), 1u);
+  EXPECT_EQ(clip.provenance["vid"], "v");
+}
+
 }  // namespace
 }  // namespace gesturegen

@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 
 namespace gesturegen {
 
@@ -31,6 +32,8 @@ bool bone_map_joint_required(int ted10_joint) {
 BoneMap parse_bone_map(const json& document, const std::string& source) {
   if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
   check_format(JsonFields(document, source, ""), "gesturegen-bonemap", kBoneMapFormatVersion);
+  // Every key bone_map_to_json and the Blender add-on's export have written.
+  refuse_unknown_keys(document, {"format", "version", "joints", "controls", "fk_switches"}, source, "");
   auto joints = document.find("joints");
   if (joints == document.end()) throw InputError(source, "joints", "is missing");
   if (!joints->is_object())
@@ -74,6 +77,7 @@ BoneMap parse_bone_map(const json& document, const std::string& source) {
       if (!entry.is_object() || !entry.contains("bone") || !entry["bone"].is_string() || !entry.contains("property") ||
           !entry["property"].is_string() || !entry.contains("value") || !entry["value"].is_number())
         throw InputError(source, field, "must be {\"bone\": NAME, \"property\": NAME, \"value\": NUMBER}");
+      refuse_unknown_keys(entry, {"bone", "property", "value"}, source, field);
       map.fk_switches.push_back({entry["bone"].get<std::string>(), entry["property"].get<std::string>(),
                                  entry["value"].get<double>()});
     }

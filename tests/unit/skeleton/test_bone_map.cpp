@@ -1,6 +1,7 @@
 // Bone maps: the JSON format of DESIGN §8, the presets, and detection by name variants. The
 // expected maps below are written out by hand from each rig family's published bone names.
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -221,6 +222,30 @@ TEST(BoneMapJson, UnreadableFileNamesThePath) {
             std::string::npos);
   EXPECT_NE(error_of([&] { read_bone_map(dir / "absent.json"); }).find("absent.json"),
             std::string::npos);
+}
+
+TEST(BoneMapJson, AnUnknownKeyIsRefusedNamingTheFileAndTheKey) {
+  BoneMap map = bone_map_preset("mixamo");
+  map.controls["l_elbow"] = "forearm_fk.L";
+  map.fk_switches.push_back({"upper_arm_parent.L", "IK_FK", 1.0});
+  const json written = bone_map_to_json(map);  // with controls and switches: every key we write
+  EXPECT_EQ(error_of([&] { parse_bone_map(written, "rig.bonemap.json"); }), "(no InputError)");
+  json misspelled = written;
+  misspelled["contorls"] = misspelled["controls"];
+  EXPECT_EQ(error_of([&] { parse_bone_map(misspelled, "rig.bonemap.json"); }),
+            "rig.bonemap.json: contorls: is not a known setting");
+  json in_a_switch = written;
+  in_a_switch["fk_switches"][0]["vlaue"] = 0;
+  EXPECT_EQ(error_of([&] { parse_bone_map(in_a_switch, "rig.bonemap.json"); }),
+            "rig.bonemap.json: fk_switches[0].vlaue: is not a known setting");
+}
+
+TEST(BoneMapJson, TheBlenderAddonsExportLoads) {
+  // op_export_gltf.py writes format, version and the joints that are set, nothing else.
+  const json document = json::parse(R"({"format": "gesturegen-bonemap", "version": 1, "joints": {
+      "spine": "spine", "neck": "neck", "l_shoulder": "upper_arm.L", "l_elbow": "forearm.L",
+      "l_wrist": "hand.L", "r_shoulder": "upper_arm.R", "r_elbow": "forearm.R", "r_wrist": "hand.R"}})");
+  EXPECT_EQ(*parse_bone_map(document, "bonemap.json").joints[ted10::kLeftElbow], "forearm.L");
 }
 
 }  // namespace

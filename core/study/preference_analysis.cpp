@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 
 namespace gesturegen::study {
 
@@ -25,6 +26,9 @@ double PairTally::second_percent() const { return answered() ? 100.0 * second_co
 
 RaterAnswers parse_rater_answers(const json& document, const std::string& source, const StudyKey& key) {
   check_format(JsonFields(document, source, ""), "gesturegen-study-answers", 1);
+  // Every key the questionnaire page has exported (questionnaire_page.h); "submitted" and "order"
+  // are kept for the record and not read.
+  refuse_unknown_keys(document, {"format", "version", "rater", "submitted", "order", "answers"}, source, "");
   RaterAnswers answers;
   answers.source = source;
   if (document.contains("rater") && document["rater"].is_string()) answers.rater = document["rater"];
@@ -35,6 +39,7 @@ RaterAnswers parse_rater_answers(const json& document, const std::string& source
     const std::string where = "answers[" + std::to_string(i) + "]";
     if (!entry.is_object() || !entry.contains("pair") || !entry["pair"].is_string())
       throw InputError(source, where + ".pair", "must name a pair");
+    refuse_unknown_keys(entry, {"pair", "diversity", "human_likeness", "smoothness"}, source, where);
     const std::string id = entry["pair"];
     if (!key.find(id)) throw InputError(source, where + ".pair", "'" + id + "' is not a pair of this study");
     if (answers.choices.count(id)) throw InputError(source, where + ".pair", "'" + id + "' is answered twice");

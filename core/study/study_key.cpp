@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
@@ -80,6 +81,8 @@ json study_key_to_json(const StudyKey& key) {
 StudyKey parse_study_key(const json& document, const std::string& source) {
   const JsonFields fields(document, source, "");
   check_format(fields, "gesturegen-study-key", 1);
+  // Every key study_key_to_json has written.
+  refuse_unknown_keys(document, {"format", "version", "seed", "conditions", "pairs"}, source, "");
   StudyKey key;
   if (document.contains("seed") && document["seed"].is_number_unsigned()) key.seed = document["seed"].get<std::uint64_t>();
   if (!document.contains("conditions") || !document["conditions"].is_array())
@@ -95,6 +98,7 @@ StudyKey parse_study_key(const json& document, const std::string& source) {
   for (std::size_t i = 0; i < document["pairs"].size(); ++i) {
     const json& entry = document["pairs"][i];
     const std::string where = "pairs[" + std::to_string(i) + "]";
+    refuse_unknown_keys(entry, {"id", "video", "left", "right"}, source, where);
     StudyPair pair;
     for (auto [field, target] : {std::pair{"id", &pair.id}, std::pair{"video", &pair.video},
                                  std::pair{"left", &pair.left}, std::pair{"right", &pair.right}}) {

@@ -7,6 +7,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 
 namespace gesturegen::study {
 
@@ -49,6 +50,11 @@ StudySpec parse_study_spec(const json& document, const std::string& source, cons
   if (!document.is_object()) throw InputError(source, "", "is not a JSON object");
   const JsonFields fields(document, source, "");
   check_format(fields, "gesturegen-study", kStudyFormatVersion);
+  // Every key study_spec_to_json and `gesturegen study prepare` have written.
+  refuse_unknown_keys(document,
+                      {"format", "version", "audio", "transcript", "conditions", "character", "bonemap", "stickman",
+                       "resolution", "engine", "fps", "seed"},
+                      source, "");
 
   StudySpec spec;
   spec.audio = resolve(base_dir, string_field(required(document, "audio", source, ""), source, "audio"));
@@ -64,6 +70,7 @@ StudySpec parse_study_spec(const json& document, const std::string& source, cons
     const std::string where = "conditions[" + std::to_string(i) + "]";
     const json& entry = conditions[i];
     if (!entry.is_object()) throw InputError(source, where, "must be an object with name and clip");
+    refuse_unknown_keys(entry, {"name", "clip", "label", "e_div"}, source, where);
     StudyCondition condition;
     condition.name = string_field(required(entry, "name", source, where), source, where + ".name");
     if (!std::regex_match(condition.name, kName))

@@ -7,6 +7,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 #include "core/common/mapped_file.h"
 #include "core/data/dataset.h"
 #include "core/data/dataset_build.h"
@@ -49,6 +50,13 @@ class MappedDataset : public Dataset {
     const std::string source = manifest_path.string();
     const JsonFields fields(manifest_, source, "");
     check_format(fields, kDatasetFormat, kDatasetFormatVersion);
+    // Every key DatasetWriter::finish has written; the ones not read here (source, split, filters,
+    // hours, ...) describe the build for people and `gesturegen dataset info`.
+    refuse_unknown_keys(manifest_,
+                        {"format", "version", "source", "fps", "frame", "skeleton", "segment_frames", "stride",
+                         "sample_rate", "audio_samples", "mels", "mel_frames", "text_dims", "text_featuriser", "split",
+                         "segments", "splits", "frames", "hours", "filters", "vocabulary", "speakers", "clips", "arrays"},
+                        source, "");
     auto expect_int = [&](const char* key, int64_t value) {
       if (fields.required_integer(key, INT64_MIN, INT64_MAX) != value) throw InputError(source, key, "must be " + std::to_string(value));
     };
@@ -66,7 +74,9 @@ class MappedDataset : public Dataset {
       const JsonFields entry = splits.fields(split);
       split_first_.push_back(entry.required_integer("first", 0, kMaxSegments));
       split_size_.push_back(entry.required_integer("segments", 0, kMaxSegments));
+      refuse_unknown_keys(splits.object(split), {"first", "segments", "clips", "frames"}, source, splits.field(split));
     }
+    splits.refuse_unknown_keys();
     for (const char* key : {"splits", "vocabulary", "speakers", "clips", "arrays"}) fields.require(key);
     for (const auto& word : fields.array("vocabulary")) {
       if (!word.is_string()) throw InputError(source, "vocabulary", "must hold strings only, not " + std::string(word.type_name()));
@@ -89,12 +99,15 @@ class MappedDataset : public Dataset {
     for (const auto& [name, spec] : expected) {
       if (!arrays.has(name)) throw InputError(source, "arrays." + name, "is missing");
       const JsonFields array = arrays.fields(name);
+      refuse_unknown_keys(arrays.object(name), {"file", "dtype", "shape"}, source, arrays.field(name));
       if (array.text("dtype", "") != spec.first) throw InputError(source, array.field("dtype"), "must be " + spec.first);
       maps_[name] = map_array(folder / array.text("file", ""),
                               static_cast<size_t>(segments_ * spec.second) * dtype_size(spec.first), where, array.field("file"));
     }
     if (!arrays.has("audio")) throw InputError(source, "arrays.audio", "is missing");
     const JsonFields audio = arrays.fields("audio");
+    refuse_unknown_keys(arrays.object("audio"), {"file", "dtype", "shape"}, source, arrays.field("audio"));
+    arrays.refuse_unknown_keys();
     const nlohmann::json& shape = audio.array("shape");
     if (shape.size() != 1 || !shape[0].is_number_integer() || shape[0].get<int64_t>() < 0 ||
         shape[0].get<int64_t>() > kMaxSamples * 64)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/json_fields.h"
+#include "core/common/json_known_keys.h"
 #include "core/common/json_file.h"
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
@@ -46,9 +47,12 @@ void check_every_wav_has_a_transcript(const fs::path& folder) {
 }
 
 // The clip list of an index file (corpus.json / ted_export.json): {"clips": [{"name", "speaker"}]}.
-std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char* expected_format) {
+// `known_keys`: every top-level key the format's writer has written.
+std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char* expected_format,
+                                          const std::set<std::string>& known_keys) {
   const nlohmann::json index = read_json_file(index_path);
   check_format(JsonFields(index, index_path.string(), ""), expected_format, 1);
+  refuse_unknown_keys(index, known_keys, index_path.string(), "");
   if (!index.contains("clips") || !index["clips"].is_array())
     throw InputError(index_path.string(), "clips", "must be a list of {\"name\", \"speaker\"}");
   std::vector<SourceClipRef> clips;
@@ -57,6 +61,7 @@ std::vector<SourceClipRef> clips_of_index(const fs::path& index_path, const char
     const std::string field = "clips[" + std::to_string(i) + "]";
     if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
       throw InputError(index_path.string(), field, "must have a \"name\" string");
+    refuse_unknown_keys(entry, {"name", "speaker"}, index_path.string(), field);
     const nlohmann::json speaker = entry.contains("speaker") ? entry["speaker"] : nlohmann::json("unknown");
     clips.push_back({entry["name"].get<std::string>(),
                      speaker.is_string() ? speaker.get<std::string>() : speaker.dump()});
@@ -97,8 +102,12 @@ DatasetSource find_dataset_source(const fs::path& folder, const std::string& for
     else
       throw InputError(folder.string(), "", "is none of the dataset source forms (no corpus.json, ted_export.json or .bvh files)");
   }
-  if (source.format == "synth") source.clips = clips_of_index(folder / "corpus.json", "gesturegen-synthetic-corpus");
-  else if (source.format == "ted-export") source.clips = clips_of_index(folder / "ted_export.json", "gesturegen-ted-export");
+  // corpus.json as write_synthetic_corpus writes it; ted_export.json as scripts/export_ted.py does.
+  if (source.format == "synth")
+    source.clips = clips_of_index(folder / "corpus.json", "gesturegen-synthetic-corpus",
+                                  {"format", "version", "seed", "words", "clips", "speakers"});
+  else if (source.format == "ted-export")
+    source.clips = clips_of_index(folder / "ted_export.json", "gesturegen-ted-export", {"format", "version", "clips"});
   else if (source.format == "bvh-wav") source.clips = bvh_clips(folder);
   else throw InputError("--format", "", "must be auto, synth, bvh-wav or ted-export, not \"" + format + "\"");
   check_every_wav_has_a_transcript(folder);

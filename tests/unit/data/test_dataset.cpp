@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <set>
 
@@ -12,7 +13,9 @@
 #include "core/data/clip.h"
 #include "core/data/dataset.h"
 #include "core/data/dataset_build.h"
+#include "core/data/dataset_sources.h"
 #include "core/data/segment_filters.h"
+#include "core/data/synthetic_corpus.h"
 #include "core/text/frame_alignment.h"
 #include "core/text/text_featuriser.h"
 #include "core/text/transcript_io.h"
@@ -284,6 +287,65 @@ TEST(DatasetReader, TruncatedArrayOrMissingManifestIsAnInputError) {
     EXPECT_NE(std::string(error.what()).find("poses.f32"), std::string::npos) << error.what();
   }
   EXPECT_THROW(Dataset::open(root), InputError);
+}
+
+std::string open_error(const fs::path& folder) {
+  try {
+    Dataset::open(folder);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no InputError)";
+}
+
+TEST(DatasetReader, AnUnknownKeyInTheManifestIsRefusedNamingTheFileAndTheKey) {
+  const Fixture fx = write_ted_export("dataset-keys-src", 2);
+  const fs::path root = test::scratch_dir("dataset-keys");
+  DatasetBuildOptions options;
+  options.source = fx.folder;
+  options.out = root / "ds";
+  const nlohmann::json built = build_dataset(options);
+  const fs::path manifest_path = root / "ds" / "manifest.json";
+  EXPECT_EQ(open_error(root / "ds"), "(no InputError)");  // every key the builder writes
+  const std::string manifest = manifest_path.string();
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> edits = {
+      {[](nlohmann::json& m) { m["segmnets"] = 3; }, "segmnets"},
+      {[](nlohmann::json& m) { m["splits"]["val"]["frist"] = 0; }, "splits.val.frist"},
+      {[](nlohmann::json& m) { m["splits"]["dev"] = m["splits"]["val"]; }, "splits.dev"},
+      {[](nlohmann::json& m) { m["arrays"]["poses"]["dtpye"] = "float32"; }, "arrays.poses.dtpye"},
+      {[](nlohmann::json& m) { m["arrays"]["audio"]["shapes"] = {1}; }, "arrays.audio.shapes"},
+      {[](nlohmann::json& m) { m["arrays"]["pose"] = m["arrays"]["poses"]; }, "arrays.pose"},
+  };
+  for (const auto& [edit, key] : edits) {
+    nlohmann::json document = built;
+    edit(document);
+    std::ofstream(manifest_path) << document.dump();
+    EXPECT_EQ(open_error(root / "ds"), manifest + ": " + key + ": is not a known setting");
+  }
+}
+
+TEST(DatasetSources, AnUnknownKeyInAnIndexIsRefusedNamingTheFileAndTheKey) {
+  const Fixture fx = write_ted_export("dataset-index-keys", 1);
+  const fs::path index = fx.folder / "ted_export.json";
+  EXPECT_EQ(find_dataset_source(fx.folder, "auto").clips.size(), 1u);  // as export_ted.py writes it
+  nlohmann::json document = nlohmann::json::parse(bytes_of(index));
+  document["clip"] = document["clips"];
+  std::ofstream(index) << document.dump();
+  EXPECT_EQ(build_error(fx.folder, fx.folder / "ds"), index.string() + ": clip: is not a known setting");
+  document.erase("clip");
+  document["clips"][0]["speakr"] = "x";
+  std::ofstream(index) << document.dump();
+  EXPECT_EQ(build_error(fx.folder, fx.folder / "ds"), index.string() + ": clips[0].speakr: is not a known setting");
+}
+
+TEST(DatasetSources, ASyntheticCorpusIndexLoadsAndAMisspeltKeyIsRefused) {
+  const fs::path folder = test::scratch_dir("dataset-synth-index");
+  write_synthetic_corpus({folder, 1, 3, 1, {}});
+  EXPECT_EQ(find_dataset_source(folder, "auto").clips.size(), 1u);  // every key write_synthetic_corpus writes
+  nlohmann::json document = nlohmann::json::parse(bytes_of(folder / "corpus.json"));
+  document["seeds"] = 3;
+  std::ofstream(folder / "corpus.json") << document.dump();
+  EXPECT_EQ(build_error(folder, folder / "ds"), (folder / "corpus.json").string() + ": seeds: is not a known setting");
 }
 
 }  // namespace

@@ -60,6 +60,28 @@ TEST(JsonTranscript, RefusesEntriesMissingWordStartOrEndNamingTheField) {
   }
 }
 
+TEST(JsonTranscript, TheListFormRefusesAnUnknownKeyNamingTheFileAndTheKey) {
+  const auto dir = test::scratch_dir("text-json-unknown-key");
+  test::write_bytes(dir / "t.json", R"([{"word": "a", "start": 0, "end": 1}, {"word": "b", "strat": 1, "end": 2}])");
+  const std::string message = expect_refused(dir / "t.json");
+  EXPECT_EQ(message, (dir / "t.json").string() + ": [1].strat: is not a known setting");
+}
+
+TEST(JsonTranscript, WordsAsOurWritersWriteThemLoad) {
+  const auto dir = test::scratch_dir("text-json-our-writers");
+  // write_transcript_json's file, read back.
+  write_transcript_json(dir / "written.json", {{"hello", 0.1, 0.4}, {"there", 0.5, 0.9}});
+  EXPECT_EQ(read_transcript(dir / "written.json").words.size(), 2u);
+  // The Python module's transcribe() words, saved with json.dump: each also says its "source".
+  test::write_bytes(dir / "transcribed.json", R"([{"word": "hi", "start": 0, "end": 0.3, "source": "dictionary"},
+                                                  {"word": "zorp", "start": 0.3, "end": 0.6, "source": "letter-to-sound"}])");
+  EXPECT_EQ(read_transcript(dir / "transcribed.json").words.size(), 2u);
+  // An outside aligner's object form keeps whatever its words carry.
+  test::write_bytes(dir / "aligner.json",
+                    R"({"transcript": "hi", "words": [{"word": "hi", "alignedWord": "hi", "start": 0, "end": 0.3}]})");
+  EXPECT_EQ(read_transcript(dir / "aligner.json").words.size(), 1u);
+}
+
 TEST(JsonTranscript, RefusesBadTimes) {
   const auto dir = test::scratch_dir("text-json-times");
   const std::pair<const char*, const char*> cases[] = {

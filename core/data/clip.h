@@ -6,7 +6,7 @@
 //    "frame": "dataset", "dir_vecs": [[[x,y,z] × 9] × frames],
 //    "audio": {"path": "...", "offset_s": 0}, "transcript": [{"word","start","end"}],
 //    "provenance": {"model": ..., "config": ..., "seed": ..., "memory_mode": ..., "inputs": ...}}
-// Only the first six fields are required; readers accept and ignore fields they do not know.
+// Only the first six fields are required; a key not listed here is refused (provenance is free-form).
 #include <filesystem>
 #include <optional>
 #include <string>

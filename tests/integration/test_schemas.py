@@ -79,6 +79,41 @@ class Schemas(unittest.TestCase):
         with self.assertRaises(jsonschema.ValidationError):
             validator_for("clip.schema.json", self.schemas).validate(bad)
 
+    def test_the_schemas_refuse_an_unknown_key_as_the_readers_do(self):
+        """Our own formats refuse keys they do not know, in the reader and in the schema alike;
+        a clip's provenance and the words of an outside aligner's transcript object stay open."""
+        clip = json.loads((SCHEMA_DIR / "examples" / "minimal.clip.json").read_text())
+        study = json.loads((SCHEMA_DIR / "examples" / "two_systems.study.json").read_text())
+        bonemap = json.loads((SOURCE_DIR / "assets" / "rigs" / "default.bonemap.json").read_text())
+        words = [{"word": "so", "start": 0.0, "end": 0.2, "source": "dictionary"}]
+        accepted = {
+            "clip.schema.json": [{**clip, "provenance": {"source": "ted-gesture", "vid": "v"}}],
+            "study.schema.json": [study],
+            "bonemap.schema.json": [bonemap],
+            "transcript.schema.json": [words, {"language": "en", "words": [{**words[0], "alignedWord": "so"}]}],
+        }
+        refused = {
+            "clip.schema.json": [{**clip, "fsp": 15}, {**clip, "audio": {"path": "a.wav", "offset": 0}}],
+            "study.schema.json": [{**study, "resolutoin": [640, 480]},
+                                  {**study, "conditions": [{**study["conditions"][0], "lable": "x"}] + study["conditions"][1:]}],
+            "bonemap.schema.json": [{**bonemap, "contorls": {}}],
+            "transcript.schema.json": [[{**words[0], "strat": 0.0}]],
+        }
+        for name, documents in accepted.items():
+            for document in documents:
+                with self.subTest(name, accepted=document):
+                    validator_for(name, self.schemas).validate(document)
+        for name, documents in refused.items():
+            for document in documents:
+                with self.subTest(name, refused=document):
+                    with self.assertRaises(jsonschema.ValidationError):
+                        validator_for(name, self.schemas).validate(document)
+        # The reader says the same of the misspelt clip, naming the file and the key.
+        path = scratch(self) / "typo.clip.json"
+        path.write_text(json.dumps({**clip, "fsp": 15}))
+        with self.assertRaisesRegex(ValueError, r"typo\.clip\.json: fsp: is not a known setting"):
+            gesturegen.read_clip(str(path))
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -5,6 +5,7 @@
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
 #include "core/common/json_file.h"
+#include "core/common/json_known_keys.h"
 #include "core/train/safetensors.h"
 
 namespace gesturegen {
@@ -40,6 +41,12 @@ MiniLmFile load_minilm_file(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(source, "", "MiniLM weights file does not exist");
   SafetensorsFile file = read_safetensors(path);
   check_format(JsonFields(nlohmann::json(file.metadata), source, "__metadata__"), kTextEncoderFormat, 1, {"format_version"});
+  // Every key scripts/convert_minilm.py has written (source_sha256 since its second version). The
+  // JSON held in config and tokenizer_config is Hugging Face's, whose extras are legal.
+  refuse_unknown_keys(nlohmann::json(file.metadata),
+                      {"format", "format_version", "model", "licence", "source", "source_sha256", "pooling", "normalise",
+                       "max_seq_length", "max_input_chars_per_word", "config", "tokenizer_config", "vocab", "dtype"},
+                      source, "__metadata__");
   if (metadata(file, source, "pooling") != "mean" || metadata(file, source, "normalise") != "l2")
     throw InputError(source, "__metadata__.pooling", "the encoder implements mean pooling with L2 normalisation only");
 

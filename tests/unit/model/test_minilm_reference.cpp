@@ -13,7 +13,9 @@
 #include "core/common/json_file.h"
 #include "core/text/frame_alignment.h"
 #include "core/train/minilm_file.h"
+#include "core/train/safetensors.h"
 #include "core/train/text_featuriser_choice.h"
+#include "test_support/input_error_of.h"
 #include "test_support/test_paths.h"
 
 using namespace gesturegen;
@@ -94,6 +96,19 @@ TEST(MiniLmReference, Float16EmbeddingsMatchWithinCosine0_999) {
   const MiniLmFile file = load_minilm_file(*path);
   EXPECT_EQ(file.dtype, "float16");
   std::cout << "float16: worst cosine to sentence-transformers " << std::setprecision(9) << worst_cosine(file) << "\n";
+}
+
+TEST(MiniLmReference, TheConvertersFileLoadsAndAnUnknownMetadataKeyIsRefused) {
+  REQUIRE_WEIGHTS(path, "minilm.safetensors");
+  SafetensorsFile file = read_safetensors(*path);
+  file.metadata["poolnig"] = "mean";
+  const auto misspelt = test::scratch_dir("minilm-unknown-key") / "minilm.safetensors";
+  write_safetensors(misspelt, file);
+  EXPECT_EQ(test::input_error_of([&] { load_minilm_file(misspelt); }),
+            misspelt.string() + ": __metadata__.poolnig: is not a known setting");
+  file.metadata.erase("poolnig");
+  write_safetensors(misspelt, file);  // every key convert_minilm.py writes
+  EXPECT_EQ(load_minilm_file(misspelt).model, "sentence-transformers/all-MiniLM-L6-v2");
 }
 
 TEST(MiniLmReference, BatchedFeaturesEqualOneSentenceAtATimeAndSilenceIsZero) {

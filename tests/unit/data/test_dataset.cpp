@@ -19,6 +19,7 @@
 #include "core/text/frame_alignment.h"
 #include "core/text/text_featuriser.h"
 #include "core/text/transcript_io.h"
+#include "test_support/input_error_of.h"
 #include "test_support/test_paths.h"
 #include "tests/unit/data/bvh_fixture.h"
 
@@ -289,15 +290,6 @@ TEST(DatasetReader, TruncatedArrayOrMissingManifestIsAnInputError) {
   EXPECT_THROW(Dataset::open(root), InputError);
 }
 
-std::string open_error(const fs::path& folder) {
-  try {
-    Dataset::open(folder);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no InputError)";
-}
-
 TEST(DatasetReader, AnUnknownKeyInTheManifestIsRefusedNamingTheFileAndTheKey) {
   const Fixture fx = write_ted_export("dataset-keys-src", 2);
   const fs::path root = test::scratch_dir("dataset-keys");
@@ -306,7 +298,7 @@ TEST(DatasetReader, AnUnknownKeyInTheManifestIsRefusedNamingTheFileAndTheKey) {
   options.out = root / "ds";
   const nlohmann::json built = build_dataset(options);
   const fs::path manifest_path = root / "ds" / "manifest.json";
-  EXPECT_EQ(open_error(root / "ds"), "(no InputError)");  // every key the builder writes
+  EXPECT_NO_THROW(Dataset::open(root / "ds"));  // every key the builder writes
   const std::string manifest = manifest_path.string();
   const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> edits = {
       {[](nlohmann::json& m) { m["segmnets"] = 3; }, "segmnets"},
@@ -320,7 +312,7 @@ TEST(DatasetReader, AnUnknownKeyInTheManifestIsRefusedNamingTheFileAndTheKey) {
     nlohmann::json document = built;
     edit(document);
     std::ofstream(manifest_path) << document.dump();
-    EXPECT_EQ(open_error(root / "ds"), manifest + ": " + key + ": is not a known setting");
+    EXPECT_EQ(test::input_error_of([&] { Dataset::open(root / "ds"); }), manifest + ": " + key + ": is not a known setting");
   }
 }
 

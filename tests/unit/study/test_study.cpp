@@ -2,7 +2,6 @@
 // field, the key has every pair once with seeded left/right placement, the page holds no key,
 // and fabricated answers give the percentages counted by hand.
 #include <algorithm>
-#include <functional>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -13,11 +12,13 @@
 #include "core/study/questionnaire_page.h"
 #include "core/study/study_key.h"
 #include "core/study/study_spec.h"
+#include "test_support/input_error_of.h"
 
 namespace gesturegen::study {
 namespace {
 
 using nlohmann::json;
+using test::input_error_of;
 
 json minimal_spec() {
   return {{"format", "gesturegen-study"}, {"version", 1}, {"audio", "speech.wav"},
@@ -226,15 +227,6 @@ TEST(PreferenceAnalysis, RejectsBadAnswerFilesNamingTheField) {
   EXPECT_THROW(parse_rater_answers(document, "unknown.json", f.key), InputError);
 }
 
-std::string study_error_of(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no InputError)";
-}
-
 TEST(StudySpec, AnUnknownKeyIsRefusedNamingTheFileAndTheKey) {
   // study.json as study_spec_to_json writes it, every optional field set, loads.
   json every_field = minimal_spec();
@@ -244,26 +236,26 @@ TEST(StudySpec, AnUnknownKeyIsRefusedNamingTheFileAndTheKey) {
   every_field["conditions"][0]["e_div"] = 3.5;
   const StudySpec spec = parse_study_spec(every_field, "s.study.json", "/base");
   const json written = study_spec_to_json(spec);
-  EXPECT_EQ(study_error_of([&] { parse_study_spec(written, "study.json", "/"); }), "(no InputError)");
+  EXPECT_NO_THROW(parse_study_spec(written, "study.json", "/"));
   json misspelled = written;
   misspelled["resolutoin"] = {320, 240};
-  EXPECT_EQ(study_error_of([&] { parse_study_spec(misspelled, "study.json", "/"); }),
+  EXPECT_EQ(input_error_of([&] { parse_study_spec(misspelled, "study.json", "/"); }),
             "study.json: resolutoin: is not a known setting");
   json in_a_condition = written;
   in_a_condition["conditions"][1]["lable"] = "B";
-  EXPECT_EQ(study_error_of([&] { parse_study_spec(in_a_condition, "study.json", "/"); }),
+  EXPECT_EQ(input_error_of([&] { parse_study_spec(in_a_condition, "study.json", "/"); }),
             "study.json: conditions[1].lable: is not a known setting");
 }
 
 TEST(StudyKey, AnUnknownKeyIsRefusedNamingTheFileAndTheKey) {
   const json written = study_key_to_json(make_study_key({"x", "y", "z"}, 4));
-  EXPECT_EQ(study_error_of([&] { parse_study_key(written, "key.json"); }), "(no InputError)");
+  EXPECT_NO_THROW(parse_study_key(written, "key.json"));
   json misspelled = written;
   misspelled["seeed"] = 4;
-  EXPECT_EQ(study_error_of([&] { parse_study_key(misspelled, "key.json"); }), "key.json: seeed: is not a known setting");
+  EXPECT_EQ(input_error_of([&] { parse_study_key(misspelled, "key.json"); }), "key.json: seeed: is not a known setting");
   json in_a_pair = written;
   in_a_pair["pairs"][2]["rigth"] = "x";
-  EXPECT_EQ(study_error_of([&] { parse_study_key(in_a_pair, "key.json"); }),
+  EXPECT_EQ(input_error_of([&] { parse_study_key(in_a_pair, "key.json"); }),
             "key.json: pairs[2].rigth: is not a known setting");
 }
 
@@ -274,14 +266,14 @@ TEST(PreferenceAnalysis, AnUnknownKeyIsRefusedNamingTheFileAndTheKey) {
   exported["submitted"] = "2026-12-23T19:00:00.000Z";
   exported["order"] = json::array();
   for (const StudyPair& pair : f.key.pairs) exported["order"].push_back(pair.id);
-  EXPECT_EQ(study_error_of([&] { parse_rater_answers(exported, "answers_r.json", f.key); }), "(no InputError)");
+  EXPECT_NO_THROW(parse_rater_answers(exported, "answers_r.json", f.key));
   json misspelled = exported;
   misspelled["ratr"] = "r";
-  EXPECT_EQ(study_error_of([&] { parse_rater_answers(misspelled, "answers_r.json", f.key); }),
+  EXPECT_EQ(input_error_of([&] { parse_rater_answers(misspelled, "answers_r.json", f.key); }),
             "answers_r.json: ratr: is not a known setting");
   json in_an_answer = exported;
   in_an_answer["answers"][0]["smoothnes"] = "A";
-  EXPECT_EQ(study_error_of([&] { parse_rater_answers(in_an_answer, "answers_r.json", f.key); }),
+  EXPECT_EQ(input_error_of([&] { parse_rater_answers(in_an_answer, "answers_r.json", f.key); }),
             "answers_r.json: answers[0].smoothnes: is not a known setting");
 }
 

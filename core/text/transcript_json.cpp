@@ -6,7 +6,6 @@
 
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
-#include "core/common/json_known_keys.h"
 #include "core/common/json_file.h"
 #include "core/text/utf8_text.h"
 
@@ -56,10 +55,9 @@ Transcript parse_transcript_json(const std::string& text, const std::string& sou
     if (!entry.is_object())
       throw InputError(source, field, "must be an object {\"word\", \"start\", \"end\"}, found " + entry.dump());
     const JsonFields fields(entry, source, field);
-    // The list is our form: every key our writers put in a word (transcript_to_json_text, and the
-    // Python module's transcribe(), whose words also say their "source"). Words inside an object
-    // ({"words": [...]}, the form of outside aligners) may carry whatever else their tool adds.
-    if (prefix.empty()) refuse_unknown_keys(entry, {"word", "start", "end", "source"}, source, field);
+    // Extra keys of a word stay open in both forms: word lists come from many tools (WhisperX's
+    // words carry a "score", our transcribe()'s a "source"), and a misspelt word, start or end is
+    // refused anyway, as a missing required field.
     TimedWord word{std::string(trim_separators(fields.required_text("word"))), fields.required_number("start"),
                    fields.required_number("end")};
     check_word_times(word, previous_start, source, field);

@@ -81,7 +81,7 @@ class Schemas(unittest.TestCase):
 
     def test_the_schemas_refuse_an_unknown_key_as_the_readers_do(self):
         """Our own formats refuse keys they do not know, in the reader and in the schema alike;
-        a clip's provenance and the words of an outside aligner's transcript object stay open."""
+        a clip's provenance and the words of a transcript (which many tools write) stay open."""
         clip = json.loads((SCHEMA_DIR / "examples" / "minimal.clip.json").read_text())
         study = json.loads((SCHEMA_DIR / "examples" / "two_systems.study.json").read_text())
         bonemap = json.loads((SOURCE_DIR / "assets" / "rigs" / "default.bonemap.json").read_text())
@@ -90,14 +90,15 @@ class Schemas(unittest.TestCase):
             "clip.schema.json": [{**clip, "provenance": {"source": "ted-gesture", "vid": "v"}}],
             "study.schema.json": [study],
             "bonemap.schema.json": [bonemap],
-            "transcript.schema.json": [words, {"language": "en", "words": [{**words[0], "alignedWord": "so"}]}],
+            "transcript.schema.json": [words, [{**words[0], "score": 0.9}],
+                                       {"language": "en", "words": [{**words[0], "alignedWord": "so"}]}],
         }
         refused = {
             "clip.schema.json": [{**clip, "fsp": 15}, {**clip, "audio": {"path": "a.wav", "offset": 0}}],
             "study.schema.json": [{**study, "resolutoin": [640, 480]},
                                   {**study, "conditions": [{**study["conditions"][0], "lable": "x"}] + study["conditions"][1:]}],
             "bonemap.schema.json": [{**bonemap, "contorls": {}}],
-            "transcript.schema.json": [[{**words[0], "strat": 0.0}]],
+            "transcript.schema.json": [[{"word": "so", "strat": 0.0, "end": 0.2}]],
         }
         for name, documents in accepted.items():
             for document in documents:

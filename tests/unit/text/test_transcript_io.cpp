@@ -60,11 +60,13 @@ TEST(JsonTranscript, RefusesEntriesMissingWordStartOrEndNamingTheField) {
   }
 }
 
-TEST(JsonTranscript, TheListFormRefusesAnUnknownKeyNamingTheFileAndTheKey) {
+TEST(JsonTranscript, AMisspeltTimeIsRefusedAsMissingAndExtraKeysOfOtherToolsLoad) {
   const auto dir = test::scratch_dir("text-json-unknown-key");
   test::write_bytes(dir / "t.json", R"([{"word": "a", "start": 0, "end": 1}, {"word": "b", "strat": 1, "end": 2}])");
-  const std::string message = expect_refused(dir / "t.json");
-  EXPECT_EQ(message, (dir / "t.json").string() + ": [1].strat: is not a known setting");
+  EXPECT_NE(expect_refused(dir / "t.json").find("[1].start"), std::string::npos);
+  // WhisperX's word_segments: each word has a confidence of its own.
+  test::write_bytes(dir / "whisperx.json", R"([{"word": "so", "start": 0.1, "end": 0.3, "score": 0.91}])");
+  EXPECT_EQ(read_transcript(dir / "whisperx.json").words.size(), 1u);
 }
 
 TEST(JsonTranscript, WordsAsOurWritersWriteThemLoad) {

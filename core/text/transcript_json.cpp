@@ -55,6 +55,9 @@ Transcript parse_transcript_json(const std::string& text, const std::string& sou
     if (!entry.is_object())
       throw InputError(source, field, "must be an object {\"word\", \"start\", \"end\"}, found " + entry.dump());
     const JsonFields fields(entry, source, field);
+    // Extra keys of a word stay open in both forms: word lists come from many tools (WhisperX's
+    // words carry a "score", our transcribe()'s a "source"), and a misspelt word, start or end is
+    // refused anyway, as a missing required field.
     TimedWord word{std::string(trim_separators(fields.required_text("word"))), fields.required_number("start"),
                    fields.required_number("end")};
     check_word_times(word, previous_start, source, field);

@@ -115,6 +115,7 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
   if (!options.save_clips.empty()) std::filesystem::create_directories(options.save_clips);
 
   struct Scored {
+    std::string name;  // the corpus clip's, so the motion report names the clip a reader can open
     PoseSequence generated, truth;
     std::vector<HoldWindow> windows;
   };
@@ -130,6 +131,7 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
       input.value_words_override = readouts[c].words;
     }
     Scored scored;
+    scored.name = ref.name;
     scored.generated = generate_gestures(loaded.network, input, featuriser);
     const Eigen::Index frames = std::min(scored.generated.rows(), clip.dir_vecs.rows());
     scored.generated.conservativeResize(frames, Eigen::NoChange);
@@ -160,9 +162,8 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
   MotionSamples generated_motion, truth_motion;
   CorpusEvaluationReport report;
   for (const auto& c : clips) {
-    const std::string name = "clip " + std::to_string(&c - clips.data());
-    generated_motion.add({c.generated, CoordinateFrame::Dataset, kMotionFps}, "generated " + name);
-    truth_motion.add({c.truth, CoordinateFrame::Dataset, kMotionFps}, "ground truth of " + name);
+    generated_motion.add({c.generated, CoordinateFrame::Dataset, kMotionFps}, "generated " + c.name);
+    truth_motion.add({c.truth, CoordinateFrame::Dataset, kMotionFps}, "ground truth of " + c.name);
     generated.add(c.generated, c.truth);
     truth.add(c.truth, c.truth);
     generated_jitter += absolute_diversity(c.generated, kJitterThresholdDeg);

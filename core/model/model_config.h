@@ -160,6 +160,11 @@ struct TrainingConfig {
   //                                the data's velocity keeps its direction (cos ≥ 0): the jitter
   //                                ratio counts reversals of any size, which the L1 terms cannot see
   double motion_direction_weight = 0.0;
+  // The energy terms (docs/model.md "Energy and spread"), added to L_G; 0 in every paper preset:
+  //   motion_speed_weight  · mean |mean_t ‖Δŷ‖ − mean_t ‖Δy‖| per segment and bone
+  //   motion_spread_weight · mean |σ(ŷ) − σ(y)| per coordinate, σ over the batch's frames
+  double motion_speed_weight = 0.0;
+  double motion_spread_weight = 0.0;
   AdversarialLoss adversarial_loss = AdversarialLoss::Log;
   int64_t adversarial_start_epoch = 0;   // GAN epochs before this train on L1 (+ triplet) only
   double no_seed_probability = 0.1;      // share of training samples shown without a seed

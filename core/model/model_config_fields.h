@@ -145,6 +145,8 @@ IfSection<C, TrainingConfig> visit(V& v, C& c) {
   v.real("motion_velocity_weight", c.motion_velocity_weight, 0.0, 1e6);
   v.real("motion_acceleration_weight", c.motion_acceleration_weight, 0.0, 1e6);
   v.real("motion_direction_weight", c.motion_direction_weight, 0.0, 1e6);
+  v.real("motion_speed_weight", c.motion_speed_weight, 0.0, 1e6);
+  v.real("motion_spread_weight", c.motion_spread_weight, 0.0, 1e6);
   v.choice("adversarial_loss", c.adversarial_loss, kAdversarialLosses);
   v.integer("adversarial_start_epoch", c.adversarial_start_epoch, 0, 1000000);
   v.real("no_seed_probability", c.no_seed_probability, 0.0, 1.0);

@@ -33,6 +33,11 @@ GeneratorStep generator_step(GestureNetwork& network, SegmentBatch& batch, const
     g.losses.push_back({"acceleration", acceleration_l1(out.poses, batch.poses), t.motion_acceleration_weight});
   if (t.motion_direction_weight > 0)
     g.losses.push_back({"direction", velocity_reversal_loss(out.poses, batch.poses), t.motion_direction_weight});
+  // Energy (motion_losses.h): the segment's speed and the batch's range of poses are the data's.
+  if (t.motion_speed_weight > 0)
+    g.losses.push_back({"speed", speed_matching_loss(out.poses, batch.poses), t.motion_speed_weight});
+  if (t.motion_spread_weight > 0)
+    g.losses.push_back({"spread", spread_matching_loss(out.poses, batch.poses), t.motion_spread_weight});
   if (out.lookup) {
     retrieval.add_lookup(*out.lookup);
     g.losses.push_back({"triplet", network->dictionary()->triplet_loss(*out.lookup, g.target_value, &retrieval),

@@ -1,4 +1,5 @@
 // The generator's smoothness terms (core/train/motion_losses.h) on hand-made trajectories.
+#include <cmath>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -58,4 +59,37 @@ TEST(MotionLosses, AStillBoneHasNoDirectionAndNoNaN) {
   EXPECT_EQ(loss.item<double>(), 0.0);
   loss.backward();
   EXPECT_FALSE(torch::isnan(still.grad()).any().item<bool>());
+}
+
+TEST(MotionLosses, SpeedTermComparesEachSegmentsMeanBoneSpeedWhereverTheStrokesFall) {
+  const auto fast = trajectory(10, [](int) { return 0.1f; });
+  const auto slow = trajectory(10, [](int) { return 0.03f; });
+  // Every bone moves along x only: mean speed √(0.1² + ε²) vs √(0.03² + ε²), ε = 1e-4.
+  const double expected = std::sqrt(0.01 + 1e-8) - std::sqrt(0.0009 + 1e-8);
+  EXPECT_NEAR(speed_matching_loss(slow, fast).item<double>(), expected, 1e-6);
+  // The same distance covered early or late, in strokes of another shape: the same mean speed,
+  // so nothing to pay (the L1 terms say where; this one says how much).
+  const auto early = trajectory(10, [](int t) { return t < 3 ? 0.2f : 0.0f; });
+  const auto late = trajectory(10, [](int t) { return t >= 6 ? 0.2f : 0.0f; });
+  EXPECT_NEAR(speed_matching_loss(early, late).item<double>(), 0.0, 1e-6);
+  // A nearly still generated segment gets a finite gradient, and a step down it moves faster
+  // (closer to the target's speed). An exactly still one gets none: ‖Δ‖ has no direction there.
+  auto creeping = trajectory(10, [](int) { return 1e-3f; }).requires_grad_();
+  const auto before = speed_matching_loss(creeping, fast);
+  before.backward();
+  EXPECT_TRUE(torch::isfinite(creeping.grad()).all().item<bool>());
+  const auto stepped = (creeping - 0.5 * creeping.grad()).detach();
+  EXPECT_LT(speed_matching_loss(stepped, fast).item<double>(), before.item<double>() - 1e-3);
+}
+
+TEST(MotionLosses, SpreadTermComparesThePosesRangeNotTheirMean) {
+  // Coordinate 0 alternates −1, 1 over 2 segments × 2 frames: σ (unbiased, n = 4) = √(4/3).
+  auto wide = torch::zeros({2, 2, 27});
+  wide[0][0][0] = -1, wide[0][1][0] = 1, wide[1][0][0] = -1, wide[1][1][0] = 1;
+  const double sigma = std::sqrt(4.0 / 3.0);
+  // Half the range on that coordinate: |σ/2 − σ| over 27 coordinates.
+  EXPECT_NEAR(spread_matching_loss(wide * 0.5, wide).item<double>(), sigma / 2 / 27, 1e-6);
+  // A pose shifted as a whole keeps its range: the spread term leaves the mean to L1.
+  EXPECT_NEAR(spread_matching_loss(wide + 0.3, wide).item<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(spread_matching_loss(wide, wide).item<double>(), 0.0, 1e-9);
 }

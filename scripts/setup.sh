@@ -17,6 +17,7 @@ packages=(
   libfftw3-dev                               # the log-Mel front end's FFT
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us   # word timings from speech (core/speech)
   flite   # tests only: a voice PocketSphinx's recogniser understands (it hears little of espeak-ng's)
+  strace  # tests only: counts the files generate opens (tests/integration/test_generate_cli.py)
   libutf8proc-dev                            # Unicode normalisation for the MiniLM tokenizer
   libopenexr-dev libcli11-dev libspdlog-dev libfmt-dev
   pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-jsonschema

@@ -59,18 +59,17 @@ def _clip_from_inputs(gesturegen, context, op):
     transcript = _file(op.transcript_path, "Transcript") if op.transcript_path else None
     if transcript and not audio:
         raise ValueError("a transcript needs its audio file (or type the text to have it spoken)")
+    script = None
     if audio and op.text and transcript:
         op.report({"WARNING"}, "audio and transcript given: the typed text is not used")
-    elif audio and op.text:  # the typed text is the script of the audio: align it
-        transcript = _beside_blend("gesturegen_script", ".txt")
-        with open(transcript, "w", encoding="utf-8") as file:
-            file.write(op.text)
+    elif audio and op.text:  # the typed text is the script of the audio: the module aligns it
+        script = op.text
     # None: the module's default ($GESTUREGEN_MODEL, else the source tree's demo model).
     model = gesturegen.load_model(model_path)
     if audio:
         # Real speech without a timed transcript is transcribed by the module (the script aligned,
         # or the words recognised); the timed words go beside the .blend for the user to correct.
-        clip = model.generate(audio=audio, transcript=transcript,
+        clip = model.generate(audio=audio, transcript=transcript, script=script,
                               words_path=_beside_blend("gesturegen_words", ".json"))
         transcription = clip.get("transcription")
         if transcription:

@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "core/audio/audio_io.h"
 #include "core/data/clip.h"
 #include "core/skeleton/pose_sequence.h"
 #include "core/text/timed_word.h"
@@ -52,6 +53,11 @@ const gesturegen::NetworksLibrary& python_networks();
 
 // A 1-D array of samples (any numeric dtype, converted to float32); `what` names it in errors.
 std::vector<float> samples_from_numpy(const py::handle& object, const char* what);
+
+// Speech samples from Python: a 1-D (samples,) or 2-D (samples, channels) array of float32,
+// float64 or int16 (scaled by 1/32768, as libsndfile reads 16-bit files), channels averaged
+// (append_mixed_down), at `sample_rate` Hz. InputError("audio", …) for anything else.
+MonoAudio audio_from_numpy(const py::handle& object, int sample_rate);
 
 // Transcripts cross to and from Python as lists of {"word", "start", "end"} dicts, times in
 // seconds; these two are the only places that build or read such a dict. `timed` false: start

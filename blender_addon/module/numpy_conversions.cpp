@@ -1,6 +1,7 @@
 #include <string>
 
 #include "blender_addon/module/bindings.h"
+#include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 
 namespace gesturegen::python {
@@ -11,6 +12,31 @@ std::vector<float> samples_from_numpy(const py::handle& object, const char* what
   if (array.ndim() != 1)
     throw InputError(what, "shape", "has " + std::to_string(array.ndim()) + " dimensions but must be 1-D (samples,)");
   return std::vector<float>(array.data(), array.data() + array.size());
+}
+
+MonoAudio audio_from_numpy(const py::handle& object, int sample_rate) {
+  if (!py::isinstance<py::array>(object)) throw InputError("audio", "", "must be a file path or a numpy array of samples");
+  const auto given = py::reinterpret_borrow<py::array>(object);
+  const char kind = given.dtype().kind();
+  const bool int16 = kind == 'i' && given.dtype().itemsize() == 2;
+  if (kind != 'f' && !int16)
+    throw InputError("audio", "dtype", "must be float32, float64 or int16 samples, got " +
+                                           py::str(given.dtype()).cast<std::string>());
+  if (given.ndim() != 1 && given.ndim() != 2)
+    throw InputError("audio", "shape", "has " + std::to_string(given.ndim()) +
+                                           " dimensions but must be (samples,) or (samples, channels)");
+  // int16 is scaled to [-1, 1) by 1/32768, as libsndfile reads a 16-bit file, so an array and
+  // the WAV holding the same numbers give the same speech.
+  auto floats = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(given);
+  std::vector<float> scaled(floats.data(), floats.data() + floats.size());
+  if (int16)
+    for (float& value : scaled) value /= 32768.0f;
+  const size_t channels = given.ndim() == 2 ? size_t(given.shape(1)) : 1;
+  MonoAudio audio;
+  audio.sample_rate = sample_rate;
+  if (channels == 0) throw InputError("audio", "shape", "has no channels");
+  append_mixed_down(audio.samples, scaled.data(), scaled.size() / channels, int(channels), "audio");
+  return audio;
 }
 
 py::list transcript_dicts(const Transcript& transcript, bool timed) {

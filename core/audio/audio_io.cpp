@@ -2,10 +2,14 @@
 
 #include <samplerate.h>
 #include <sndfile.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +32,11 @@ struct SndfileCloser {
 };
 using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
 
+struct DescriptorCloser {
+  int fd;
+  ~DescriptorCloser() { ::close(fd); }
+};
+
 // Bytes per sample of the PCM and float subtypes (0 for compressed ones: ADPCM, GSM, …).
 int bytes_per_sample(int format) {
   switch (format & SF_FORMAT_SUBMASK) {
@@ -49,10 +58,10 @@ std::string seconds_text(double seconds) {
 // A WAV whose header promises more samples than the file holds was cut short (a copy or a
 // recording that stopped) or written by a streaming tool that never filled in the size.
 // libsndfile reads what is there; the user hears about the difference.
-void warn_when_cut_short(const fs::path& path, const SF_INFO& info) {
+void warn_when_cut_short(const fs::path& path, int fd, const SF_INFO& info) {
   const int type = info.format & SF_FORMAT_TYPEMASK;
   if (type != SF_FORMAT_WAV && type != SF_FORMAT_WAVEX && type != SF_FORMAT_RF64) return;
-  const std::optional<WavDataChunk> data = find_wav_data_chunk(path);
+  const std::optional<WavDataChunk> data = find_wav_data_chunk(fd);
   if (!data || !data->cut_short()) return;
   const int frame_bytes = bytes_per_sample(info.format) * info.channels;
   std::string what = std::to_string(data->declared_bytes) + " bytes of samples, but the file holds " +
@@ -75,8 +84,12 @@ MonoAudio load_audio(const fs::path& path) {
   if (!fs::exists(path, error)) throw InputError(source, "", "no such file");
   if (fs::is_directory(path, error)) throw InputError(source, "", "is a folder, not an audio file");
 
+  // One open for the whole read: the header check and libsndfile share the descriptor.
+  const int fd = ::open(source.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(source, "", std::string("cannot be read as audio: ") + std::strerror(errno));
+  const DescriptorCloser close_fd{fd};  // declared before `file`, so closed after it
   SF_INFO info{};
-  SndfilePtr file(sf_open(source.c_str(), SFM_READ, &info));
+  SndfilePtr file(sf_open_fd(fd, SFM_READ, &info, SF_FALSE));
   if (!file)
     throw InputError(source, "", std::string("cannot be read as audio: ") + sf_strerror(nullptr));
   if (info.channels <= 0 || info.samplerate <= 0)
@@ -90,7 +103,7 @@ MonoAudio load_audio(const fs::path& path) {
   // SF_INFO::frames is what the header declares (some containers, OGG or piped WAV, only
   // estimate it): refused early when it is too long, and counted again while reading.
   if (double(info.frames) > max_frames) throw too_long();
-  warn_when_cut_short(path, info);
+  warn_when_cut_short(path, fd, info);
 
   // Downmixed chunk by chunk, so memory holds mono samples only. Integer formats come back
   // scaled to [-1, 1); float formats keep their values.
@@ -103,20 +116,26 @@ MonoAudio load_audio(const fs::path& path) {
     const sf_count_t got = sf_readf_float(file.get(), chunk.data(), chunk_frames);
     if (got <= 0) break;
     if (double(mono.samples.size()) + double(got) > max_frames) throw too_long();
-    for (sf_count_t f = 0; f < got; ++f) {
-      double sum = 0;
-      for (int c = 0; c < channels; ++c) {
-        const float value = chunk[static_cast<size_t>(f) * channels + c];
-        if (!std::isfinite(value))
-          throw InputError(source, "frame " + std::to_string(mono.samples.size()) + ", channel " + std::to_string(c),
-                           "is not a finite number");
-        sum += value;
-      }
-      mono.samples.push_back(static_cast<float>(sum / channels));
-    }
+    append_mixed_down(mono.samples, chunk.data(), static_cast<size_t>(got), channels, source);
   }
   if (mono.samples.empty()) throw InputError(source, "", "contains no audio (0 frames)");
   return resample(mono, kModelSampleRate);
+}
+
+void append_mixed_down(std::vector<float>& mono, const float* interleaved, size_t frames, int channels,
+                       const std::string& source) {
+  if (channels < 1) throw InputError(source, "channels", "must be at least 1, got " + std::to_string(channels));
+  for (size_t f = 0; f < frames; ++f) {
+    double sum = 0;
+    for (int c = 0; c < channels; ++c) {
+      const float value = interleaved[f * size_t(channels) + size_t(c)];
+      if (!std::isfinite(value))
+        throw InputError(source, "frame " + std::to_string(mono.size()) + ", channel " + std::to_string(c),
+                         "is not a finite number");
+      sum += value;
+    }
+    mono.push_back(static_cast<float>(sum / channels));
+  }
 }
 
 MonoAudio resample(const MonoAudio& audio, int target_rate) {

@@ -2,6 +2,7 @@
 // Speech audio as the models see it: 16 kHz mono float32, nominally in [-1, 1] (DESIGN §4).
 // Times are seconds; sample i lies at i / sample_rate seconds.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace gesturegen {
@@ -22,6 +23,13 @@ struct MonoAudio {
 // Throws InputError naming the file for a missing, unreadable, empty (0 frames) or non-finite
 // (NaN/inf samples) file.
 MonoAudio load_audio(const std::filesystem::path& path);
+
+// Averages `frames` frames of `channels` interleaved channels into mono samples appended to
+// `mono` — how load_audio mixes a file down and the Python module mixes an array, so both give
+// the same numbers. Throws InputError(source, "frame F, channel C") for a non-finite value (F
+// counts the samples `mono` already holds) and for fewer than 1 channel.
+void append_mixed_down(std::vector<float>& mono, const float* interleaved, size_t frames, int channels,
+                       const std::string& source);
 
 // Resamples mono audio to `target_rate` Hz with libsamplerate, SRC_SINC_BEST_QUALITY. The output
 // has exactly lround(n · target_rate / sample_rate) samples, so the duration is preserved to

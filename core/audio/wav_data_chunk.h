@@ -4,7 +4,6 @@
 // of the file, so only this tells a cut-short file (or one written by a streaming tool that
 // never went back to fill in the size) from a whole one.
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 
 namespace gesturegen {
@@ -16,8 +15,10 @@ struct WavDataChunk {
   bool cut_short() const { return present_bytes < declared_bytes; }
 };
 
-// The data chunk of a RIFF/RIFX/RF64 WAVE file; nullopt for other files, for a file whose chunk
-// headers end before a data chunk, or one that cannot be opened (libsndfile then reports it).
-std::optional<WavDataChunk> find_wav_data_chunk(const std::filesystem::path& path);
+// The data chunk of the RIFF/RIFX/RF64 WAVE file open on `fd`; nullopt for other files and for a
+// file whose chunk headers end before a data chunk. Reads with pread, so the descriptor's
+// position is left alone: load_audio opens a file once, and libsndfile decodes from the same
+// descriptor.
+std::optional<WavDataChunk> find_wav_data_chunk(int fd);
 
 }  // namespace gesturegen

@@ -16,7 +16,7 @@
 //                   beside the batched one, and whether their clips agree (kScheduleTolerance)
 //   text_features   featurising a 2 s unit's words, hashed and MiniLM (when its weights are
 //                   installed), one unit at a time and 64 at once, ms per unit, beside the UNet
-//                   generator's ms per unit
+//                   generator's ms per unit (timed by this section itself)
 //   end_to_end      `gesturegen generate` on 60 s of speech in a child process: process start
 //                   to clip on disk, and the real-time factor (speech seconds per wall second)
 // Weights are the presets' initial ones (speed does not depend on trained values); the
@@ -30,6 +30,10 @@
 
 namespace gesturegen {
 
+// The sections, in the order they run and report (core/bench/benchmark_list.h runs them).
+inline constexpr const char* kBenchmarkSections[] = {"gemm",      "generator",     "startup",   "lookup",
+                                                     "long_form", "text_features", "end_to_end"};
+
 struct BenchOptions {
   std::filesystem::path executable;   // this gesturegen, for the end-to-end child process
   std::filesystem::path model;        // end-to-end model (empty: default_model_path())
@@ -37,9 +41,8 @@ struct BenchOptions {
   bool quick = false;                 // smaller sizes (1 M lookup skipped): a smoke run
   bool skip_million_lookup = false;   // leave out the 1 M-slot lookup (its index build alone takes
                                       // over 10 minutes on a 2-core machine)
-  // Sections to run, by their report keys (gemm, generator, startup, lookup, long_form,
-  // text_features, end_to_end; empty: all). "text_features" compares with the generator, so it
-  // runs "generator" too.
+  // Sections to run, by name (kBenchmarkSections; empty: all). Each runs alone: none reads
+  // another's numbers.
   std::vector<std::string> only;
   std::ostream* progress = nullptr;
   std::string device = "cpu";         // where the "generator" section runs (compute_device.h)

@@ -16,6 +16,16 @@
 
 namespace gesturegen::cli {
 
+namespace {
+
+std::string section_list() {
+  std::string list;
+  for (const char* name : kBenchmarkSections) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+}  // namespace
+
 void add_bench_command(CLI::App& app) {
   struct Options {
     bool json = false, quick = false, skip_million_lookup = false, load_networks_only = false;
@@ -38,10 +48,9 @@ void add_bench_command(CLI::App& app) {
   sub->add_flag("--skip-1m-lookup", options->skip_million_lookup,
                 "Leave out the 1 M-slot lookup (its index build takes over 10 minutes on 2 cores)");
   sub->add_option("--only", options->only,
-                  "Run only these sections, comma-separated: gemm, generator, startup, lookup, long_form, "
-                  "text_features, end_to_end (the report has only their keys)")
+                  "Run only these sections, comma-separated: " + section_list() + " (the report has only their keys)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"gemm", "generator", "startup", "lookup", "long_form", "text_features", "end_to_end"}));
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(kBenchmarkSections), std::end(kBenchmarkSections))));
   add_device_option(sub, options->device)->description(
       "Where the generator section runs: cpu (default), cuda or cuda:N (needs a libtorch built with CUDA)");
   // For bench's own start-up measurement: open the networks library, print the seconds it took.

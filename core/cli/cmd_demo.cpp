@@ -8,10 +8,9 @@
 #include "core/cli/commands.h"
 #include "core/cli/exit_codes.h"
 #include "core/cli/speech_options.h"
-#include "core/cli/transcribe_step.h"
+#include "core/cli/speech_step.h"
 #include "core/common/atomic_file.h"
 #include "core/common/child_process.h"
-#include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
 #include "core/networks/networks_library.h"
 #include "retarget/bvh_export.h"
@@ -77,23 +76,19 @@ void add_demo_command(CLI::App& app) {
   sub->callback([options] {
     const fs::path out = options->out;
     fs::create_directories(out);
-    ClipRequest request;
-    request.model = options->model;
+    SpeechRequest request = speech_request(options->speech);
+    if (!request.audio_file && !request.text) request.text = bundled_sentence();
+    check_speech_request(request);
+    // The model first: a bad model file is reported before any speech is decoded or spoken.
+    const std::shared_ptr<GenerationModel> model = networks().open_generation_model(options->model, "cpu");
     const fs::path clip_path = out / "demo.clip.json";
-    const SpeechOptions& speech = options->speech;
-    if (!speech.audio.empty()) {
-      request.audio = speech.audio;
-      if (!speech.transcript.empty()) request.transcript = speech.transcript;
-      transcribe_request(request, clip_path, speech.no_transcribe, "demo");
-    } else {
-      request.text = speech.text.empty() ? bundled_sentence() : speech.text;
-      fmt::print("demo: speaking \"{}\"\n", *request.text);
-    }
-    GeneratedClip generated = networks().generate_clip(request);
-    fs::path wav = networks().save_generated_clip(clip_path, generated, request);
-    if (request.audio) wav = fs::absolute(*request.audio);
-    fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", generated.clip.frame_count(),
-               generated.clip.duration_s(), clip_path.string());
+    if (request.text) fmt::print("demo: speaking \"{}\"\n", *request.text);
+    const Speech speech = read_command_speech(request, clip_path, "demo");
+    Clip clip = networks().generate_clip(*model, speech);
+    fs::path wav = networks().save_generated_clip(clip_path, clip, speech);
+    if (speech.audio_file) wav = fs::absolute(*speech.audio_file);
+    fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", clip.frame_count(), clip.duration_s(),
+               clip_path.string());
 
     RetargetRequest retarget;
     retarget.clip_path = clip_path;

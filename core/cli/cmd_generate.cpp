@@ -5,8 +5,7 @@
 #include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/cli/speech_options.h"
-#include "core/cli/transcribe_step.h"
-#include "core/common/input_error.h"
+#include "core/cli/speech_step.h"
 #include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
 #include "core/networks/networks_library.h"
@@ -33,20 +32,16 @@ void add_generate_command(CLI::App& app) {
   add_device_option(sub, options->device);
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
-    ClipRequest request;
-    request.model = options->model;
-    request.device = options->device;
-    const SpeechOptions& speech = options->speech;
-    if (!speech.audio.empty()) request.audio = speech.audio;
-    if (!speech.transcript.empty()) request.transcript = speech.transcript;
-    if (!speech.text.empty()) request.text = speech.text;
-    if (!request.audio && !request.text) throw InputError("arguments", "--audio/--text", "give --audio FILE or --text \"...\"");
+    // The model first: a bad model file is reported before any speech is decoded or transcribed.
+    const SpeechRequest request = speech_request(options->speech);
+    check_speech_request(request);
+    const std::shared_ptr<GenerationModel> model = networks().open_generation_model(options->model, options->device);
     const std::filesystem::path out = options->out;
-    transcribe_request(request, out, speech.no_transcribe, "generate");
-    GeneratedClip generated = networks().generate_clip(request);
-    networks().save_generated_clip(out, generated, request);
-    fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), generated.clip.frame_count(),
-               generated.clip.duration_s(), generated.clip.provenance["model"].get<std::string>());
+    const Speech speech = read_command_speech(request, out, "generate");
+    Clip clip = networks().generate_clip(*model, speech);
+    networks().save_generated_clip(out, clip, speech);
+    fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), clip.frame_count(), clip.duration_s(),
+               clip.provenance["model"].get<std::string>());
   });
 #else
   sub->callback([] { throw PendingCommand("generate", "this gesturegen was built without libtorch; nothing was done"); });

@@ -243,19 +243,22 @@ void add_plan(CLI::App& study_app) {
     if (!options->bonemap.empty())  // a file is made absolute: the spec reads paths relative to itself
       spec["bonemap"] = fs::path(options->bonemap).extension() == ".json" ? fs::absolute(options->bonemap).string()
                                                                            : options->bonemap;
-    for (std::size_t i = 0; i < options->models.size(); ++i) {
+    // Every model first (a bad one is reported before the speech is read), then the speech once
+    // for all of them: the study's words are its transcript's, never transcribed.
+    std::vector<std::shared_ptr<GenerationModel>> models;
+    for (const std::string& model : options->models) models.push_back(networks().open_generation_model(model, "cpu"));
+    SpeechRequest request;
+    request.audio_file = fs::path(options->audio);
+    if (!options->transcript.empty()) request.transcript = fs::path(options->transcript);
+    request.transcribe = false;
+    const Speech speech = read_speech(request);
+    for (std::size_t i = 0; i < models.size(); ++i) {
       const std::string name = options->names.empty() ? condition_name(options->models[i]) : options->names[i];
-      ClipRequest request;
-      request.model = options->models[i];
-      request.audio = fs::path(options->audio);
-      if (!options->transcript.empty()) request.transcript = fs::path(options->transcript);
-      GeneratedClip generated = networks().generate_clip(request);
-      generated.clip.audio = AudioReference{fs::absolute(options->audio).string(), 0.0};
+      Clip clip = networks().generate_clip(*models[i], speech);
       const fs::path clip_path = clips / (name + ".clip.json");
-      write_clip(clip_path, generated.clip);
+      networks().save_generated_clip(clip_path, clip, speech);
       spec["conditions"].push_back({{"name", name}, {"clip", fs::relative(clip_path, out.parent_path()).string()}});
-      fmt::print("[{}/{}] {}: {} frames → {}\n", i + 1, options->models.size(), name, generated.clip.frame_count(),
-                 clip_path.string());
+      fmt::print("[{}/{}] {}: {} frames → {}\n", i + 1, models.size(), name, clip.frame_count(), clip_path.string());
     }
     study::parse_study_spec(spec, out.string(), out.parent_path());  // the same checks as the reader
     write_text_atomically(out, spec.dump(2) + "\n");

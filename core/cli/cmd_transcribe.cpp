@@ -4,7 +4,7 @@
 
 #include "core/audio/audio_io.h"
 #include "core/cli/commands.h"
-#include "core/cli/transcribe_step.h"
+#include "core/cli/speech_step.h"
 #include "core/speech/transcription.h"
 #include "core/text/textgrid_writer.h"
 #include "core/text/transcript_io.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The speech options `generate` and `demo` share, so they read the same and mean the same:
-// --audio, --transcript (needs --audio), --no-transcribe and --text (excludes --audio).
+// --audio, --transcript, --no-transcribe and --text (which go together: check_speech_request).
 #include <string>
 
 #include <CLI/CLI.hpp>

@@ -1,44 +1,39 @@
 #pragma once
-// Speech files → a gesture Clip, the whole of `gesturegen generate` without the argument parsing
-// (torch-free header, so the CLI and the Python module can include it).
-//   audio (+ optional transcript)  — any file load_audio reads; without a transcript the text
-//                                    side of the model sees pads only.
-//   text                           — the built-in voice speaks it; the audio and its word times
-//                                    come back in GeneratedClip::speech.
+// Speech → a gesture Clip, the whole of `gesturegen generate` without the argument parsing
+// (torch-free header, so the CLI and the Python module can include it). The speech arrives as
+// a value (core/speech/speech.h), read once by the front end; the model is opened first, so a
+// bad model file is reported before any speech is decoded, transcribed or spoken.
 // The clip is in the dataset frame (up −y) at 15 fps and records its provenance (model file,
 // model config, inputs, memory mode). The same inputs give the same clip.
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <string>
 
-#include "core/audio/audio_io.h"
 #include "core/data/clip.h"
+#include "core/speech/speech.h"
 
 namespace gesturegen {
 
-struct ClipRequest {
-  std::filesystem::path model;                   // empty: default_model_path()
-  std::optional<std::filesystem::path> audio;    // exactly one of audio / text
-  std::optional<std::filesystem::path> transcript;
-  std::optional<std::string> text;
-  std::string device = "cpu";                    // where the network runs (compute_device.h)
-};
-
-struct GeneratedClip {
-  Clip clip;
-  std::optional<MonoAudio> speech;   // the voice's audio when the request was text
-};
+// A model file opened for generation: its network on its device and the text featuriser it
+// reads. Opaque outside the networks library; one may generate from several threads (calls
+// take turns).
+class GenerationModel;
 
 // $GESTUREGEN_MODEL when set, else <source>/assets/models/demo.safetensors.
 std::filesystem::path default_model_path();
 
-// Throws InputError for a missing/bad model, audio or transcript (naming the file).
-GeneratedClip generate_clip(const ClipRequest& request);
+// `model` empty: default_model_path(). `device`: where the network runs (compute_device.h).
+// Throws InputError naming the file for a missing or bad model file, and for a MiniLM model
+// whose MiniLM weights cannot be found.
+std::shared_ptr<GenerationModel> open_generation_model(const std::filesystem::path& model, const std::string& device);
 
-// Writes `generated` to clip_path (atomically). Spoken text gets its WAV beside the clip
-// (take.clip.json → take.wav), referenced by a relative path; audio the request read is
-// referenced by its absolute path. Returns the WAV written, or an empty path.
-std::filesystem::path save_generated_clip(const std::filesystem::path& clip_path, GeneratedClip& generated,
-                                          const ClipRequest& request);
+// Throws InputError("audio", …) for empty audio.
+Clip generate_clip(GenerationModel& model, const Speech& speech);
+
+// Writes `clip` to clip_path (atomically) with its speech: audio read from a file is referenced
+// by its absolute path; audio that exists only in memory (the voice's, an array's) is written as
+// a WAV beside the clip (take.clip.json → take.wav) and referenced by a relative path. Returns
+// the WAV written, or an empty path.
+std::filesystem::path save_generated_clip(const std::filesystem::path& clip_path, Clip& clip, const Speech& speech);
 
 }  // namespace gesturegen

@@ -9,6 +9,7 @@ extern "C" __attribute__((visibility("default"))) const gesturegen::NetworksLibr
     table.abi_version = kNetworksAbiVersion;
     table.gesturegen_version = GESTUREGEN_VERSION;
     table.default_model_path = &default_model_path;
+    table.open_generation_model = &open_generation_model;
     table.generate_clip = &generate_clip;
     table.save_generated_clip = &save_generated_clip;
     table.read_model_config = &read_model_config;

@@ -24,7 +24,7 @@
 namespace gesturegen {
 
 // Bumped whenever the table or a type that crosses it changes, so a stale library is refused.
-constexpr int kNetworksAbiVersion = 4;
+constexpr int kNetworksAbiVersion = 5;
 constexpr const char* kNetworksLibraryName = "libgesturegen_networks.so";
 
 // One entry per function of the torch-free headers that the CLI and the Python module call.
@@ -32,8 +32,9 @@ struct NetworksLibrary {
   int abi_version = 0;
   const char* gesturegen_version = nullptr;
   std::filesystem::path (*default_model_path)() = nullptr;
-  GeneratedClip (*generate_clip)(const ClipRequest&) = nullptr;
-  std::filesystem::path (*save_generated_clip)(const std::filesystem::path&, GeneratedClip&, const ClipRequest&) = nullptr;
+  std::shared_ptr<GenerationModel> (*open_generation_model)(const std::filesystem::path&, const std::string&) = nullptr;
+  Clip (*generate_clip)(GenerationModel&, const Speech&) = nullptr;
+  std::filesystem::path (*save_generated_clip)(const std::filesystem::path&, Clip&, const Speech&) = nullptr;
   ModelConfig (*read_model_config)(const std::filesystem::path&) = nullptr;
   TrainResult (*train_model)(const ModelConfig&, const Dataset&, const TrainOptions&) = nullptr;
   EvaluationReport (*evaluate_model_file)(const std::filesystem::path&, const Dataset&, const std::filesystem::path&,

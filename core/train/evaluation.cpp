@@ -115,6 +115,49 @@ nlohmann::json to_json(const EvaluationReport& report) {
   return out;
 }
 
+namespace {
+
+// split → the N × latent values (and N × 34 words) given to the generator instead of its own
+// reads: every segment's own read, permuted across clips or zeroed (none for a normal readout).
+using MemoryReadoutValues = std::map<Split, std::pair<torch::Tensor, torch::Tensor>>;
+MemoryReadoutValues memory_readout_values(GestureNetwork& network, const Dataset& data, const EvaluationOptions& options,
+                                          int64_t seed_frames) {
+  MemoryReadoutValues readout;
+  if (options.memory == MemoryReadout::Normal) return readout;
+  for (Split split : options.splits) {
+    std::vector<torch::Tensor> values, words;
+    std::vector<int32_t> clips;
+    for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t) {
+      const DictionaryLookup read = network->dictionary()->lookup(batch.inputs.text_feature.to(device_of(*network)));
+      values.push_back(read.value.cpu());
+      words.push_back(read.words.cpu());
+      for (int64_t i = 0; i < batch.clip.size(0); ++i) clips.push_back(int32_t(batch.clip[i].item<int64_t>()));
+    });
+    torch::Tensor all = torch::cat(values), all_words = torch::cat(words);
+    if (options.memory == MemoryReadout::Zeroed) {
+      // A zero value that matches no word.
+      readout[split] = {torch::zeros_like(all), torch::zeros_like(all_words)};
+    } else {
+      const auto order = torch::tensor(cross_clip_permutation(clips), torch::kInt64);
+      readout[split] = {all.index_select(0, order), all_words.index_select(0, order)};
+    }
+  }
+  return readout;
+}
+
+// The mean pose of every segment of `splits`, the semantic error's reference.
+PoseFrame mean_pose_of_splits(const Dataset& data, const std::vector<Split>& splits) {
+  std::vector<PoseSequence> truth_segments;
+  for (Split split : splits)
+    for (int64_t i = 0; i < data.size(split); ++i)
+      truth_segments.push_back(Eigen::Map<const PoseSequence>(data.segment(split, i).poses, kSegmentFrames, ted10::kPoseDims));
+  std::vector<const PoseSequence*> truth_pointers;
+  for (const auto& t : truth_segments) truth_pointers.push_back(&t);
+  return mean_pose_of(truth_pointers);
+}
+
+}  // namespace
+
 EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, const std::filesystem::path& data_folder,
                                   const EvaluationOptions& options, GestureNetwork* feature_network) {
   int64_t total = 0;
@@ -138,38 +181,11 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
 
   // The memory readout: the values every segment retrieves, permuted across clips or zeroed.
   check_memory_readout(options.memory, bool(network->dictionary()), network->config().name);
-  // split → the N × latent values (and N × 34 words) given to the generator instead of its own reads
-  std::map<Split, std::pair<torch::Tensor, torch::Tensor>> readout;
-  if (options.memory != MemoryReadout::Normal) {
-    for (Split split : options.splits) {
-      std::vector<torch::Tensor> values, words;
-      std::vector<int32_t> clips;
-      for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t) {
-        const DictionaryLookup read = network->dictionary()->lookup(batch.inputs.text_feature.to(device_of(*network)));
-        values.push_back(read.value.cpu());
-        words.push_back(read.words.cpu());
-        for (int64_t i = 0; i < batch.clip.size(0); ++i) clips.push_back(int32_t(batch.clip[i].item<int64_t>()));
-      });
-      torch::Tensor all = torch::cat(values), all_words = torch::cat(words);
-      if (options.memory == MemoryReadout::Zeroed) {
-        // A zero value that matches no word.
-        readout[split] = {torch::zeros_like(all), torch::zeros_like(all_words)};
-      } else {
-        const auto order = torch::tensor(cross_clip_permutation(clips), torch::kInt64);
-        readout[split] = {all.index_select(0, order), all_words.index_select(0, order)};
-      }
-    }
-  }
+  const MemoryReadoutValues readout = memory_readout_values(network, data, options, seed_frames);
 
   // Semantic error: windows from the clips' provenance, against the corpus's mean pose.
   ClipWindows clip_windows(data, provenance_folder_of(data, options));
-  std::vector<PoseSequence> truth_segments;
-  for (Split split : options.splits)
-    for (int64_t i = 0; i < data.size(split); ++i)
-      truth_segments.push_back(Eigen::Map<const PoseSequence>(data.segment(split, i).poses, kSegmentFrames, ted10::kPoseDims));
-  std::vector<const PoseSequence*> truth_pointers;
-  for (const auto& t : truth_segments) truth_pointers.push_back(&t);
-  SemanticErrorAccumulator semantic(mean_pose_of(truth_pointers));
+  SemanticErrorAccumulator semantic(mean_pose_of_splits(data, options.splits));
 
   DiversityAccumulator generated_metrics(options.thresholds_deg), truth_metrics(options.thresholds_deg);
   double generated_jitter = 0, truth_jitter = 0;
@@ -182,8 +198,8 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
       SegmentInputs inputs = batch.inputs;
       attach_word_features(inputs, batch.words, network->config(), "model " + network->config().name);
       if (readout.count(split)) {
-        inputs.value_override = readout[split].first.narrow(0, first, batch.poses.size(0));
-        inputs.value_words_override = readout[split].second.narrow(0, first, batch.poses.size(0));
+        inputs.value_override = readout.at(split).first.narrow(0, first, batch.poses.size(0));
+        inputs.value_words_override = readout.at(split).second.narrow(0, first, batch.poses.size(0));
       }
       const torch::Tensor output = network->generate(inputs).poses;
       model_space_error_sum += (output - batch.poses).abs().sum().item<double>();

@@ -296,6 +296,19 @@ class Bench(unittest.TestCase):
         self.assertAlmostEqual(report["end_to_end"]["real_time_factor"],
                                60.0 / report["end_to_end"]["wall_s"], places=6)
 
+    def test_a_section_runs_alone_and_reports_only_its_own_keys(self):
+        """bench is a table of sections, none reading another's numbers: text_features alone
+        times the UNet generator it compares with, and no generator keys appear."""
+        if not has_generator():
+            self.skipTest("gesturegen was built without libtorch")
+        out = scratch(self) / "bench.json"
+        run_cli("bench", "--quick", "--min-seconds", "0.01", "--json", "--only", "text_features,gemm", "--out", out)
+        report = json.loads(out.read_text())
+        self.assertEqual(sorted(report), ["gemm", "machine", "text_features"])
+        for batch in ("1", "64"):
+            self.assertGreater(report["text_features"]["unet_generator_ms_per_unit"][batch], 0)
+            self.assertGreater(report["text_features"]["hashed"]["ms_per_unit"][batch], 0)
+
 
 if __name__ == "__main__":
     unittest.main()

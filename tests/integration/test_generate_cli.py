@@ -1,5 +1,6 @@
 """`gesturegen generate` and `gesturegen demo` with the bundled demo model, as a user runs them."""
 import json
+import os
 import pathlib
 import shutil
 import subprocess
@@ -9,7 +10,7 @@ import wave
 import numpy as np
 
 import gesturegen
-from gesturegen_testing import HOSTILE_NAME, SOURCE_DIR, hostile_scratch, run_cli, scratch
+from gesturegen_testing import CLI, HOSTILE_NAME, SOURCE_DIR, hostile_scratch, run_cli, scratch
 
 DEMO_MODEL = SOURCE_DIR / "assets" / "models" / "demo.safetensors"
 
@@ -62,6 +63,37 @@ class Generate(unittest.TestCase):
         self.assertEqual(g1["dir_vecs"].shape, g2["dir_vecs"].shape)
         self.assertFalse(np.array_equal(g1["dir_vecs"], g2["dir_vecs"]), "the transcript reaches the model")
 
+    def test_speech_with_a_plain_text_transcript_is_read_once_and_only_outputs_are_written(self):
+        """The audio is opened and decoded once, the transcript read once, and nothing is written
+        but the clip and the words the alignment found (no file written to be read back)."""
+        sentence = "We point over there, and then we come back home to sit by a warm fire."
+        inputs, out_dir, temp = self.dir / "in", self.dir / "out", self.dir / "tmp"
+        for folder in (inputs, out_dir, temp):
+            folder.mkdir()
+        wav, script = inputs / "talk.wav", inputs / "talk.txt"
+        gesturegen.write_wav(str(wav), gesturegen.speak(sentence)["samples"])
+        script.write_text(sentence)
+        out = out_dir / "talk.clip.json"
+        trace = self.dir / "opens.trace"
+        strace = shutil.which("strace")
+        prefix = [strace, "-f", "-qq", "-e", "trace=open,openat,creat", "-o", str(trace)] if strace else []
+        result = subprocess.run(prefix + [str(CLI), "generate", "--audio",
+                                          str(wav), "--transcript", str(script), "--out", str(out)],
+                                capture_output=True, text=True, env={**os.environ, "TMPDIR": str(temp)})
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(sorted(p.name for p in out_dir.iterdir()), ["talk.clip.json", "talk.words.json"])
+        self.assertEqual(sorted(p.name for p in inputs.iterdir()), ["talk.txt", "talk.wav"])
+        self.assertEqual(list(temp.iterdir()), [])
+        words = json.loads((out_dir / "talk.words.json").read_text())
+        self.assertEqual([w["word"] for w in words], [w.strip(",.") for w in sentence.split()])
+        self.assertEqual(gesturegen.read_clip(str(out))["provenance"]["inputs"]["words"], "aligned")
+        if strace:
+            opened = trace.read_text()
+            self.assertEqual(opened.count(f'"{wav}"'), 1, "the audio is opened once")
+            self.assertEqual(opened.count(f'"{script}"'), 1, "the transcript is read once")
+            self.assertNotIn('"' + str(out_dir / "talk.words.json") + '"', opened,
+                             "the words are written (through a temporary file and a rename), never read back")
+
     def test_bad_input_is_refused(self):
         empty = self.dir / "empty.wav"
         with wave.open(str(empty), "wb") as w:
@@ -77,6 +109,26 @@ class Generate(unittest.TestCase):
                 self.assertEqual(result.returncode, 2, result.stderr)
                 self.assertIn(named, result.stderr)
                 self.assertFalse((self.dir / "x.clip.json").exists())
+
+    def test_the_speech_options_are_checked_once_for_every_front_end(self):
+        """generate and demo refuse what check_speech_request refuses, with its words, before
+        anything is read or written (core/speech/speech.h; the Python module: test_model_python)."""
+        wav = self.dir / "speech.wav"
+        gesturegen.write_wav(str(wav), gesturegen.speak("Hello there.")["samples"])
+        cases = [
+            (["generate", "--out", self.dir / "x.clip.json"], "nothing to generate from"),
+            (["generate", "--transcript", wav, "--out", self.dir / "x.clip.json"], "nothing to generate from"),
+            (["generate", "--audio", wav, "--text", "hi", "--out", self.dir / "x.clip.json"], "not both"),
+            (["demo", "--audio", wav, "--text", "hi", "--no-video", "--out", self.dir / "demo"], "not both"),
+        ]
+        for args, wording in cases:
+            with self.subTest(args[0] + " " + wording):
+                result = run_cli(*args, check=False)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertIn("gesturegen: error: speech: audio/text: ", result.stderr)
+                self.assertIn(wording, result.stderr)
+        self.assertFalse((self.dir / "x.clip.json").exists())
+        self.assertFalse((self.dir / "demo" / "demo.clip.json").exists())
 
     def test_a_missing_input_file_is_named_with_its_option(self):
         missing = self.dir / "missing.wav"

@@ -1,0 +1,90 @@
+#include "core/generate/clip_generation.h"
+
+#include <cstdlib>
+#include <mutex>
+
+#include "core/audio/audio_io.h"
+#include "core/common/input_error.h"
+#include "core/generate/long_form_generation.h"
+#include "core/model/compute_device.h"
+#include "core/model_files/checkpoint.h"
+#include "core/model_inputs/text_featuriser_choice.h"
+
+namespace gesturegen {
+
+class GenerationModel {
+ public:
+  GenerationModel(std::filesystem::path path, const std::string& device)
+      : path_(std::move(path)), network_(load_checkpoint(path_, compute_device(device)).network) {
+    const ModelConfig& config = network_->config();
+    // A model that reads no text feature needs no featuriser's weights.
+    featuriser_ = text_featuriser_for(reads_text_features(config) ? config.text_features : TextFeatures::Hashed,
+                                      path_.string());
+  }
+
+  Clip generate(const Speech& speech) {
+    GenerationInput input;
+    input.samples = speech.audio.samples;
+    input.words = speech.words;
+    Clip clip;
+    {
+      const std::lock_guard<std::mutex> one_at_a_time(mutex_);
+      clip.dir_vecs = generate_gestures(network_, input, *featuriser_);
+    }
+    clip.fps = 15.0;
+    clip.frame = CoordinateFrame::Dataset;
+    if (!speech.words.empty()) clip.transcript = speech.words;
+    clip.provenance = provenance(speech);
+    return clip;
+  }
+
+ private:
+  nlohmann::json provenance(const Speech& speech) const {
+    const ModelConfig& config = network_->config();
+    nlohmann::json provenance = {{"model", path_.string()},
+                                 {"config", config.name},
+                                 {"family", to_string(config.family)},
+                                 {"text_features", to_string(config.text_features)},
+                                 {"memory_mode", !config.dictionary.enabled ? "none"
+                                                 : config.dictionary.delta == 0 ? "static" : "dynamic"},
+                                 {"seed", config.training.seed},
+                                 {"inputs", speech.inputs},
+                                 {"generator", "gesturegen " GESTUREGEN_VERSION}};
+    if (config.family == ModelFamily::MemoryGan) provenance["backbone"] = to_string(config.generator.backbone);
+    return provenance;
+  }
+
+  std::filesystem::path path_;
+  GestureNetwork network_;
+  std::shared_ptr<const TextFeaturiser> featuriser_;
+  std::mutex mutex_;  // a network's forward pass is not to be shared between threads
+};
+
+std::filesystem::path default_model_path() {
+  if (const char* env = std::getenv("GESTUREGEN_MODEL"); env && *env) return env;
+  return std::filesystem::path(GESTUREGEN_SOURCE_DIR) / "assets" / "models" / "demo.safetensors";
+}
+
+std::shared_ptr<GenerationModel> open_generation_model(const std::filesystem::path& model, const std::string& device) {
+  const std::filesystem::path path = model.empty() ? default_model_path() : model;
+  if (!std::filesystem::exists(path))
+    throw InputError(path.string(), "", "model file does not exist (pass --model or train one with gesturegen train)");
+  return std::make_shared<GenerationModel>(path, device);
+}
+
+Clip generate_clip(GenerationModel& model, const Speech& speech) { return model.generate(speech); }
+
+std::filesystem::path save_generated_clip(const std::filesystem::path& clip_path, Clip& clip, const Speech& speech) {
+  std::filesystem::path wav;
+  if (speech.audio_file) {
+    clip.audio = AudioReference{std::filesystem::absolute(*speech.audio_file).string(), 0.0};
+  } else {
+    wav = file_beside_clip(clip_path, ".wav");
+    write_wav(wav, speech.audio);
+    clip.audio = AudioReference{wav.filename().string(), 0.0};
+  }
+  write_clip(clip_path, clip);
+  return wav;
+}
+
+}  // namespace gesturegen

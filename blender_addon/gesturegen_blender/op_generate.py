@@ -16,7 +16,7 @@ import time
 
 import bpy
 
-from . import action_writer, assets, control_rig, native, preferences, rig_description, speech_strip, stored_clip
+from . import action_writer, assets, compat, control_rig, native, preferences, rig_description, speech_strip, stored_clip
 
 
 def _file(path, what):
@@ -25,6 +25,24 @@ def _file(path, what):
     if not os.path.isfile(absolute):
         raise ValueError(f"{what} '{path}' does not exist or is not a file")
     return absolute
+
+
+def _strip_sound(scene, name):
+    """(the audio file of the scene's sound strip `name`, the frame where its sound's first sample
+    plays), or raises. A strip trimmed at its start still starts its sound at frame_start."""
+    editor = scene.sequence_editor
+    strip = compat.sequencer_strips(editor).get(name) if editor else None
+    if strip is None:
+        raise ValueError(f"Sound strip '{name}' is not a strip of the scene's sequencer")
+    if strip.type != "SOUND" or strip.sound is None:
+        raise ValueError(f"Sound strip '{name}' is a {strip.type.lower()} strip, not a sound strip")
+    if strip.sound.packed_file is not None:
+        raise ValueError(f"Sound strip '{name}': its sound is packed into the .blend; unpack it "
+                         "(File > External Data > Unpack Resources) to generate from it")
+    audio = bpy.path.abspath(strip.sound.filepath, library=strip.sound.library)
+    if not os.path.isfile(audio):
+        raise ValueError(f"Sound strip '{name}': its sound file '{strip.sound.filepath}' does not exist")
+    return audio, int(round(strip.frame_start))
 
 
 def _model_path(context, given):
@@ -47,15 +65,19 @@ def _clip_from_inputs(gesturegen, context, op):
             if not os.path.isfile(audio):
                 audio = None
         return clip, audio
-    if not (op.audio_path or op.transcript_path or op.text):
-        raise ValueError("nothing to generate from: give an audio file, a transcript, typed text or a clip")
+    if not (op.audio_path or op.sound_strip or op.transcript_path or op.text):
+        raise ValueError("nothing to generate from: give an audio file, a sound strip, a transcript, "
+                         "typed text or a clip")
+    if op.sound_strip and op.audio_path:
+        raise ValueError("give an Audio file or a Sound strip, not both")
+    strip_audio = _strip_sound(context.scene, op.sound_strip)[0] if op.sound_strip else None
     if not hasattr(gesturegen, "load_model"):
         raise ValueError("this gesturegen build has no generator (built without libtorch); "
                          "apply an existing clip with clip_path instead")
     model_path = _model_path(context, op.model_path)
     if model_path and not os.path.exists(model_path):
         raise ValueError(f"Model '{model_path}' does not exist")
-    audio = _file(op.audio_path, "Audio") if op.audio_path else None
+    audio = _file(op.audio_path, "Audio") if op.audio_path else strip_audio
     transcript = _file(op.transcript_path, "Transcript") if op.transcript_path else None
     if transcript and not audio:
         raise ValueError("a transcript needs its audio file (or type the text to have it spoken)")
@@ -154,6 +176,9 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
     bl_options = {"REGISTER", "UNDO"}
 
     audio_path: bpy.props.StringProperty(name="Audio", subtype="FILE_PATH")
+    sound_strip: bpy.props.StringProperty(
+        name="Sound strip", description="A sound strip of the scene's sequencer to gesture to: its sound is the "
+                                        "speech, and the gestures start where its sound starts")
     transcript_path: bpy.props.StringProperty(name="Transcript", subtype="FILE_PATH")
     text: bpy.props.StringProperty(name="Text")
     model_path: bpy.props.StringProperty(name="Model", subtype="FILE_PATH")
@@ -197,6 +222,10 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
         bonemap = _bonemap_argument(self)
         controls = _control_rig(gesturegen, armature, bonemap)
         start = scene.frame_start
+        user_strip = None  # a sound strip the user placed is the speech: keyed from where it plays
+        if self.sound_strip and not self.clip_path:
+            user_strip = compat.sequencer_strips(scene.sequence_editor)[self.sound_strip]
+            _, start = _strip_sound(scene, self.sound_strip)
         detail = ""
         if controls is None:
             rig = rig_description.describe(armature, with_mesh=True)
@@ -224,7 +253,9 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
         stored_clip.store(keys.action, clip, used_map, start, self.body_collision)
 
         end = start + max(frames, 1) - 1
-        if audio:
+        if user_strip is not None:
+            end = max(end, user_strip.frame_final_end - 1)
+        elif audio:
             strip = speech_strip.place(scene, audio, start, fps, clip.get("audio_offset_s") or 0.0)
             end = max(end, strip.frame_final_end - 1)
         scene.frame_end = end

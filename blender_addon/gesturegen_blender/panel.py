@@ -61,9 +61,14 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
             return
 
         column = layout.column(align=True)
-        for name in ("audio_path", "transcript_path", "text", "model_path", "clip_path"):
+        for name in ("audio_path", "sound_strip", "transcript_path", "text", "model_path", "clip_path"):
             column.label(text=settings.bl_rna.properties[name].name)
-            column.prop(settings, name, text="")
+            editor = context.scene.sequence_editor
+            if name == "sound_strip" and editor is not None:  # picked from the sequencer's strips
+                strips = "strips" if hasattr(editor, "strips") else "sequences"
+                column.prop_search(settings, name, editor, strips, text="")
+            else:
+                column.prop(settings, name, text="")
 
         armature = context.active_object
         box = layout.box()
@@ -82,6 +87,7 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
         generate.scale_y = 1.5
         op = generate.operator("gesturegen.generate", icon="PLAY_SOUND")
         op.audio_path = settings.audio_path
+        op.sound_strip = settings.sound_strip
         op.transcript_path = settings.transcript_path
         op.text = settings.text
         op.model_path = settings.model_path

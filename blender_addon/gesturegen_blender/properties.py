@@ -26,6 +26,10 @@ class GestureGenSceneSettings(bpy.types.PropertyGroup):
     transcript_path: bpy.props.StringProperty(name="Transcript", subtype="FILE_PATH",
                                               description="Optional. Word timings (JSON, Praat TextGrid), or plain "
                                               "text to align to the audio; empty: the words are recognised")
+    sound_strip: bpy.props.StringProperty(name="Sound strip",
+                                          description="Optional. A sound strip of the scene's sequencer to gesture to, "
+                                          "instead of an Audio file: its sound is the speech and the gestures start "
+                                          "where the strip's sound starts")
     text: bpy.props.StringProperty(name="Text", description="Typed text; spoken by the built-in voice "
                                    "when no audio is given, else the script aligned to the audio")
     model_path: bpy.props.StringProperty(name="Model", subtype="FILE_PATH",

@@ -15,7 +15,7 @@ import test_addon_support as support  # noqa: E402
 
 WORK = tempfile.TemporaryDirectory(prefix="gesturegen-addon-bad-")
 support.install_addon(WORK.name)
-from gesturegen_blender import native  # noqa: E402
+from gesturegen_blender import compat, native  # noqa: E402
 
 gesturegen = native.module()
 GOOD_CLIP = pathlib.Path(WORK.name) / "good.clip.json"
@@ -93,6 +93,18 @@ class BadInput(unittest.TestCase):
     def test_missing_bonemap_file(self):
         self.assert_cancelled(bpy.ops.gesturegen.generate, "/tmp/none.bonemap.json",
                               clip_path=str(GOOD_CLIP), bonemap="/tmp/none.bonemap.json")
+
+    def test_a_sound_strip_that_is_not_there_or_not_a_sound(self):
+        scene = bpy.context.scene
+        editor = scene.sequence_editor or scene.sequence_editor_create()
+        self.assert_cancelled(bpy.ops.gesturegen.generate, "Sound strip 'nowhere'", "not a strip",
+                              sound_strip="nowhere")
+        wav = pathlib.Path(WORK.name) / "strip.wav"
+        gesturegen.write_wav(str(wav), gesturegen.speak("hello there")["samples"])
+        compat.sequencer_strips(editor).new_sound("speech", str(wav), 1, 1)
+        self.assert_cancelled(bpy.ops.gesturegen.generate, "not both", sound_strip="speech", audio_path=str(wav))
+        shot = compat.sequencer_strips(editor).new_scene("shot", bpy.data.scenes.new("other"), 2, 1)
+        self.assert_cancelled(bpy.ops.gesturegen.generate, "not a sound strip", sound_strip=shot.name)
 
     def test_model_path_that_does_not_exist(self):
         self.assert_cancelled(bpy.ops.gesturegen.generate, text="hello there", model_path="/tmp/no-model")

@@ -118,6 +118,41 @@ class GenerateFromSpeech(unittest.TestCase):
         self.assertTrue(all(0 <= w["start"] < w["end"] <= seconds + 1e-6 for w in words), words)
         self.same_clip_as_the_cli(arm, wav, words_file)
 
+    def test_a_sound_strip_of_the_scene_is_the_speech(self):
+        """Speech the user already placed in the sequencer: its sound is generated for, the keys
+        start where its sound starts, no second strip is added, and the clip is the CLI's."""
+        sentence = "We point over there, and then we come back home to sit by a warm fire."
+        spoken = gesturegen.speak(sentence)
+        wav = pathlib.Path(WORK.name) / "strip.wav"
+        gesturegen.write_wav(str(wav), spoken["samples"])
+        words = pathlib.Path(WORK.name) / "strip.words.json"
+        words.write_text(json.dumps(spoken["transcript"]))
+        for obj in list(bpy.data.objects):
+            bpy.data.objects.remove(obj)
+        scene = bpy.context.scene
+        scene.render.fps = 30
+        editor = scene.sequence_editor or scene.sequence_editor_create()
+        for strip in list(compat.sequencer_strips(editor)):
+            compat.sequencer_strips(editor).remove(strip)
+        dialogue = compat.sequencer_strips(editor).new_sound("dialogue", str(wav), 2, 40)
+        # The other tests count the scene's sound strips: this one goes when the test ends.
+        self.addCleanup(lambda: compat.sequencer_strips(editor).remove(dialogue))
+        arm = support.build_armature("speaker", support.mixamo_bones())
+        self.assertEqual(bpy.ops.gesturegen.generate(model_path=MODEL, sound_strip="dialogue",
+                                                     transcript_path=str(words)), {"FINISHED"})
+        strips = [s for s in compat.sequencer_strips(scene.sequence_editor) if s.type == "SOUND"]
+        self.assertEqual([s.name for s in strips], ["dialogue"], "the user's strip is the speech; none is added")
+        clip, _, start = stored_clip.load(arm.animation_data.action)
+        self.assertEqual(start, 40)
+        curve = compat.action_fcurves(arm.animation_data.action, arm.animation_data)[0]
+        self.assertEqual(curve.keyframe_points[0].co[0], 40)
+        cli = os.environ.get("GESTUREGEN_CLI")
+        if cli and os.path.exists(cli):
+            out = pathlib.Path(WORK.name) / "strip.clip.json"
+            subprocess.run([cli, "generate", "--model", MODEL, "--audio", str(wav), "--transcript", str(words),
+                            "--out", str(out)], check=True, env=cli_environment())
+            np.testing.assert_allclose(clip["dir_vecs"], gesturegen.read_clip(str(out))["dir_vecs"], atol=1e-5)
+
     @unittest.skipUnless((SHARED / "speech").is_dir(), "no shared speech samples")
     def test_real_speech_with_textgrid_matches_the_cli(self):
         wav = next((SHARED / "speech").glob("*.wav"))

@@ -7,10 +7,10 @@
 #include "core/cli/commands.h"
 #include "core/cli/device_option.h"
 #include "core/cli/exit_codes.h"
+#include "core/bench/benchmarks.h"  // torch-free: the section names are needed in every build
 #include "core/common/atomic_file.h"
 
 #if defined(GESTUREGEN_HAVE_MODEL)
-#include "core/bench/benchmarks.h"
 #include "core/networks/networks_library.h"
 #endif
 

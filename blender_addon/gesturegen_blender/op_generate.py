@@ -92,13 +92,15 @@ def _clip_from_inputs(gesturegen, context, op):
         # Real speech without a timed transcript is transcribed by the module (the script aligned,
         # or the words recognised); the timed words go beside the .blend for the user to correct.
         clip = model.generate(audio=audio, transcript=transcript, script=script,
-                              words_path=_beside_blend("gesturegen_words", ".json"))
+                              words_path=_beside_blend("gesturegen_words", ".json"),
+                              memory_strength=op.memory_strength)
         transcription = clip.get("transcription")
         if transcription:
             op.report({"INFO"}, f"gesturegen: words {transcription['method']} from the audio → "
                                 f"{transcription['words_path']}: " + "; ".join(transcription["summary"]))
     else:  # the voice speaks the text; its WAV goes beside the .blend (or to the temp folder)
-        clip = model.generate(text=op.text, wav_path=_beside_blend("gesturegen_speech", ".wav"))
+        clip = model.generate(text=op.text, wav_path=_beside_blend("gesturegen_speech", ".wav"),
+                              memory_strength=op.memory_strength)
     return clip, audio or clip.get("audio")
 
 
@@ -186,6 +188,9 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
                                       description="AUTO, a preset name, or a bone-map .json path")
     clip_path: bpy.props.StringProperty(name="Clip", subtype="FILE_PATH",
                                         description="Apply this .clip.json instead of generating")
+    memory_strength: bpy.props.FloatProperty(
+        name="Memory strength", default=1.0, min=0.0, max=1.0,
+        description="A gesture-memory model: how strongly it follows the gestures it retrieves for the words")
     body_collision: bpy.props.BoolProperty(
         name="Keep hands out of the body", default=True,
         description="Keep the forearms and hands outside the character's torso (fitted to its skinned mesh)")

@@ -61,7 +61,7 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
             return
 
         column = layout.column(align=True)
-        for name in ("audio_path", "sound_strip", "transcript_path", "text", "model_path", "clip_path"):
+        for name in ("audio_path", "sound_strip", "transcript_path", "text", "model_path", "memory_strength", "clip_path"):
             column.label(text=settings.bl_rna.properties[name].name)
             editor = context.scene.sequence_editor
             if name == "sound_strip" and editor is not None:  # picked from the sequencer's strips
@@ -92,6 +92,7 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
         op.text = settings.text
         op.model_path = settings.model_path
         op.clip_path = settings.clip_path
+        op.memory_strength = settings.memory_strength
         op.bonemap = bonemap
 
         mapping, problem = matched_joints(armature, settings.bonemap, settings.bonemap_path)

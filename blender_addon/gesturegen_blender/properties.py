@@ -36,5 +36,9 @@ class GestureGenSceneSettings(bpy.types.PropertyGroup):
                                          description="Empty: the add-on preference, else the bundled demo model")
     clip_path: bpy.props.StringProperty(name="Clip", subtype="FILE_PATH",
                                         description="Apply an existing .clip.json instead of generating")
+    memory_strength: bpy.props.FloatProperty(
+        name="Memory strength", default=1.0, min=0.0, max=1.0,
+        description="A gesture-memory model: how strongly it follows the gestures it retrieves for the "
+                    "words, 0 (from the audio alone) to 1 (as trained). Other models need 1")
     bonemap: bpy.props.EnumProperty(name="Bone map", items=bonemap_items)
     bonemap_path: bpy.props.StringProperty(name="Bone-map file", subtype="FILE_PATH")

@@ -84,7 +84,7 @@ void add_demo_command(CLI::App& app) {
     const fs::path clip_path = out / "demo.clip.json";
     if (request.text) fmt::print("demo: speaking \"{}\"\n", *request.text);
     const Speech speech = read_command_speech(request, clip_path, "demo");
-    Clip clip = networks().generate_clip(*model, speech);
+    Clip clip = networks().generate_clip(*model, speech, {});
     fs::path wav = networks().save_generated_clip(clip_path, clip, speech);
     if (speech.audio_file) wav = fs::absolute(*speech.audio_file);
     fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", clip.frame_count(), clip.duration_s(),

@@ -17,6 +17,7 @@ void add_generate_command(CLI::App& app) {
   struct Options {
     std::string model, out, device = "cpu";
     SpeechOptions speech;
+    float memory_strength = 1.f;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -30,6 +31,10 @@ void add_generate_command(CLI::App& app) {
   add_speech_options(sub, options->speech, "Text to speak with the built-in voice instead of --audio");
   sub->add_option("--out", options->out, "Clip to write (.clip.json)")->required();
   add_device_option(sub, options->device);
+  sub->add_option("--memory-strength", options->memory_strength,
+                  "How strongly a gesture-memory model follows the gestures it retrieves for the words: 0 (audio only)\n"
+                  "to 1 (as trained, the default); other models refuse it")
+      ->check(CLI::Range(0.0, 1.0));
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     // The model first: a bad model file is reported before any speech is decoded or transcribed.
@@ -38,7 +43,9 @@ void add_generate_command(CLI::App& app) {
     const std::shared_ptr<GenerationModel> model = networks().open_generation_model(options->model, options->device);
     const std::filesystem::path out = options->out;
     const Speech speech = read_command_speech(request, out, "generate");
-    Clip clip = networks().generate_clip(*model, speech);
+    GenerationSettings settings;
+    settings.memory_strength = options->memory_strength;
+    Clip clip = networks().generate_clip(*model, speech, settings);
     networks().save_generated_clip(out, clip, speech);
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), clip.frame_count(), clip.duration_s(),
                clip.provenance["model"].get<std::string>());

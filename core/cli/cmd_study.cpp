@@ -254,7 +254,7 @@ void add_plan(CLI::App& study_app) {
     const Speech speech = read_speech(request);
     for (std::size_t i = 0; i < models.size(); ++i) {
       const std::string name = options->names.empty() ? condition_name(options->models[i]) : options->names[i];
-      Clip clip = networks().generate_clip(*models[i], speech);
+      Clip clip = networks().generate_clip(*models[i], speech, {});
       const fs::path clip_path = clips / (name + ".clip.json");
       networks().save_generated_clip(clip_path, clip, speech);
       spec["conditions"].push_back({{"name", name}, {"clip", fs::relative(clip_path, out.parent_path()).string()}});

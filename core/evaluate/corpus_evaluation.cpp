@@ -9,6 +9,7 @@
 #include "core/data/clip.h"
 #include "core/model/compute_device.h"
 #include "core/data/dataset_sources.h"
+#include "core/generate/gesture_memory_generation.h"
 #include "core/generate/long_form_generation.h"
 #include "core/model_files/checkpoint.h"
 
@@ -94,6 +95,41 @@ std::vector<UnitReadout> memory_readouts(GestureNetwork& network, const TextFeat
   return readouts;
 }
 
+// A gesture-memory model's readouts: per clip, the entry each spoken word follows. Normal: its own
+// retrieval (nothing to override); shuffled: the entry retrieved for a spoken word of ANOTHER clip
+// (one cross-clip permutation over every spoken word of the clips evaluated), placed at this
+// word's onset; zeroed: none, so the decoder gets no track at all.
+std::vector<std::optional<std::vector<std::vector<int64_t>>>> gesture_memory_readouts(GestureNetwork& network,
+                                                                         const TextFeaturiser& featuriser,
+                                                                         const DatasetSource& source,
+                                                                         const std::vector<SourceClipRef>& clips,
+                                                                         MemoryReadout memory) {
+  std::vector<std::optional<std::vector<std::vector<int64_t>>>> readouts(clips.size());
+  if (memory == MemoryReadout::Normal) return readouts;
+  if (memory == MemoryReadout::Shuffled && clips.size() < 2)
+    throw InputError("arguments", "--memory",
+                     "is shuffled but only one clip is evaluated: a word needs another clip to take its entry from");
+  std::vector<std::vector<int64_t>> entries;
+  std::vector<int32_t> word_clip;
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const LoadedClip clip = load_source_clip(source, clips[c]);
+    GenerationInput input;
+    input.samples = clip.audio.samples;
+    input.words = clip.transcript;
+    for (const SpokenGesture& g : retrieve_spoken_gestures(network, input, featuriser)) {
+      auto& list = entries.emplace_back();
+      if (memory != MemoryReadout::Zeroed)
+        for (const RetrievedEntry& e : g.entries) list.push_back(e.entry);
+      word_clip.push_back(int32_t(c));
+    }
+    readouts[c].emplace();
+  }
+  const std::vector<int64_t> order = memory == MemoryReadout::Shuffled ? cross_clip_permutation(word_clip) : std::vector<int64_t>();
+  for (size_t w = 0; w < entries.size(); ++w)
+    readouts[size_t(word_clip[w])]->push_back(order.empty() ? entries[w] : entries[size_t(order[w])]);
+  return readouts;
+}
+
 }  // namespace
 
 CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const std::filesystem::path& corpus,
@@ -105,13 +141,17 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
   const DatasetSource source = find_dataset_source(corpus, "auto");
   LoadedCheckpoint loaded = load_checkpoint(model, device);
   const TextFeaturiser& featuriser = text_featuriser_for(loaded.network);
-  check_memory_readout(options.memory, bool(loaded.network->dictionary()), loaded.network->config().name);
+  const bool gesture_memory = bool(loaded.network->gesture_memory());
+  check_memory_readout(options.memory, bool(loaded.network->dictionary()) || gesture_memory, loaded.network->config().name);
   std::vector<SourceClipRef> selected = source.clips;
   if (options.max_clips > 0 && int(selected.size()) > options.max_clips) selected.resize(size_t(options.max_clips));
   const std::vector<UnitReadout> readouts =
-      options.memory == MemoryReadout::Normal
+      options.memory == MemoryReadout::Normal || gesture_memory
           ? std::vector<UnitReadout>()
           : memory_readouts(loaded.network, featuriser, source, selected, options.memory);
+  const auto gesture_readouts =
+      gesture_memory ? gesture_memory_readouts(loaded.network, featuriser, source, selected, options.memory)
+                     : std::vector<std::optional<std::vector<std::vector<int64_t>>>>(selected.size());
   if (!options.save_clips.empty()) std::filesystem::create_directories(options.save_clips);
 
   struct Scored {
@@ -130,6 +170,7 @@ CorpusEvaluationReport evaluate_corpus(const std::filesystem::path& model, const
       input.value_override = readouts[c].values;
       input.value_words_override = readouts[c].words;
     }
+    input.gesture_entries = gesture_readouts[c];
     Scored scored;
     scored.name = ref.name;
     scored.generated = generate_gestures(loaded.network, input, featuriser);

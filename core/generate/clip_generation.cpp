@@ -5,6 +5,7 @@
 
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
+#include "core/generate/gesture_memory_generation.h"
 #include "core/generate/long_form_generation.h"
 #include "core/model/compute_device.h"
 #include "core/model_files/checkpoint.h"
@@ -22,19 +23,40 @@ class GenerationModel {
                                       path_.string());
   }
 
-  Clip generate(const Speech& speech) {
+  Clip generate(const Speech& speech, const GenerationSettings& settings) {
+    const bool gesture_memory = bool(network_->gesture_memory());
+    if (!(settings.memory_strength >= 0.f && settings.memory_strength <= 1.f))
+      throw InputError("arguments", "memory_strength", "is " + std::to_string(settings.memory_strength) + "; it must be from 0 to 1");
+    if (!gesture_memory && settings.memory_strength != 1.f)
+      throw InputError("arguments", "memory_strength",
+                       "is given, but model " + path_.string() + " (config " + network_->config().name +
+                           ") has no gesture memory to follow");
     GenerationInput input;
+    input.memory_strength = settings.memory_strength;
     input.samples = speech.audio.samples;
     input.words = speech.words;
     Clip clip;
+    nlohmann::json followed;
     {
       const std::lock_guard<std::mutex> one_at_a_time(mutex_);
+      if (gesture_memory) {
+        // Retrieved once: the track follows these entries and the provenance names them.
+        const std::vector<SpokenGesture> gestures = retrieve_spoken_gestures(network_, input, *featuriser_);
+        input.gesture_entries.emplace();
+        for (const SpokenGesture& g : gestures) {
+          auto& list = input.gesture_entries->emplace_back();
+          for (const RetrievedEntry& e : g.entries) list.push_back(e.entry);
+        }
+        followed = followed_gestures_json(network_, gestures);
+      }
       clip.dir_vecs = generate_gestures(network_, input, *featuriser_);
     }
     clip.fps = 15.0;
     clip.frame = CoordinateFrame::Dataset;
     if (!speech.words.empty()) clip.transcript = speech.words;
     clip.provenance = provenance(speech);
+    if (gesture_memory)
+      clip.provenance["gesture_memory"] = {{"strength", input.memory_strength}, {"followed", std::move(followed)}};
     return clip;
   }
 
@@ -45,7 +67,8 @@ class GenerationModel {
                                  {"config", config.name},
                                  {"family", to_string(config.family)},
                                  {"text_features", to_string(config.text_features)},
-                                 {"memory_mode", !config.dictionary.enabled ? "none"
+                                 {"memory_mode", config.gesture_memory.enabled ? "gesture"
+                                                 : !config.dictionary.enabled  ? "none"
                                                  : config.dictionary.delta == 0 ? "static" : "dynamic"},
                                  {"seed", config.training.seed},
                                  {"inputs", speech.inputs},
@@ -72,7 +95,9 @@ std::shared_ptr<GenerationModel> open_generation_model(const std::filesystem::pa
   return std::make_shared<GenerationModel>(path, device);
 }
 
-Clip generate_clip(GenerationModel& model, const Speech& speech) { return model.generate(speech); }
+Clip generate_clip(GenerationModel& model, const Speech& speech, const GenerationSettings& settings) {
+  return model.generate(speech, settings);
+}
 
 std::filesystem::path save_generated_clip(const std::filesystem::path& clip_path, Clip& clip, const Speech& speech) {
   std::filesystem::path wav;

@@ -27,8 +27,16 @@ std::filesystem::path default_model_path();
 // whose MiniLM weights cannot be found.
 std::shared_ptr<GenerationModel> open_generation_model(const std::filesystem::path& model, const std::string& device);
 
-// Throws InputError("audio", …) for empty audio.
-Clip generate_clip(GenerationModel& model, const Speech& speech);
+// How a clip is generated beyond its speech.
+struct GenerationSettings {
+  // A gesture-memory model (docs/model.md "The gesture memory"): how strongly the retrieved
+  // gestures are followed, 0 (audio only) to 1 (as trained). Another model refuses any value but 1.
+  float memory_strength = 1.f;
+};
+
+// Throws InputError("audio", …) for empty audio, and InputError("arguments", "memory_strength", …)
+// for a strength outside [0, 1] or other than 1 for a model without a gesture memory.
+Clip generate_clip(GenerationModel& model, const Speech& speech, const GenerationSettings& settings = {});
 
 // Writes `clip` to clip_path (atomically) with its speech: audio read from a file is referenced
 // by its absolute path; audio that exists only in memory (the voice's, an array's) is written as

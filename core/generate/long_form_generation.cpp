@@ -9,6 +9,7 @@
 #include "core/audio/log_mel.h"
 #include "core/common/input_error.h"
 #include "core/data/dataset.h"
+#include "core/generate/gesture_memory_generation.h"
 #include "core/model/compute_device.h"
 #include "core/model_inputs/frame_word_features.h"
 #include "core/model_inputs/text_featuriser_choice.h"
@@ -143,6 +144,7 @@ SegmentInputs unit_row(const SegmentInputs& all, int u) {
   in.seed = all.seed.narrow(0, u, 1).clone();
   in.seed_mask = all.seed_mask.narrow(0, u, 1).clone();
   if (all.word_features.defined()) in.word_features = all.word_features.narrow(0, u, 1).clone();
+  if (all.gesture_track.defined()) in.gesture_track = all.gesture_track.narrow(0, u, 1).clone();
   if (all.value_override.defined()) in.value_override = all.value_override.narrow(0, u, 1).clone();
   if (all.value_words_override.defined()) in.value_words_override = all.value_words_override.narrow(0, u, 1).clone();
   return in;
@@ -208,6 +210,13 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
       for (const auto& unit : unit_words) rows.push_back(frame_word_features(featuriser, {unit}, retrieval));
       all.word_features = torch::cat(rows);
     }
+  }
+  if (network->gesture_memory()) {
+    // The track over every frame the units cover, each unit its 34 rows.
+    const torch::Tensor track = generation_gesture_track(network, input, featuriser, covered_frames);
+    std::vector<torch::Tensor> rows;
+    for (int u = 0; u < units; ++u) rows.push_back(track.narrow(0, int64_t(u) * kGenerationStride, kSegmentFrames));
+    all.gesture_track = torch::stack(rows);
   }
   std::vector<PoseSequence> outputs;
   torch::Tensor previous;

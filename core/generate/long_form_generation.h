@@ -28,6 +28,7 @@
 // the clips agree to kScheduleTolerance, not bit for bit, because a batched convolution or GEMM
 // sums in another order than a batch-1 one, which moves the last bit or two of a float (measured
 // differences ≤ 4e-7; the tolerance is 25× that, 0.0006° on a unit vector).
+#include <optional>
 #include <vector>
 
 #include "core/model/gesture_network.h"
@@ -50,6 +51,12 @@ struct GenerationInput {
   // each unit's own dictionary read — units × value_dims values and units × 34 int64 word tokens
   // (a row per unit, unit_count rows). Undefined: the units' own reads.
   torch::Tensor value_override, value_words_override;
+  // A gesture-memory model (gesture_memory_generation.h): the entries each spoken word follows
+  // (spoken_words_of order; empty: none) instead of its own retrieval — the memory ablation and a
+  // caller that retrieved already; and how strongly the track is followed (0: audio only, 1: as
+  // trained; the confidence is scaled by it).
+  std::optional<std::vector<std::vector<int64_t>>> gesture_entries;
+  float memory_strength = 1.f;
 };
 
 // Units of 34 frames at stride 30 that cover `frames` frames: the last one reaches the final frame.

@@ -2,6 +2,8 @@
 
 #include "core/model/compute_device.h"
 #include "core/model/retrieval_alignment.h"
+#include "core/data/dataset.h"
+#include "core/gesture_memory/gesture_track.h"
 
 #include "core/text/text_featuriser.h"
 
@@ -23,9 +25,17 @@ GestureNetworkImpl::GestureNetworkImpl(const ModelConfig& config) : config_(conf
   }
   if (config.dictionary.enabled)
     dictionary_ = register_module("dictionary", DictionaryNetwork(config_.dictionary, kTextFeatureDims, latent));
-  const bool retrieved = config.dictionary.enabled && config.generator.retrieved_motion;
+  if (config.gesture_memory.enabled) {
+    if (config_.gesture_memory.entries == kMemorySizedFromDataset) config_.gesture_memory.entries = 1;
+    gesture_memory_ = register_module("gesture_memory", GestureMemoryStore(config_.gesture_memory.entries));
+  }
+  // The decoder's per-frame retrieved input: the aligned motion of the paper's dictionary, or
+  // the gesture track (the config refuses both at once; both are 28 wide).
+  const bool retrieved = (config.dictionary.enabled && config.generator.retrieved_motion) || config.gesture_memory.enabled;
+  static_assert(PoseGeneratorImpl::kRetrievedDims == kGestureTrackDims, "the track takes the retrieved input's place");
   generator_ = register_module("generator", PoseGenerator(config.generator, config.dictionary.enabled ? latent : 0,
-                                                          retrieved ? PoseGeneratorImpl::kRetrievedDims : 0));
+                                                          retrieved ? PoseGeneratorImpl::kRetrievedDims : 0,
+                                                          config.gesture_memory.enabled && config.gesture_memory.anchored));
   discriminator_ = register_module("discriminator", Discriminator(config.discriminator));
 }
 
@@ -39,6 +49,12 @@ std::vector<torch::Tensor> GestureNetworkImpl::generator_parameters() {
 
 MemoryRead GestureNetworkImpl::read_memory(const SegmentInputs& inputs) {
   MemoryRead read;
+  if (gesture_memory_) {
+    const int64_t batch = inputs.log_mel.size(0);
+    read.retrieved = inputs.gesture_track.defined()
+                         ? inputs.gesture_track.to(inputs.log_mel.dtype())
+                         : torch::zeros({batch, kSegmentFrames, kGestureTrackDims}, inputs.log_mel.options());
+  }
   if (!dictionary_) return read;
   read.lookup = dictionary_->lookup(inputs.text_feature, inputs.reader_clip);
   const bool overridden = inputs.value_override.defined();
@@ -96,6 +112,7 @@ nlohmann::json GestureNetworkImpl::parameter_counts() const {
   counts["generator_total"] = parameter_count(*self->generator_);
   counts["query_encoder"] = dictionary_ ? parameter_count(*self->dictionary_->query_encoder()) : 0;
   counts["memory_floats"] = dictionary_ ? self->dictionary_->keys().numel() + self->dictionary_->values().numel() : 0;
+  if (gesture_memory_) counts["gesture_memory_entries"] = self->gesture_memory_->entries();
   return counts;
 }
 

@@ -19,6 +19,7 @@
 #include "core/model/baseline.h"
 #include "core/model/dictionary_network.h"
 #include "core/model/discriminator.h"
+#include "core/model/gesture_memory_store.h"
 #include "core/model/model_config.h"
 #include "core/model/pose_autoencoder.h"
 #include "core/model/pose_generator.h"
@@ -31,7 +32,8 @@ namespace gesturegen {
 struct MemoryRead {
   std::optional<DictionaryLookup> lookup;  // absent without a dictionary
   torch::Tensor value;                      // B × value_dims, undefined without a dictionary
-  torch::Tensor retrieved;                  // B × 34 × 28, undefined without retrieved_motion
+  torch::Tensor retrieved;                  // B × 34 × 28: the aligned motion with retrieved_motion, the
+                                            // gesture track with gesture_memory; undefined without either
 };
 
 struct GeneratedSegments {
@@ -53,6 +55,7 @@ class GestureNetworkImpl : public torch::nn::Module {
   const ModelConfig& config() const { return config_; }
   PoseAutoencoder& pose_autoencoder() { return pose_autoencoder_; }
   DictionaryNetwork& dictionary() { return dictionary_; }   // null without a dictionary
+  GestureMemoryStore& gesture_memory() { return gesture_memory_; }  // null without gesture_memory
   PoseGenerator& generator() { return generator_; }           // null for a baseline family
   std::shared_ptr<BaselineImpl>& baseline() { return baseline_; }  // null for memory-gan
   Discriminator& discriminator() { return discriminator_; }   // null where nothing trains against it
@@ -62,13 +65,15 @@ class GestureNetworkImpl : public torch::nn::Module {
   // {"family": name, "audio_encoder": n, "seed_encoder": n, "decoder": n, "query_encoder": n,
   //  "pose_autoencoder": n, "discriminator": n, "generator_total": n, "memory_floats": n}
   // (0 for parts a family lacks); a baseline family's generator_total is its baseline module's
-  // count, and "baseline" holds that module's part_counts().
+  // count, and "baseline" holds that module's part_counts(). With gesture_memory also
+  // "gesture_memory_entries".
   nlohmann::json parameter_counts() const;
 
  private:
   ModelConfig config_;
   PoseAutoencoder pose_autoencoder_{nullptr};
   DictionaryNetwork dictionary_{nullptr};
+  GestureMemoryStore gesture_memory_{nullptr};
   PoseGenerator generator_{nullptr};
   std::shared_ptr<BaselineImpl> baseline_;
   Discriminator discriminator_{nullptr};

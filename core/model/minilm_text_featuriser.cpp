@@ -63,3 +63,67 @@ std::vector<TextFeature> MiniLmTextFeaturiser::embed(const std::vector<std::stri
 }
 
 }  // namespace gesturegen
+
+namespace gesturegen {
+
+namespace {
+
+// One phrase as ids, and where each word's pieces sit among them.
+struct PhraseTokens {
+  std::vector<int64_t> ids;                     // [CLS] pieces… [SEP]
+  std::vector<std::pair<int64_t, int64_t>> spans;  // per word: [first, end) into ids; empty span: no piece kept
+};
+
+}  // namespace
+
+std::vector<TextFeature> MiniLmTextFeaturiser::words_in_context(const std::vector<std::vector<std::string>>& phrases) const {
+  const WordPieceSettings& settings = tokenizer_->settings();
+  const int64_t cls = tokenizer_->id_of(settings.cls_token), sep = tokenizer_->id_of(settings.sep_token);
+  std::vector<PhraseTokens> tokens(phrases.size());
+  std::vector<size_t> first_row(phrases.size() + 1, 0);
+  for (size_t p = 0; p < phrases.size(); ++p) {
+    PhraseTokens& t = tokens[p];
+    t.ids.push_back(cls);
+    for (const std::string& word : phrases[p]) {
+      // The word's pieces as the whole tokenizer cuts it alone (encode adds [CLS] and [SEP]).
+      const std::vector<int64_t> own = tokenizer_->encode(word);
+      const int64_t begin = int64_t(t.ids.size());
+      for (size_t i = 1; i + 1 < own.size() && int64_t(t.ids.size()) < settings.max_length - 1; ++i) t.ids.push_back(own[i]);
+      t.spans.emplace_back(begin, int64_t(t.ids.size()));
+    }
+    t.ids.push_back(sep);
+    first_row[p + 1] = first_row[p] + phrases[p].size();
+  }
+  std::vector<TextFeature> features(first_row.back(), TextFeature{});
+  std::vector<size_t> order(phrases.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return tokens[a].ids.size() < tokens[b].ids.size(); });
+
+  torch::NoGradGuard no_grad;
+  for (size_t start = 0; start < order.size(); start += size_t(batch_size_)) {
+    const size_t count = std::min(order.size() - start, size_t(batch_size_));
+    int64_t length = 0;
+    for (size_t j = 0; j < count; ++j) length = std::max<int64_t>(length, int64_t(tokens[order[start + j]].ids.size()));
+    torch::Tensor batch_ids = torch::full({int64_t(count), length}, tokenizer_->pad_id(), torch::kInt64);
+    torch::Tensor mask = torch::zeros({int64_t(count), length}, torch::kInt64);
+    for (size_t j = 0; j < count; ++j) {
+      const auto& row = tokens[order[start + j]].ids;
+      std::memcpy(batch_ids[int64_t(j)].data_ptr<int64_t>(), row.data(), row.size() * sizeof(int64_t));
+      mask[int64_t(j)].narrow(0, 0, int64_t(row.size())).fill_(1);
+    }
+    const torch::Tensor states = encoder_->token_states(batch_ids, mask).to(torch::kFloat32).contiguous();
+    for (size_t j = 0; j < count; ++j) {
+      const size_t p = order[start + j];
+      for (size_t w = 0; w < tokens[p].spans.size(); ++w) {
+        const auto [begin, end] = tokens[p].spans[w];
+        if (end <= begin) continue;  // cut off by max_length: no piece, zeros
+        const torch::Tensor pooled = states[int64_t(j)].narrow(0, begin, end - begin).mean(0);
+        const torch::Tensor unit = (pooled / pooled.norm().clamp_min(1e-12)).contiguous();
+        std::memcpy(features[first_row[p] + w].data(), unit.data_ptr<float>(), sizeof(float) * kTextFeatureDims);
+      }
+    }
+  }
+  return features;
+}
+
+}  // namespace gesturegen

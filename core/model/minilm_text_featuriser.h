@@ -23,6 +23,7 @@ class MiniLmTextFeaturiser : public TextFeaturiser {
 
   TextFeature featurise(const std::vector<std::string>& words) const override;
   std::vector<TextFeature> featurise_all(const std::vector<std::vector<std::string>>& segments) const override;
+  std::vector<TextFeature> words_in_context(const std::vector<std::vector<std::string>>& phrases) const override;
   const char* name() const override { return "minilm"; }
 
   // Sentences (valid UTF-8) → their unit embeddings, in order; "" gives zeros.

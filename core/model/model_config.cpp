@@ -89,6 +89,12 @@ void check(const ModelConfig& c, const JsonFields& fields) {
     throw InputError(fields.source(), "training.average_last_epochs",
                      "is " + std::to_string(c.training.average_last_epochs) + " but gan_epochs is " +
                          std::to_string(c.training.gan_epochs) + ": it cannot average more epochs than it trains");
+  if (c.gesture_memory.enabled && c.family != ModelFamily::MemoryGan)
+    throw InputError(fields.source(), "gesture_memory.enabled",
+                     "must be false for the " + to_string(c.family) + " family: only the memory-network generator reads a gesture track");
+  if (c.gesture_memory.enabled && c.generator.retrieved_motion)
+    throw InputError(fields.source(), "gesture_memory.enabled",
+                     "cannot be combined with generator.retrieved_motion: both are the decoder's per-frame retrieved input");
   if (c.family != ModelFamily::MemoryGan && c.dictionary.enabled)
     throw InputError(fields.source(), "dictionary.enabled",
                      "must be false for the " + to_string(c.family) +
@@ -152,7 +158,11 @@ class ConfigWriter {
 nlohmann::json write_config(const ModelConfig& c, bool architecture_only) {
   ConfigWriter writer(architecture_only);
   model_config_fields::visit(writer, c);
-  return std::move(writer.json());
+  nlohmann::json written = std::move(writer.json());
+  // A config without the gesture memory writes no section for it, so every config and model file
+  // made before it existed is written, and describes its architecture, exactly as it was.
+  if (!c.gesture_memory.enabled) written.erase("gesture_memory");
+  return written;
 }
 
 }  // namespace
@@ -162,7 +172,8 @@ std::string to_string(ModelFamily family) { return model_config_fields::kFamilie
 std::string to_string(TextFeatures features) { return model_config_fields::kTextFeatures.name(features); }
 
 bool reads_text_features(const ModelConfig& config) {
-  return config.family == ModelFamily::MemoryGan && (config.dictionary.enabled || config.generator.word_feature_dims > 0);
+  return config.family == ModelFamily::MemoryGan &&
+         (config.dictionary.enabled || config.generator.word_feature_dims > 0 || config.gesture_memory.enabled);
 }
 
 ModelConfig parse_model_config(const nlohmann::json& document, const std::string& source) {

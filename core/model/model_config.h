@@ -179,6 +179,34 @@ struct TrainingConfig {
   uint64_t seed = 7;
 };
 
+// Our memory design, beside the paper's dictionary (docs/model.md "The gesture memory"): one entry
+// per spoken word of the training split, keyed by the word's MiniLM feature in its phrase and
+// valued by the motion around it (core/gesture_memory/gesture_window.h). At generation each
+// spoken word's nearest entry is laid on a frame-aligned track at the word's onset
+// (gesture_track.h) and the decoder reads the track per frame, so the memory says WHEN as well
+// as what. Training retrieves from other clips only (leave-one-out) and drops entries at random.
+struct GestureMemoryConfig {
+  bool enabled = false;
+  // Entries held (kMemorySizedFromDataset, "dataset" in the JSON: `train` counts the training
+  // split's words and records the count, so the file loads with the right shapes).
+  int64_t entries = kMemorySizedFromDataset;
+  // The track as a residual anchor: its motion (times its confidence) is added to the decoder's
+  // output, so following the retrieved gesture is what the decoder does unless it learns
+  // otherwise (pose_generator.h). false: the track is only one more decoder input.
+  bool anchored = true;
+  // Each spoken word follows its top_k nearest entries (in training, of other clips), mixed on the
+  // track by their weights: the mean of several speakers' versions of a gesture is nearer what
+  // the word calls for than any one of them.
+  int64_t top_k = 4;
+  double dropout = 0.2;          // training: share of spoken words given no entry
+  double segment_dropout = 0.1;  // training: share of segments given no track at all (audio only)
+  // Generation: a word whose nearest entry is less similar than this (cosine) gets none.
+  double min_similarity = 0.0;
+  // Recorded by `train`: the entries' words and the training clips' names (provenance of what
+  // generation followed).
+  std::vector<std::string> words, clips;
+};
+
 struct ModelConfig {
   std::string name = "unet-dynamic";
   std::string description;  // free text for people
@@ -187,6 +215,7 @@ struct ModelConfig {
   PoseAutoencoderConfig pose_autoencoder;
   DictionaryConfig dictionary;
   GeneratorConfig generator;
+  GestureMemoryConfig gesture_memory;
   DiscriminatorConfig discriminator;
   BaselineConfig baseline;
   TrainingConfig training;

@@ -99,6 +99,21 @@ IfSection<C, GeneratorConfig> visit(V& v, C& c) {
 }
 
 template <typename V, typename C>
+IfSection<C, GestureMemoryConfig> visit(V& v, C& c) {
+  v.flag("enabled", c.enabled);
+  v.slots("entries", c.entries, 1, 100000000);
+  v.flag("anchored", c.anchored);
+  v.not_architecture([&] {
+    v.integer("top_k", c.top_k, 1, 64);
+    v.real("dropout", c.dropout, 0.0, 1.0);
+    v.real("segment_dropout", c.segment_dropout, 0.0, 1.0);
+    v.real("min_similarity", c.min_similarity, -1.0, 1.0);
+    v.text_list("words", c.words, kMaxVocabularyWords, WhenEmpty::LeftOut);
+    v.text_list("clips", c.clips, kMaxVocabularyWords, WhenEmpty::LeftOut);
+  });
+}
+
+template <typename V, typename C>
 IfSection<C, DiscriminatorConfig> visit(V& v, C& c) {
   v.integer("channels", c.channels, 1, 4096);
   v.choice("input", c.input, kDiscriminatorInputs);
@@ -163,6 +178,7 @@ IfSection<C, ModelConfig> visit(V& v, C& c) {
   v.section("pose_autoencoder", c.pose_autoencoder);
   v.section("dictionary", c.dictionary);
   v.section("generator", c.generator);
+  v.section("gesture_memory", c.gesture_memory);
   v.section("discriminator", c.discriminator);
   v.section("baseline", c.baseline);
   v.not_architecture([&] {

@@ -11,8 +11,9 @@ namespace gesturegen {
 namespace nn = torch::nn;
 namespace F = torch::nn::functional;
 
-PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims, int64_t retrieved_dims)
-    : seed_frames_(config.seed_frames), value_dims_(value_dims), retrieved_dims_(retrieved_dims) {
+PoseGeneratorImpl::PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims, int64_t retrieved_dims,
+                                     bool anchored)
+    : seed_frames_(config.seed_frames), value_dims_(value_dims), retrieved_dims_(retrieved_dims), anchored_(anchored) {
   if (config.output_smoothing > 0) {
     const int64_t radius = int64_t(std::ceil(3.0 * config.output_smoothing));
     auto t = torch::arange(-radius, radius + 1, torch::kFloat32);
@@ -80,6 +81,8 @@ torch::Tensor PoseGeneratorImpl::decode_input(const torch::Tensor& unseeded, con
   // P is the decoder's last input channels, the same in every frame.
   const auto seed = seed_features.unsqueeze(2).expand({unseeded.size(0), seed_features.size(1), unseeded.size(2)});
   auto out = decoder_->forward(torch::cat({unseeded, seed}, 1));          // B × 27 × T
+  // The anchor: the retrieved input's motion channels (V's come first), time for time.
+  if (anchored_) out = out + unseeded.narrow(1, value_dims_, ted10::kPoseDims);
   if (smoothing_.defined()) {
     // Replicate the end frames so the filter does not pull the segment's ends towards zero.
     const int64_t radius = smoothing_.size(2) / 2;

@@ -23,9 +23,12 @@ namespace gesturegen {
 
 class PoseGeneratorImpl : public torch::nn::Module {
  public:
-  // retrieved_dims: 0, or 28 with generator.retrieved_motion and a dictionary.
+  // retrieved_dims: 0, or 28 with generator.retrieved_motion and a dictionary or with the gesture
+  // memory. anchored: the retrieved input's first 27 channels (the gesture track's motion times
+  // its confidence) are also added to the decoder's output, so the decoder predicts what to change
+  // of the track rather than the motion itself (gesture_memory.anchored, docs/model.md).
   PoseGeneratorImpl(const GeneratorConfig& config, int64_t value_dims /* 0 = no dictionary */,
-                    int64_t retrieved_dims = 0);
+                    int64_t retrieved_dims = 0, bool anchored = false);
   // word_features: B × 34 × 384 (read when config.word_feature_dims > 0; undefined = zeros).
   torch::Tensor forward(const torch::Tensor& log_mel, const torch::Tensor& seed, const torch::Tensor& seed_mask,
                         const torch::Tensor& dictionary_value /* undefined without a dictionary */,
@@ -63,6 +66,7 @@ class PoseGeneratorImpl : public torch::nn::Module {
 
  private:
   int64_t seed_frames_, value_dims_, retrieved_dims_;
+  bool anchored_ = false;
   int64_t decoder_reach_ = 0;  // frames the decoder and smoothing see past each side (decoder_reach)
   torch::Tensor smoothing_;  // the Gaussian taps (buffer-free: rebuilt from the config), or undefined
   std::shared_ptr<AudioEncoderImpl> audio_encoder_;

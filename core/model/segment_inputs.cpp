@@ -9,7 +9,7 @@ namespace {
 template <typename Inputs, typename Visit>
 void for_each_field(Inputs& in, Visit&& visit) {
   for (auto* tensor : {&in.log_mel, &in.text_feature, &in.word_tokens, &in.audio, &in.speaker, &in.seed, &in.seed_mask,
-                       &in.word_features, &in.reader_clip, &in.value_override, &in.value_words_override})
+                       &in.word_features, &in.gesture_track, &in.reader_clip, &in.value_override, &in.value_words_override})
     visit(*tensor);
 }
 

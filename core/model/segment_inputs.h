@@ -20,6 +20,9 @@ struct SegmentInputs {
   torch::Tensor word_features; // B × 34 × 384: the text feature of each frame's word, zeros at
                                // pads (generator.word_feature_dims > 0; frame_word_features.h);
                                // undefined reads as zeros (no word spoken)
+  torch::Tensor gesture_track; // B × 34 × 28 with gesture_memory.enabled: the placed gesture track as
+                               // the decoder reads it (core/gesture_memory/gesture_track.h
+                               // write_generator_track); undefined reads as zeros (no track)
   // The dictionary's read (memory GAN only; both may stay undefined):
   torch::Tensor reader_clip;   // B int64: slots written by this dataset clip rank last (the
                                // trainer's reads, so no segment retrieves its own clip's motion);

@@ -24,7 +24,7 @@
 namespace gesturegen {
 
 // Bumped whenever the table or a type that crosses it changes, so a stale library is refused.
-constexpr int kNetworksAbiVersion = 5;
+constexpr int kNetworksAbiVersion = 6;
 constexpr const char* kNetworksLibraryName = "libgesturegen_networks.so";
 
 // One entry per function of the torch-free headers that the CLI and the Python module call.
@@ -33,7 +33,7 @@ struct NetworksLibrary {
   const char* gesturegen_version = nullptr;
   std::filesystem::path (*default_model_path)() = nullptr;
   std::shared_ptr<GenerationModel> (*open_generation_model)(const std::filesystem::path&, const std::string&) = nullptr;
-  Clip (*generate_clip)(GenerationModel&, const Speech&) = nullptr;
+  Clip (*generate_clip)(GenerationModel&, const Speech&, const GenerationSettings&) = nullptr;
   std::filesystem::path (*save_generated_clip)(const std::filesystem::path&, Clip&, const Speech&) = nullptr;
   ModelConfig (*read_model_config)(const std::filesystem::path&) = nullptr;
   TrainResult (*train_model)(const ModelConfig&, const Dataset&, const TrainOptions&) = nullptr;

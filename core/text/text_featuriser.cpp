@@ -16,6 +16,13 @@ constexpr char kBigramSeparator = static_cast<char>(0xFF);
 
 }  // namespace
 
+std::vector<TextFeature> TextFeaturiser::words_in_context(const std::vector<std::vector<std::string>>& phrases) const {
+  std::vector<TextFeature> features;
+  for (const auto& phrase : phrases)
+    for (const auto& word : phrase) features.push_back(featurise({word}));
+  return features;
+}
+
 std::vector<TextFeature> TextFeaturiser::featurise_all(const std::vector<std::vector<std::string>>& segments) const {
   std::vector<TextFeature> features;
   features.reserve(segments.size());

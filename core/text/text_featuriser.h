@@ -26,6 +26,11 @@ class TextFeaturiser {
   virtual TextFeature featurise(const std::vector<std::string>& words) const = 0;
   // Many segments at once, in order (a featuriser that runs a network batches them).
   virtual std::vector<TextFeature> featurise_all(const std::vector<std::vector<std::string>>& segments) const;
+  // Each word of each phrase in its phrase's context (the gesture memory's keys,
+  // core/gesture_memory/): MiniLM pools the token states of the word's own pieces with the whole
+  // phrase as context and normalises; this default, which the hashed featuriser keeps, has no
+  // context and gives featurise({word}). Result: one row per word, phrases in order.
+  virtual std::vector<TextFeature> words_in_context(const std::vector<std::vector<std::string>>& phrases) const;
   // The config's name of this featuriser: "hashed" or "minilm".
   virtual const char* name() const = 0;
 };

@@ -15,6 +15,7 @@
 #include "core/model_inputs/frame_word_features.h"
 #include "core/model_inputs/text_featuriser_choice.h"
 #include "core/skeleton/normalisation.h"
+#include "core/train/dataset_gesture_memory.h"
 #include "core/train/evaluation_network.h"
 #include "core/train/segment_batch.h"
 
@@ -183,6 +184,16 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   check_memory_readout(options.memory, bool(network->dictionary()), network->config().name);
   const MemoryReadoutValues readout = memory_readout_values(network, data, options, seed_frames);
 
+  // A gesture-memory model's tracks: the caller's, or each segment's nearest entries of the model file.
+  std::unique_ptr<DatasetGestureMemory> own_gesture_memory;
+  const DatasetGestureMemory* gesture_memory = options.gesture_memory;
+  if (network->gesture_memory() && !gesture_memory) {
+    const auto featuriser = text_featuriser_for(network->config().text_features, "model " + network->config().name);
+    own_gesture_memory = std::make_unique<DatasetGestureMemory>(data, *featuriser);
+    own_gesture_memory->use_model_entries(network->gesture_memory(), int(network->config().gesture_memory.top_k));
+    gesture_memory = own_gesture_memory.get();
+  }
+
   // Semantic error: windows from the clips' provenance, against the corpus's mean pose.
   ClipWindows clip_windows(data, provenance_folder_of(data, options));
   SemanticErrorAccumulator semantic(mean_pose_of_splits(data, options.splits));
@@ -197,6 +208,11 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
     for_each_batch(data, split, options.batch_size, seed_frames, [&](const SegmentBatch& batch, int64_t first) {
       SegmentInputs inputs = batch.inputs;
       attach_word_features(inputs, batch.words, network->config(), "model " + network->config().name);
+      if (gesture_memory) {
+        const torch::Tensor rows = batch.segment.contiguous();
+        const std::vector<int64_t> indices(rows.data_ptr<int64_t>(), rows.data_ptr<int64_t>() + rows.numel());
+        inputs.gesture_track = gesture_memory->tracks(split, indices, nullptr).to(inputs.log_mel.device());
+      }
       if (readout.count(split)) {
         inputs.value_override = readout.at(split).first.narrow(0, first, batch.poses.size(0));
         inputs.value_words_override = readout.at(split).second.narrow(0, first, batch.poses.size(0));

@@ -48,6 +48,8 @@
 
 namespace gesturegen {
 
+class DatasetGestureMemory;  // dataset_gesture_memory.h
+
 struct EvaluationOptions {
   std::vector<Split> splits = {Split::Test};         // several: their segments pooled ("all")
   std::vector<double> thresholds_deg = {90.0, 120.0};
@@ -59,6 +61,9 @@ struct EvaluationOptions {
   std::filesystem::path provenance_folder;  // where NAME.clip.json (gesture provenance) lives;
                                             // empty: the dataset manifest's source folder
   std::string device = "cpu";               // evaluate_model_file: compute_device.h
+  // A gesture-memory model's tracks for the dataset's segments (a training run passes its own,
+  // built from its training entries); null: built from the model file's entries.
+  const DatasetGestureMemory* gesture_memory = nullptr;
 };
 
 struct EvaluationReport {

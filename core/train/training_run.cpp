@@ -82,11 +82,33 @@ void TrainingRun::prepare_config_and_data(const ModelConfig& requested, const Da
   // "memory_size": "dataset" becomes one slot per training segment, recorded in config.json and
   // in every checkpoint, so the file loads with the right shapes.
   config_ = sized_for(config_, *data_);
+  prepare_gesture_memory();
   const int64_t train_size = data_->size(Split::Train);
   if (train_size == 0) throw InputError("dataset", "train split", "has no segments to train on");
   check_dataset_fits(config_, *data_);
   batch_size_ = std::min(config_.training.batch_size, train_size);
   batches_per_epoch_ = train_size / batch_size_;
+}
+
+void TrainingRun::prepare_gesture_memory() {
+  GestureMemoryConfig& g = config_.gesture_memory;
+  if (!g.enabled) return;
+  const auto featuriser = text_featuriser_for(config_.text_features, "config " + config_.name);
+  gesture_memory_ = std::make_unique<DatasetGestureMemory>(*data_, *featuriser);
+  const int64_t entries = gesture_memory_->use_training_entries(int(g.top_k));
+  if (entries == 0)
+    throw InputError("dataset", "train split",
+                     "has no spoken word with its whole gesture window inside one segment: the gesture memory would be empty");
+  if (g.entries != kMemorySizedFromDataset && g.entries != entries)
+    throw InputError("config " + config_.name, "gesture_memory.entries",
+                     "is " + std::to_string(g.entries) + " but the train split gives " + std::to_string(entries) +
+                         " entries (write \"dataset\" to take the count from the data)");
+  g.entries = entries;
+  gesture_memory_->record_names(g);
+  if (options_.progress)
+    *options_.progress << "gesture memory: " << entries << " entries from the train split; "
+                       << 100.0 * gesture_memory_->same_word_share()
+                       << " % of the spoken words find an entry of the same word first\n";
 }
 
 void TrainingRun::join_ranks() {
@@ -121,6 +143,7 @@ void TrainingRun::build_network() {
   device_ = compute_device(options_.device == "cuda" && group_ ? "cuda:" + std::to_string(options_.ranks.local_rank)
                                                                : options_.device);
   network_ = GestureNetwork(config_);
+  if (gesture_memory_) gesture_memory_->store_into(network_->gesture_memory());
   // Before the optimisers see the parameters (Module::to keeps each parameter's identity).
   network_->to(device_);
   optimisers_.emplace(network_, config_.training);
@@ -266,6 +289,7 @@ bool TrainingRun::train_batch(TrainingStage stage, int64_t epochs, const std::ve
     batch.inputs.seed_mask = torch::bernoulli(torch::full({batch_size_}, 1.0 - t.no_seed_probability));
     if (!network_->baseline())
       batch.inputs.log_mel = swap_word_audio(batch.inputs.log_mel, batch.inputs.word_tokens, t.word_audio_swap);
+    if (gesture_memory_) batch.inputs.gesture_track = gesture_memory_->tracks(Split::Train, rows, &config_.gesture_memory);
   }
   if (group_) batch = rows_of(batch, shard_begin_, shard_size_);
   if (device_ != torch::kCPU) batch = on_device(std::move(batch), device_);
@@ -420,7 +444,7 @@ nlohmann::json TrainingRun::validate(TrainingStage stage) {
   } else if (stage == TrainingStage::PoseAutoencoder) {
     result_.validation_l1 = validate_pose_autoencoder(network_, *data_, validation_split_, batch_size, line);
   } else {
-    result_.validation_l1 = validate_generator(network_, *data_, validation_split_, batch_size, line);
+    result_.validation_l1 = validate_generator(network_, *data_, validation_split_, batch_size, line, gesture_memory_.get());
     if (dictionary) line["retrieval"] = retrieval_json(retrieval_, *dictionary);
   }
   if (group_) share_rank_zero_validation();

@@ -26,6 +26,7 @@
 #include "core/model/batch_shards.h"
 #include "core/model/gesture_network.h"
 #include "core/train/data_parallel.h"
+#include "core/train/dataset_gesture_memory.h"
 #include "core/train/gan_losses.h"
 #include "core/train/segment_batch.h"
 #include "core/train/trainer.h"
@@ -51,6 +52,7 @@ class TrainingRun {
 
   // Set-up, in the constructor's order.
   void prepare_config_and_data(const ModelConfig& requested, const Dataset& stored_data);
+  void prepare_gesture_memory();  // the entries and every word's candidates (gesture_memory.enabled)
   void join_ranks();
   void build_network();
   void resume_from_checkpoint();  // --resume, or --stage gan after a pose-ae run
@@ -87,6 +89,7 @@ class TrainingRun {
   const std::filesystem::path checkpoint_path_, model_path_;
   ModelConfig config_;
   std::unique_ptr<Dataset> featured_;  // the dataset with this run's text features, when it needed them
+  std::unique_ptr<DatasetGestureMemory> gesture_memory_;  // with gesture_memory.enabled
   const Dataset* data_ = nullptr;
   int64_t batch_size_ = 0;             // the global batch
   int64_t batches_per_epoch_ = 0;      // the ragged tail is dropped

@@ -28,8 +28,9 @@ double validate_pose_autoencoder(GestureNetwork& network, const Dataset& data, S
 }
 
 double validate_generator(GestureNetwork& network, const Dataset& data, Split split, int64_t batch_size,
-                          nlohmann::json& line) {
+                          nlohmann::json& line, const DatasetGestureMemory* gesture_memory) {
   EvaluationOptions evaluation;
+  evaluation.gesture_memory = gesture_memory;
   evaluation.splits = {split};
   evaluation.batch_size = batch_size;
   const nlohmann::json metrics = to_json(evaluate_network(network, data, "dataset", evaluation));

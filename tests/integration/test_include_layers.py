@@ -18,7 +18,7 @@ LAYERS = [
     ["core/common"],
     ["core/image", "core/skeleton", "core/text"],
     ["core/audio", "core/metrics", "core/study"],
-    ["core/data", "core/speech"],
+    ["core/data", "core/speech", "core/gesture_memory"],  # gesture_memory: the gesture memory's rules, torch-free
     ["core/figure", "core/model", "retarget"],
     ["core/model_files"],   # safetensors, checkpoints, the MiniLM file: what a model file holds
     ["core/model_inputs"],  # the text featuriser a model reads, per-frame word features
@@ -32,7 +32,7 @@ LAYERS = [
 SCANNED = ["core", "retarget", "blender_addon/module"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*"((?:core|retarget|blender_addon)/[^"]+)"')
 
-RUNTIME = ["core/model", "core/model_files", "core/model_inputs", "core/generate"]
+RUNTIME = ["core/gesture_memory", "core/model", "core/model_files", "core/model_inputs", "core/generate"]
 TRAINING = ["core/train", "core/evaluate"]
 
 

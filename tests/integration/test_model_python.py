@@ -96,6 +96,9 @@ class GenerateFromSpeechInMemory(unittest.TestCase):
             (dict(audio=np.zeros((2, 2, 2), np.float32), sample_rate=16000), "dimensions"),
             (dict(audio=self.recording, sample_rate=44100, words=[{"word": "hi", "start": 0.0, "end": 99.0}]),
              "past the end of the audio"),
+            # The demo model has no gesture memory: a strength other than 1 has nothing to act on.
+            (dict(text="hello there", memory_strength=0.5), "has no gesture memory to follow"),
+            (dict(text="hello there", memory_strength=1.5), "it must be from 0 to 1"),
         ]
         for arguments, wording in cases:
             with self.subTest(wording):

@@ -123,7 +123,7 @@ class Panel(unittest.TestCase):
         self.assertIn("l_elbow \u2192 mixamorig:LeftForeArm", labels)
         self.assertIn("nose \u2192 (none)", labels)
         self.assertEqual(len([label for label in labels if "\u2192" in label]), 10)
-        for label in ("Audio", "Transcript", "Text", "Model", "Clip", "Bone map"):
+        for label in ("Audio", "Transcript", "Text", "Model", "Memory strength", "Clip", "Bone map"):
             self.assertIn(label, labels)
 
     def test_says_why_a_preset_does_not_fit(self):

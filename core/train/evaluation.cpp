@@ -181,6 +181,10 @@ EvaluationReport evaluate_network(GestureNetwork& network, const Dataset& data, 
   const nlohmann::json model_provenance = {{"config", network->config().name}};
 
   // The memory readout: the values every segment retrieves, permuted across clips or zeroed.
+  if (options.memory != MemoryReadout::Normal && network->gesture_memory())
+    throw InputError("arguments", "--memory",
+                     std::string("is ") + memory_readout_name(options.memory) + ", but model " + network->config().name +
+                         " has a gesture memory, whose ablation is long-form only: use --corpus");
   check_memory_readout(options.memory, bool(network->dictionary()), network->config().name);
   const MemoryReadoutValues readout = memory_readout_values(network, data, options, seed_frames);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <numeric>
 
@@ -24,6 +25,30 @@ std::vector<TextFeature> MiniLmTextFeaturiser::featurise_all(const std::vector<s
   return embed(sentences);
 }
 
+void MiniLmTextFeaturiser::for_each_batch(const std::vector<std::vector<int64_t>>& ids,
+                                          const std::function<void(const std::vector<size_t>&, const torch::Tensor&,
+                                                                   const torch::Tensor&)>& encode) const {
+  // Sorted by length, so a batch pads little.
+  std::vector<size_t> order(ids.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ids[a].size() < ids[b].size(); });
+  torch::NoGradGuard no_grad;
+  for (size_t start = 0; start < order.size(); start += size_t(batch_size_)) {
+    const std::vector<size_t> rows(order.begin() + long(start),
+                                   order.begin() + long(std::min(order.size(), start + size_t(batch_size_))));
+    int64_t length = 0;
+    for (const size_t r : rows) length = std::max<int64_t>(length, int64_t(ids[r].size()));
+    torch::Tensor batch_ids = torch::full({int64_t(rows.size()), length}, tokenizer_->pad_id(), torch::kInt64);
+    torch::Tensor mask = torch::zeros({int64_t(rows.size()), length}, torch::kInt64);
+    for (size_t j = 0; j < rows.size(); ++j) {
+      const auto& row = ids[rows[j]];
+      std::memcpy(batch_ids[int64_t(j)].data_ptr<int64_t>(), row.data(), row.size() * sizeof(int64_t));
+      mask[int64_t(j)].narrow(0, 0, int64_t(row.size())).fill_(1);
+    }
+    encode(rows, batch_ids, mask);
+  }
+}
+
 std::vector<TextFeature> MiniLmTextFeaturiser::embed(const std::vector<std::string>& sentences) const {
   std::vector<TextFeature> features(sentences.size(), TextFeature{});
   // Each distinct non-empty sentence is encoded once.
@@ -36,29 +61,14 @@ std::vector<TextFeature> MiniLmTextFeaturiser::embed(const std::vector<std::stri
     ids.push_back(tokenizer_->encode(sentence));
     targets.push_back(&indices);
   }
-  std::vector<size_t> order(ids.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ids[a].size() < ids[b].size(); });
-
-  torch::NoGradGuard no_grad;
-  for (size_t start = 0; start < order.size(); start += size_t(batch_size_)) {
-    const size_t count = std::min(order.size() - start, size_t(batch_size_));
-    int64_t length = 0;
-    for (size_t j = 0; j < count; ++j) length = std::max<int64_t>(length, int64_t(ids[order[start + j]].size()));
-    torch::Tensor batch_ids = torch::full({int64_t(count), length}, tokenizer_->pad_id(), torch::kInt64);
-    torch::Tensor mask = torch::zeros({int64_t(count), length}, torch::kInt64);
-    for (size_t j = 0; j < count; ++j) {
-      const auto& row = ids[order[start + j]];
-      std::memcpy(batch_ids[int64_t(j)].data_ptr<int64_t>(), row.data(), row.size() * sizeof(int64_t));
-      mask[int64_t(j)].narrow(0, 0, int64_t(row.size())).fill_(1);
-    }
+  for_each_batch(ids, [&](const std::vector<size_t>& rows, const torch::Tensor& batch_ids, const torch::Tensor& mask) {
     const torch::Tensor embeddings = encoder_->forward(batch_ids, mask).to(torch::kFloat32).contiguous();
-    for (size_t j = 0; j < count; ++j) {
+    for (size_t j = 0; j < rows.size(); ++j) {
       TextFeature feature;
       std::memcpy(feature.data(), embeddings[int64_t(j)].data_ptr<float>(), sizeof(float) * kTextFeatureDims);
-      for (const size_t index : *targets[order[start + j]]) features[index] = feature;
+      for (const size_t index : *targets[rows[j]]) features[index] = feature;
     }
-  }
+  });
   return features;
 }
 
@@ -95,25 +105,12 @@ std::vector<TextFeature> MiniLmTextFeaturiser::words_in_context(const std::vecto
     first_row[p + 1] = first_row[p] + phrases[p].size();
   }
   std::vector<TextFeature> features(first_row.back(), TextFeature{});
-  std::vector<size_t> order(phrases.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return tokens[a].ids.size() < tokens[b].ids.size(); });
-
-  torch::NoGradGuard no_grad;
-  for (size_t start = 0; start < order.size(); start += size_t(batch_size_)) {
-    const size_t count = std::min(order.size() - start, size_t(batch_size_));
-    int64_t length = 0;
-    for (size_t j = 0; j < count; ++j) length = std::max<int64_t>(length, int64_t(tokens[order[start + j]].ids.size()));
-    torch::Tensor batch_ids = torch::full({int64_t(count), length}, tokenizer_->pad_id(), torch::kInt64);
-    torch::Tensor mask = torch::zeros({int64_t(count), length}, torch::kInt64);
-    for (size_t j = 0; j < count; ++j) {
-      const auto& row = tokens[order[start + j]].ids;
-      std::memcpy(batch_ids[int64_t(j)].data_ptr<int64_t>(), row.data(), row.size() * sizeof(int64_t));
-      mask[int64_t(j)].narrow(0, 0, int64_t(row.size())).fill_(1);
-    }
+  std::vector<std::vector<int64_t>> ids;
+  for (const PhraseTokens& t : tokens) ids.push_back(t.ids);
+  for_each_batch(ids, [&](const std::vector<size_t>& rows, const torch::Tensor& batch_ids, const torch::Tensor& mask) {
     const torch::Tensor states = encoder_->token_states(batch_ids, mask).to(torch::kFloat32).contiguous();
-    for (size_t j = 0; j < count; ++j) {
-      const size_t p = order[start + j];
+    for (size_t j = 0; j < rows.size(); ++j) {
+      const size_t p = rows[j];
       for (size_t w = 0; w < tokens[p].spans.size(); ++w) {
         const auto [begin, end] = tokens[p].spans[w];
         if (end <= begin) continue;  // cut off by max_length: no piece, zeros
@@ -122,7 +119,7 @@ std::vector<TextFeature> MiniLmTextFeaturiser::words_in_context(const std::vecto
         std::memcpy(features[first_row[p] + w].data(), unit.data_ptr<float>(), sizeof(float) * kTextFeatureDims);
       }
     }
-  }
+  });
   return features;
 }
 

@@ -4,6 +4,7 @@
 // embedding, the paper's text feature X (§3.2). A segment without words gives zeros, as the
 // hashed featuriser does, so silence means the same to every model. Many segments are encoded
 // in batches: equal sentences once, the rest sorted by length so little padding is computed.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,12 @@ class MiniLmTextFeaturiser : public TextFeaturiser {
   const WordPieceTokenizer& tokenizer() const { return *tokenizer_; }
 
  private:
+  // Encodes `ids` (one row of [CLS] … [SEP] ids each) batch_size_ rows at a time, sorted by length:
+  // encode(rows, batch ids, mask) gets each batch, rows[j] the index into `ids` of its row j.
+  void for_each_batch(const std::vector<std::vector<int64_t>>& ids,
+                      const std::function<void(const std::vector<size_t>&, const torch::Tensor&, const torch::Tensor&)>&
+                          encode) const;
+
   mutable MiniLmEncoder encoder_;  // forward() is not const in libtorch; it changes nothing
   std::shared_ptr<const WordPieceTokenizer> tokenizer_;
   int64_t batch_size_;

@@ -1,7 +1,7 @@
 # libgesture_core: everything that needs no libtorch (skeleton, audio, text, data, metrics).
 # Sources are picked up per concern folder, so adding a file needs no edit here.
 file(GLOB GESTURE_CORE_SOURCES CONFIGURE_DEPENDS
-  common/*.cpp skeleton/*.cpp gesture_memory/*.cpp audio/*.cpp text/*.cpp speech/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
+  common/*.cpp skeleton/*.cpp gesture_memory/*.cpp gesture_dictionary/*.cpp audio/*.cpp text/*.cpp speech/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
 add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES} networks/networks_library.cpp)
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core

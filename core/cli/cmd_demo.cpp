@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "core/cli/commands.h"
+#include "core/cli/dictionary_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/cli/speech_options.h"
 #include "core/cli/speech_step.h"
@@ -55,7 +56,7 @@ void render_video(const fs::path& glb, const fs::path& wav, const fs::path& mp4)
 
 void add_demo_command(CLI::App& app) {
   struct Options {
-    std::string out = "out/demo", model, rig;
+    std::string out = "out/demo", model, rig, dictionary;
     SpeechOptions speech;
     bool no_video = false;
   };
@@ -72,8 +73,11 @@ void add_demo_command(CLI::App& app) {
   sub->add_option("--model", options->model, "Model file (default: the bundled demo model)");
   sub->add_option("--rig", options->rig, "Character .glb/.gltf (default: assets/rigs/default.glb)");
   sub->add_flag("--no-video", options->no_video, "Skip the Blender render");
+  add_dictionary_option(sub, options->dictionary);
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
+    GenerationSettings settings;
+    settings.dictionary = read_dictionary_option(options->dictionary);
     const fs::path out = options->out;
     fs::create_directories(out);
     SpeechRequest request = speech_request(options->speech);
@@ -84,8 +88,9 @@ void add_demo_command(CLI::App& app) {
     const fs::path clip_path = out / "demo.clip.json";
     if (request.text) fmt::print("demo: speaking \"{}\"\n", *request.text);
     const Speech speech = read_command_speech(request, clip_path, "demo");
-    Clip clip = networks().generate_clip(*model, speech, {});
+    Clip clip = networks().generate_clip(*model, speech, settings);
     fs::path wav = networks().save_generated_clip(clip_path, clip, speech);
+    print_dictionary_report(clip, "demo");
     if (speech.audio_file) wav = fs::absolute(*speech.audio_file);
     fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", clip.frame_count(), clip.duration_s(),
                clip_path.string());

@@ -3,6 +3,7 @@
 
 #include "core/cli/commands.h"
 #include "core/cli/device_option.h"
+#include "core/cli/dictionary_option.h"
 #include "core/cli/exit_codes.h"
 #include "core/cli/speech_options.h"
 #include "core/cli/speech_step.h"
@@ -15,7 +16,7 @@ namespace gesturegen::cli {
 
 void add_generate_command(CLI::App& app) {
   struct Options {
-    std::string model, out, device = "cpu";
+    std::string model, out, device = "cpu", dictionary;
     SpeechOptions speech;
     float memory_strength = 1.f;
   };
@@ -35,18 +36,22 @@ void add_generate_command(CLI::App& app) {
                   "How strongly a gesture-memory model follows the gestures it retrieves for the words: 0 (audio only)\n"
                   "to 1 (as trained, the default); other models refuse it")
       ->check(CLI::Range(0.0, 1.0));
+  add_dictionary_option(sub, options->dictionary);
 #if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
-    // The model first: a bad model file is reported before any speech is decoded or transcribed.
+    // The model and the dictionary first: a bad file is reported before any speech is decoded or
+    // transcribed, and before anything is written.
     const SpeechRequest request = speech_request(options->speech);
     check_speech_request(request);
+    GenerationSettings settings;
+    settings.memory_strength = options->memory_strength;
+    settings.dictionary = read_dictionary_option(options->dictionary);
     const std::shared_ptr<GenerationModel> model = networks().open_generation_model(options->model, options->device);
     const std::filesystem::path out = options->out;
     const Speech speech = read_command_speech(request, out, "generate");
-    GenerationSettings settings;
-    settings.memory_strength = options->memory_strength;
     Clip clip = networks().generate_clip(*model, speech, settings);
     networks().save_generated_clip(out, clip, speech);
+    print_dictionary_report(clip, "generate");
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), clip.frame_count(), clip.duration_s(),
                clip.provenance["model"].get<std::string>());
   });

@@ -23,5 +23,6 @@ void add_demo_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_transcribe_command(CLI::App& app);
+void add_dictionary_command(CLI::App& app);
 
 }  // namespace gesturegen::cli

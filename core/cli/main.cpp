@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   cli::add_evaluate_command(app);
   cli::add_bench_command(app);
   cli::add_transcribe_command(app);
+  cli::add_dictionary_command(app);
 
   try {
     app.parse(argc, argv);

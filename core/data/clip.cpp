@@ -19,8 +19,8 @@ namespace {
 // exports, tight enough to catch positions or unnormalised model output stored by mistake.
 constexpr float kUnitLengthTolerance = 0.05f;
 
-std::string frame_field(Eigen::Index frame, int bone) {
-  return "dir_vecs[" + std::to_string(frame) + "][" + std::to_string(bone) + "]";
+std::string frame_field(Eigen::Index frame, int bone, const std::string& field = "dir_vecs") {
+  return field + "[" + std::to_string(frame) + "][" + std::to_string(bone) + "]";
 }
 
 const json& require(const json& document, const char* key, const std::string& source) {
@@ -31,17 +31,54 @@ const json& require(const json& document, const char* key, const std::string& so
 
 }  // namespace
 
-void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source) {
+void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source, const std::string& field) {
   for (Eigen::Index f = 0; f < dir_vecs.rows(); ++f)
     for (int b = 0; b < ted10::kBoneCount; ++b) {
       auto v = bone_vector(dir_vecs, f, b);
-      if (!v.allFinite()) throw InputError(source, frame_field(f, b), "is not a finite number");
+      if (!v.allFinite()) throw InputError(source, frame_field(f, b, field), "is not a finite number");
       const float length = v.norm();
       if (std::abs(length - 1.0f) > kUnitLengthTolerance)
-        throw InputError(source, frame_field(f, b),
+        throw InputError(source, frame_field(f, b, field),
                          "is not a unit direction vector (length " + std::to_string(length) + ")");
       v /= length;
     }
+}
+
+PoseSequence parse_dir_vecs(const json& frames, const std::string& source, const std::string& field) {
+  if (!frames.is_array()) throw InputError(source, field, "must be a list of frames");
+  if (frames.empty()) throw InputError(source, field, "has no frames");
+  PoseSequence dir_vecs(static_cast<Eigen::Index>(frames.size()), ted10::kPoseDims);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const json& pose = frames[f];
+    if (!pose.is_array() || pose.size() != ted10::kBoneCount)
+      throw InputError(source, field + "[" + std::to_string(f) + "]", "must hold 9 direction vectors (ted10 bones)");
+    for (int b = 0; b < ted10::kBoneCount; ++b) {
+      const json& vector = pose[b];
+      if (!vector.is_array() || vector.size() != 3)
+        throw InputError(source, frame_field(Eigen::Index(f), b, field), "must be [x, y, z]");
+      for (int c = 0; c < 3; ++c) {
+        // Checked as the float it is stored as: 1e300 is a finite double but no finite float.
+        if (!vector[c].is_number() || !std::isfinite(static_cast<float>(vector[c].get<double>())))
+          throw InputError(source, frame_field(Eigen::Index(f), b, field), "is not a finite number");
+        dir_vecs(static_cast<Eigen::Index>(f), 3 * b + c) = static_cast<float>(vector[c].get<double>());
+      }
+    }
+  }
+  validate_dir_vecs(dir_vecs, source, field);
+  return dir_vecs;
+}
+
+json dir_vecs_to_json(const PoseSequence& dir_vecs) {
+  json frames = json::array();
+  for (Eigen::Index f = 0; f < dir_vecs.rows(); ++f) {
+    json pose = json::array();
+    for (int b = 0; b < ted10::kBoneCount; ++b) {
+      const Eigen::Vector3f v = bone_vector(dir_vecs, f, b);
+      pose.push_back({v.x(), v.y(), v.z()});
+    }
+    frames.push_back(std::move(pose));
+  }
+  return frames;
 }
 
 Clip parse_clip(const json& document, const std::string& source) {
@@ -68,28 +105,7 @@ Clip parse_clip(const json& document, const std::string& source) {
   if (!parsed_frame) throw InputError(source, "frame", "must be \"dataset\" or \"gltf\", found " + frame.dump());
   clip.frame = *parsed_frame;
 
-  const json& frames = require(document, "dir_vecs", source);
-  if (!frames.is_array()) throw InputError(source, "dir_vecs", "must be a list of frames");
-  if (frames.empty()) throw InputError(source, "dir_vecs", "has no frames");
-  clip.dir_vecs.resize(static_cast<Eigen::Index>(frames.size()), ted10::kPoseDims);
-  for (size_t f = 0; f < frames.size(); ++f) {
-    const json& pose = frames[f];
-    const std::string field = "dir_vecs[" + std::to_string(f) + "]";
-    if (!pose.is_array() || pose.size() != ted10::kBoneCount)
-      throw InputError(source, field, "must hold 9 direction vectors (ted10 bones)");
-    for (int b = 0; b < ted10::kBoneCount; ++b) {
-      const json& vector = pose[b];
-      if (!vector.is_array() || vector.size() != 3)
-        throw InputError(source, frame_field(f, b), "must be [x, y, z]");
-      for (int c = 0; c < 3; ++c) {
-        // Checked as the float it is stored as: 1e300 is a finite double but no finite float.
-        if (!vector[c].is_number() || !std::isfinite(static_cast<float>(vector[c].get<double>())))
-          throw InputError(source, frame_field(f, b), "is not a finite number");
-        clip.dir_vecs(static_cast<Eigen::Index>(f), 3 * b + c) = static_cast<float>(vector[c].get<double>());
-      }
-    }
-  }
-  validate_dir_vecs(clip.dir_vecs, source);
+  clip.dir_vecs = parse_dir_vecs(require(document, "dir_vecs", source), source, "dir_vecs");
 
   if (auto it = document.find("audio"); it != document.end() && !it->is_null()) {
     if (!it->is_object() || !it->contains("path") || !(*it)["path"].is_string())
@@ -114,15 +130,7 @@ Clip read_clip(const std::filesystem::path& path) {
 }
 
 json clip_to_json(const Clip& clip) {
-  json frames = json::array();
-  for (Eigen::Index f = 0; f < clip.dir_vecs.rows(); ++f) {
-    json pose = json::array();
-    for (int b = 0; b < ted10::kBoneCount; ++b) {
-      const Eigen::Vector3f v = bone_vector(clip.dir_vecs, f, b);
-      pose.push_back({v.x(), v.y(), v.z()});
-    }
-    frames.push_back(std::move(pose));
-  }
+  json frames = dir_vecs_to_json(clip.dir_vecs);
   json document = {{"format", "gesturegen-clip"}, {"version", kClipFormatVersion},
                    {"fps", clip.fps}, {"skeleton", clip.skeleton},
                    {"frame", std::string(frame_name(clip.frame))}, {"dir_vecs", std::move(frames)}};

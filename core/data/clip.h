@@ -63,6 +63,12 @@ std::filesystem::path file_beside_clip(const std::filesystem::path& clip_path, c
 
 // Validates a dir-vec array handed in from outside (Python, another reader) the same way the
 // clip reader does: finite, non-zero, unit within ±5 %; rescales to exactly unit length.
-void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source);
+// `field` names the array in messages ("entries[2].dir_vecs[12][3]: …").
+void validate_dir_vecs(PoseSequence& dir_vecs, const std::string& source, const std::string& field = "dir_vecs");
+
+// The clip's "dir_vecs" array, read and checked as above, and written: the one form every
+// gesturegen file that holds ted10 motion uses (clips, gesture dictionaries).
+PoseSequence parse_dir_vecs(const nlohmann::json& frames, const std::string& source, const std::string& field);
+nlohmann::json dir_vecs_to_json(const PoseSequence& dir_vecs);
 
 }  // namespace gesturegen

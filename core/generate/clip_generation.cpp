@@ -6,6 +6,8 @@
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 #include "core/generate/gesture_memory_generation.h"
+#include "core/gesture_dictionary/dictionary_compositing.h"
+#include "core/gesture_dictionary/dictionary_playback.h"
 #include "core/generate/long_form_generation.h"
 #include "core/model/compute_device.h"
 #include "core/model_files/checkpoint.h"
@@ -37,11 +39,20 @@ class GenerationModel {
     input.words = speech.words;
     Clip clip;
     nlohmann::json followed;
+    std::optional<DictionaryPlan> dictionary;
     {
       const std::lock_guard<std::mutex> one_at_a_time(mutex_);
+      if (settings.dictionary)
+        dictionary = plan_dictionary(*settings.dictionary, input.words, generated_frame_count(input.samples.size()),
+                                     similar_phrase_featuriser());
       if (gesture_memory) {
         // Retrieved once: the track follows these entries and the provenance names them.
-        const std::vector<SpokenGesture> gestures = retrieve_spoken_gestures(network_, input, *featuriser_);
+        std::vector<SpokenGesture> gestures = retrieve_spoken_gestures(network_, input, *featuriser_);
+        // The user's entries win: a word spoken where one plays follows no learned gesture.
+        if (dictionary)
+          for (SpokenGesture& g : gestures)
+            for (const PlayedEntry& p : dictionary->schedule.played)
+              if (g.word.onset >= p.start && g.word.onset < p.end) g.entries.clear();
         input.gesture_entries.emplace();
         for (const SpokenGesture& g : gestures) {
           auto& list = input.gesture_entries->emplace_back();
@@ -51,16 +62,25 @@ class GenerationModel {
       }
       clip.dir_vecs = generate_gestures(network_, input, *featuriser_);
     }
+    if (dictionary) play_entries(clip.dir_vecs, *settings.dictionary, dictionary->schedule);
     clip.fps = 15.0;
     clip.frame = CoordinateFrame::Dataset;
     if (!speech.words.empty()) clip.transcript = speech.words;
     clip.provenance = provenance(speech);
     if (gesture_memory)
       clip.provenance["gesture_memory"] = {{"strength", input.memory_strength}, {"followed", std::move(followed)}};
+    if (dictionary) clip.provenance["gesture_dictionary"] = dictionary_report_json(*settings.dictionary, *dictionary);
     return clip;
   }
 
  private:
+  // MiniLM for the dictionary's similar phrases whatever the model reads (a hashed featuriser
+  // knows no synonyms); null without its weights, and the dictionary then plays said phrases only.
+  static const TextFeaturiser* similar_phrase_featuriser() {
+    if (!find_minilm_weights()) return nullptr;
+    return text_featuriser_for(TextFeatures::MiniLM, "the gesture dictionary's similar phrases").get();
+  }
+
   nlohmann::json provenance(const Speech& speech) const {
     const ModelConfig& config = network_->config();
     nlohmann::json provenance = {{"model", path_.string()},

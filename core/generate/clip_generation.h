@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/data/clip.h"
+#include "core/gesture_dictionary/gesture_dictionary.h"
 #include "core/speech/speech.h"
 
 namespace gesturegen {
@@ -32,6 +33,10 @@ struct GenerationSettings {
   // A gesture-memory model (docs/model.md "The gesture memory"): how strongly the retrieved
   // gestures are followed, 0 (audio only) to 1 (as trained). Another model refuses any value but 1.
   float memory_strength = 1.f;
+  // The user's gesture dictionary (docs/dictionary.md): its entries play where their phrases are
+  // spoken, over the generated motion, and win over a gesture memory's own retrievals there. The
+  // clip's provenance "gesture_dictionary" says what played and what did not. Null: none.
+  std::shared_ptr<const GestureDictionary> dictionary;
 };
 
 // Throws InputError("audio", …) for empty audio, and InputError("arguments", "memory_strength", …)

@@ -24,7 +24,7 @@
 namespace gesturegen {
 
 // Bumped whenever the table or a type that crosses it changes, so a stale library is refused.
-constexpr int kNetworksAbiVersion = 6;
+constexpr int kNetworksAbiVersion = 7;
 constexpr const char* kNetworksLibraryName = "libgesturegen_networks.so";
 
 // One entry per function of the torch-free headers that the CLI and the Python module call.

@@ -19,7 +19,7 @@ LAYERS = [
     ["core/image", "core/skeleton", "core/text"],
     ["core/audio", "core/metrics", "core/study"],
     ["core/data", "core/speech", "core/gesture_memory"],  # gesture_memory: the gesture memory's rules, torch-free
-    ["core/figure", "core/model", "retarget"],
+    ["core/figure", "core/model", "retarget", "core/gesture_dictionary"],  # gesture_dictionary: the user's entries, torch-free
     ["core/model_files"],   # safetensors, checkpoints, the MiniLM file: what a model file holds
     ["core/model_inputs"],  # the text featuriser a model reads, per-frame word features
     ["core/generate", "core/train"],  # the wall: neither includes the other
@@ -32,7 +32,7 @@ LAYERS = [
 SCANNED = ["core", "retarget", "blender_addon/module"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*"((?:core|retarget|blender_addon)/[^"]+)"')
 
-RUNTIME = ["core/gesture_memory", "core/model", "core/model_files", "core/model_inputs", "core/generate"]
+RUNTIME = ["core/gesture_memory", "core/gesture_dictionary", "core/model", "core/model_files", "core/model_inputs", "core/generate"]
 TRAINING = ["core/train", "core/evaluate"]
 
 

@@ -7,7 +7,7 @@
 
 #include "core/common/input_error.h"
 #include "core/data/bvh_import.h"
-#include "tests/unit/data/bvh_fixture.h"
+#include "test_support/bvh_fixture.h"
 #include "test_support/test_paths.h"
 
 namespace gesturegen {

@@ -21,7 +21,7 @@
 #include "core/text/transcript_io.h"
 #include "test_support/input_error_of.h"
 #include "test_support/test_paths.h"
-#include "tests/unit/data/bvh_fixture.h"
+#include "test_support/bvh_fixture.h"
 
 namespace gesturegen {
 namespace {

@@ -5,7 +5,8 @@
 //                                      None: $GESTUREGEN_MODEL, else assets/models/demo.safetensors
 //   Model.path                          the model file
 //   Model.generate(audio=None, transcript=None, text=None, wav_path=None, transcribe=True,
-//                  words_path=None, sample_rate=None, words=None, script=None) -> clip dict
+//                  words_path=None, sample_rate=None, words=None, script=None, memory_strength=1,
+//                  dictionary=None) -> clip dict
 // The speech is one value (core/speech/speech.h) whichever way it comes:
 //   audio        a file path, or a numpy array (samples,) or (samples, channels) of float32,
 //                float64 or int16 at sample_rate Hz (resampled to 16 kHz, channels averaged);
@@ -115,18 +116,19 @@ void bind_model(py::module_& m) {
           [](const Model& model, const py::object& audio, std::optional<std::string> transcript,
              std::optional<std::string> text, std::optional<std::string> wav_path, bool transcribe,
              std::optional<std::string> words_path, std::optional<int> sample_rate, const py::object& words,
-             std::optional<std::string> script, float memory_strength) {
+             std::optional<std::string> script, float memory_strength, const py::object& dictionary) {
             const SpeechRequest request =
                 python_speech_request(audio, transcript, text, transcribe, sample_rate, words, script);
             check_speech_request(request);
+            GenerationSettings settings;
+            settings.memory_strength = memory_strength;
+            settings.dictionary = dictionary_from_argument(dictionary);
             Speech speech;
             Clip clip;
             {
               py::gil_scoped_release release;
               speech = read_speech(request);
               if (speech.transcription && words_path) write_transcript_json(*words_path, speech.words);
-              GenerationSettings settings;
-              settings.memory_strength = memory_strength;
               clip = python_networks().generate_clip(*model.opened, speech, settings);
               if (const auto file = audio_file_for_clip(speech, request, wav_path))
                 clip.audio = AudioReference{file->string(), 0.0};
@@ -138,7 +140,7 @@ void bind_model(py::module_& m) {
           py::arg("audio") = py::none(), py::arg("transcript") = py::none(), py::arg("text") = py::none(),
           py::arg("wav_path") = py::none(), py::arg("transcribe") = true, py::arg("words_path") = py::none(),
           py::arg("sample_rate") = py::none(), py::arg("words") = py::none(), py::arg("script") = py::none(),
-          py::arg("memory_strength") = 1.0f,
+          py::arg("memory_strength") = 1.0f, py::arg("dictionary") = py::none(),
           "Generates a clip (dataset frame, 15 fps) for speech: audio (a file path, or a numpy array "
           "(samples,) or (samples, channels) of float32/float64/int16 at sample_rate Hz) with its words "
           "(transcript: a timed or plain-text file; words: timed [{'word', 'start', 'end'}] dicts; script: "
@@ -147,7 +149,9 @@ void bind_model(py::module_& m) {
           "words_path when given; clip['transcription'] = {'method', 'words_path', 'summary'}). Speech "
           "held only in memory is written to wav_path when given (the voice's to a temporary file "
           "otherwise). memory_strength (0 to 1): how strongly a gesture-memory model follows the gestures "
-          "it retrieves for the words (other models refuse any value but 1). Returns read_clip's dict.");
+          "it retrieves for the words (other models refuse any value but 1). dictionary: a GestureDictionary or a "
+          ".dict.json path whose entries play where their phrases are spoken (provenance['gesture_dictionary'] "
+          "says what played). Returns read_clip's dict.");
   m.def(
       "load_model",
       [](std::optional<std::string> path, const std::string& device) {

@@ -8,6 +8,7 @@
 
 #include "core/audio/audio_io.h"
 #include "core/data/clip.h"
+#include "core/gesture_dictionary/gesture_dictionary.h"
 #include "core/skeleton/pose_sequence.h"
 #include "core/text/timed_word.h"
 
@@ -25,6 +26,7 @@ void bind_text(py::module_& m);
 void bind_retarget(py::module_& m);
 void bind_audio(py::module_& m);
 void bind_speech(py::module_& m);
+void bind_dictionary(py::module_& m);
 void bind_model(py::module_& m);  // only with libtorch (GESTUREGEN_HAVE_MODEL)
 
 // (frames, 9, 3) float32 array that owns `poses` (moved in; no copy).
@@ -44,6 +46,10 @@ FramedPoses clip_from_argument(const py::handle& argument);
 
 // A 1-D float32 array that owns `values` (moved in; no copy).
 py::array_t<float> to_numpy(std::vector<float>&& values);
+
+// A dictionary argument of a Python call: None (null), a GestureDictionary (copied, so the
+// caller may change it meanwhile) or a .dict.json path (read and checked).
+std::shared_ptr<const GestureDictionary> dictionary_from_argument(const py::handle& argument);
 
 #if defined(GESTUREGEN_HAVE_MODEL)
 // The networks library (core/networks/networks_library.h), opened on the first call — never at

@@ -13,12 +13,18 @@
 //                                       motion's own frames; source: provenance for an array
 //   d.set(index, phrase=…, hand=…, strength=…, offset=…, threshold=…, enabled=…)  edits one entry
 //   d.remove(index)
+//   dir_vecs_from_posed_joints(joints, head_tops=None) -> (frames, 9, 3)
+//                                       a posed skeleton's ted10 joints (frames, 10, 3), in its own
+//                                       axes (an armature's posed bone heads), as direction vectors
+//                                       in the dataset frame (core/data/posed_joints.h); head_tops
+//                                       (frames, 3) when nose and head are not both given (NaN)
 // Model.generate(dictionary=d or a path) plays it (bind_model.cpp). A bad value raises
 // gesturegen.InputError naming the field.
 #include <pybind11/stl.h>
 
 #include "blender_addon/module/bindings.h"
 #include "core/common/input_error.h"
+#include "core/data/posed_joints.h"
 #include "core/gesture_dictionary/entry_motion.h"
 #include "core/gesture_dictionary/gesture_dictionary.h"
 
@@ -153,6 +159,44 @@ void bind_dictionary(py::module_& m) {
       .def(
           "remove", [](GestureDictionary& d, long index) { d.entries.erase(d.entries.begin() + long(index_of(d, index))); },
           py::arg("index"), "Removes one entry; later ones move up by one.");
+  m.def(
+      "dir_vecs_from_posed_joints",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& joints,
+         const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>& head_tops) {
+        if (joints.ndim() != 3 || joints.shape(1) != ted10::kJointCount || joints.shape(2) != 3)
+          throw InputError("joints", "", "must be an array (frames, 10, 3) of the ted10 joints' positions");
+        const auto frames = size_t(joints.shape(0));
+        PosedJoints posed;
+        posed.joints.resize(frames);
+        const double* j = joints.data();
+        bool nose_and_head = true;
+        for (size_t f = 0; f < frames; ++f)
+          for (int k = 0; k < ted10::kJointCount; ++k) {
+            const Eigen::Vector3d p(j[(f * ted10::kJointCount + size_t(k)) * 3], j[(f * ted10::kJointCount + size_t(k)) * 3 + 1],
+                                    j[(f * ted10::kJointCount + size_t(k)) * 3 + 2]);
+            const bool head_joint = k == ted10::kNose || k == ted10::kHead;
+            if (!p.allFinite()) {
+              if (!head_joint)
+                throw InputError("joints", "[" + std::to_string(f) + "][" + std::string(ted10::joint_names()[k]) + "]",
+                                 "is not a finite position");
+              nose_and_head = false;
+            }
+            posed.joints[f][k] = p.allFinite() ? p : Eigen::Vector3d::Zero();
+          }
+        posed.head_mapped = nose_and_head;
+        if (!nose_and_head) {
+          if (!head_tops || head_tops->ndim() != 2 || size_t(head_tops->shape(0)) != frames || head_tops->shape(1) != 3)
+            throw InputError("head_tops", "", "must be an array (frames, 3) when nose and head are not both given");
+          const double* h = head_tops->data();
+          for (size_t f = 0; f < frames; ++f) posed.head_tops.emplace_back(h[3 * f], h[3 * f + 1], h[3 * f + 2]);
+        }
+        PosedMotion motion = posed_joints_to_dir_vecs(posed, "posed joints");
+        return to_numpy(std::move(motion.dir_vecs));
+      },
+      py::arg("joints"), py::arg("head_tops") = py::none(),
+      "A posed skeleton's ted10 joints (frames, 10, 3) in its own axes (NaN for an unknown nose and "
+      "head) as direction vectors (frames, 9, 3) in the dataset frame; head_tops (frames, 3): where "
+      "the head ends, when nose and head are not both given.");
   m.def(
       "read_dictionary", [](const std::string& path) { return read_gesture_dictionary(path); }, py::arg("path"),
       "Reads a .dict.json (gesturegen.InputError naming the field for anything unusable).");

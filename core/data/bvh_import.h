@@ -8,15 +8,10 @@
 //    slerped and its translation lerped between the two stored frames around that time, then
 //    forward kinematics runs (never frames dropped or repeated). Output frames cover
 //    [0, (frames − 1) · frame_time]: ⌊(frames − 1) · frame_time · fps + 0.001⌋ + 1 of them.
-// 3. Body frame, one rotation for the whole clip (turns of the body stay in the motion):
-//    up = spine→neck averaged over all frames, snapped to the nearest file axis when within 35°
-//    of it (the file's own Y-up or Z-up; a leaning speaker keeps the lean); facing = (shoulder
-//    line r→l) × up, averaged and made perpendicular to up. Right-handed files are assumed.
-//    Lengths never matter: direction vectors are scale-free, so cm and m give the same clip.
-// 4. Head: when both nose and head are mapped, their positions are used. Otherwise (the usual
-//    case: a "Head" joint only) the head's up direction is neck → the head joint's End Site
-//    (or the head joint when it has none) and the two head vectors are built from it and the
-//    body's facing with the ted10 mean pose's proportions: nods move them, head yaw does not.
+// 3. The joints' positions become direction vectors by posed_joints_to_dir_vecs
+//    (core/data/posed_joints.h): the body frame from the motion's own up and facing (Y-up or
+//    Z-up, any unit), and, when only a "Head" joint is mapped (the usual case), the head's up
+//    direction from the neck to the head joint's End Site (or the head joint when it has none).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,6 +20,7 @@
 
 #include "core/data/bvh_reader.h"
 #include "core/data/clip.h"
+#include "core/data/posed_joints.h"
 #include "core/skeleton/bone_map.h"
 
 namespace gesturegen {
@@ -34,17 +30,9 @@ struct BvhImportOptions {
   std::optional<BoneMap> bone_map; // nullopt: detect_bone_map on the joint names
 };
 
-// The rotation from the BVH file's axes to the dataset frame that step 3 chose, and the
-// file-space up and facing it came from (unit vectors).
-struct BodyFrame {
-  Eigen::Matrix3d file_to_dataset;
-  Eigen::Vector3d up_in_file;
-  Eigen::Vector3d facing_in_file;
-};
-
 struct BvhImport {
   Clip clip;              // fps as asked, frame Dataset, provenance naming the file and mapping
-  BodyFrame body_frame;
+  BodyFrame body_frame;   // step 3's rotation from the file's axes (posed_joints.h)
   BoneMap bone_map;       // the mapping used
 };
 

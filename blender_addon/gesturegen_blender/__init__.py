@@ -20,15 +20,17 @@ if "bpy" in locals():  # Blender's "Reload Scripts" re-imports the package
 
     for _name in ("native", "compat", "assets", "bone_tails", "rig_description", "control_rig", "fbx_writer", "gesture_export",
                   "action_writer", "speech_strip",
-                  "stored_clip", "properties", "preferences", "op_generate", "op_default_character",
-                  "op_export_gltf", "op_export_fbx", "panel"):
+                  "stored_clip", "dictionary_store", "properties", "preferences", "op_generate", "op_default_character",
+                  "op_export_gltf", "op_export_fbx", "op_dictionary", "panel"):
         if _name in locals():
             importlib.reload(locals()[_name])
 
 import bpy  # noqa: E402
 
 from . import (  # noqa: E402
+    dictionary_store,
     op_default_character,
+    op_dictionary,
     op_export_fbx,
     op_export_gltf,
     op_generate,
@@ -39,12 +41,19 @@ from . import (  # noqa: E402
 
 _CLASSES = (
     preferences.GestureGenPreferences,
+    dictionary_store.GestureGenDictionaryEntry,  # before the settings that hold a list of them
     properties.GestureGenSceneSettings,
     op_generate.GESTUREGEN_OT_generate,
     op_default_character.GESTUREGEN_OT_add_default_character,
     op_export_gltf.GESTUREGEN_OT_export_gltf,
     op_export_fbx.GESTUREGEN_OT_export_fbx,
+    op_dictionary.GESTUREGEN_OT_dictionary_add_gesture,
+    op_dictionary.GESTUREGEN_OT_dictionary_remove_gesture,
+    op_dictionary.GESTUREGEN_OT_dictionary_save,
+    op_dictionary.GESTUREGEN_OT_dictionary_load,
     panel.GESTUREGEN_PT_gesture,
+    panel.GESTUREGEN_UL_dictionary,
+    panel.GESTUREGEN_PT_dictionary,
 )
 
 

@@ -16,7 +16,8 @@ import time
 
 import bpy
 
-from . import action_writer, assets, compat, control_rig, native, preferences, rig_description, speech_strip, stored_clip
+from . import (action_writer, assets, compat, control_rig, dictionary_store, native, preferences, rig_description,
+               speech_strip, stored_clip)
 
 
 def _file(path, what):
@@ -88,19 +89,26 @@ def _clip_from_inputs(gesturegen, context, op):
         script = op.text
     # None: the module's default ($GESTUREGEN_MODEL, else the source tree's demo model).
     model = gesturegen.load_model(model_path)
+    entries = context.scene.gesturegen.dictionary
+    dictionary = dictionary_store.to_dictionary(gesturegen, entries) if op.use_dictionary and len(entries) else None
     if audio:
         # Real speech without a timed transcript is transcribed by the module (the script aligned,
         # or the words recognised); the timed words go beside the .blend for the user to correct.
         clip = model.generate(audio=audio, transcript=transcript, script=script,
                               words_path=_beside_blend("gesturegen_words", ".json"),
-                              memory_strength=op.memory_strength)
+                              memory_strength=op.memory_strength, dictionary=dictionary)
         transcription = clip.get("transcription")
         if transcription:
             op.report({"INFO"}, f"gesturegen: words {transcription['method']} from the audio → "
                                 f"{transcription['words_path']}: " + "; ".join(transcription["summary"]))
     else:  # the voice speaks the text; its WAV goes beside the .blend (or to the temp folder)
         clip = model.generate(text=op.text, wav_path=_beside_blend("gesturegen_speech", ".wav"),
-                              memory_strength=op.memory_strength)
+                              memory_strength=op.memory_strength, dictionary=dictionary)
+    report = clip["provenance"].get("gesture_dictionary")
+    if report:
+        played = ", ".join(f"'{p['phrase']}' at frame {p['stroke_frame']}" for p in report["played"]) or "none"
+        unplayed = "; ".join(f"'{u['phrase']}' {u['reason']}" for u in report["not_played"])
+        op.report({"INFO"}, f"gesturegen: dictionary gestures played: {played}" + (f"; {unplayed}" if unplayed else ""))
     return clip, audio or clip.get("audio")
 
 
@@ -110,8 +118,9 @@ def _beside_blend(stem, suffix):
     return os.path.join(folder, f"{stem}_{int(time.time() * 1000)}{suffix}")
 
 
-def _bonemap_argument(op):
-    choice = op.bonemap or "AUTO"
+def bonemap_argument(choice):
+    """The bone-map argument of gesturegen.retarget for a panel choice: auto, a preset, a file."""
+    choice = choice or "AUTO"
     if choice == "AUTO":
         return "auto"
     if choice == "FILE":
@@ -132,7 +141,7 @@ def _warn_about_inheritance(op, armature, rotations):
                                "clip: " + ", ".join(odd))
 
 
-def _used_bonemap(gesturegen, rig, bonemap):
+def used_bonemap(gesturegen, rig, bonemap):
     """The {joint: bone name} map retarget() used, kept on the Action for export."""
     if bonemap == "auto":
         return gesturegen.detect_bonemap(rig["names"], rig["name"])
@@ -191,6 +200,9 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
     memory_strength: bpy.props.FloatProperty(
         name="Memory strength", default=1.0, min=0.0, max=1.0,
         description="A gesture-memory model: how strongly it follows the gestures it retrieves for the words")
+    use_dictionary: bpy.props.BoolProperty(
+        name="Use gesture dictionary", default=True,
+        description="Play the scene's gesture dictionary where its phrases are spoken")
     body_collision: bpy.props.BoolProperty(
         name="Keep hands out of the body", default=True,
         description="Keep the forearms and hands outside the character's torso (fitted to its skinned mesh)")
@@ -224,7 +236,7 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
             audio = _file(self.audio_path, "Audio")
         wm.progress_update(20)
 
-        bonemap = _bonemap_argument(self)
+        bonemap = bonemap_argument(self.bonemap)
         controls = _control_rig(gesturegen, armature, bonemap)
         start = scene.frame_start
         user_strip = None  # a sound strip the user placed is the speech: keyed from where it plays
@@ -235,7 +247,7 @@ class GESTUREGEN_OT_generate(bpy.types.Operator):
         if controls is None:
             rig = rig_description.describe(armature, with_mesh=True)
             rotations = gesturegen.retarget(clip, rig, bonemap, fps=fps, body_collision=self.body_collision)
-            used_map = _used_bonemap(gesturegen, rig, bonemap)
+            used_map = used_bonemap(gesturegen, rig, bonemap)
             _warn_about_inheritance(self, armature, rotations)
             wm.progress_update(40)
             keys = action_writer.replace_action(armature, f"{armature.name} gesture")

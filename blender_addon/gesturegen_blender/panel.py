@@ -93,6 +93,7 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
         op.model_path = settings.model_path
         op.clip_path = settings.clip_path
         op.memory_strength = settings.memory_strength
+        op.use_dictionary = settings.use_dictionary
         op.bonemap = bonemap
 
         mapping, problem = matched_joints(armature, settings.bonemap, settings.bonemap_path)
@@ -110,3 +111,49 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
         row.operator("gesturegen.add_default_character", icon="OUTLINER_OB_ARMATURE")
         row.operator("gesturegen.export_gltf", icon="EXPORT")
         row.operator("gesturegen.export_fbx", icon="EXPORT")
+
+
+class GESTUREGEN_UL_dictionary(bpy.types.UIList):
+    def draw_item(self, _context, layout, _data, entry, _icon, _active, _property):
+        row = layout.row(align=True)
+        row.prop(entry, "enabled", text="")
+        row.label(text=entry.phrase)
+        row.label(text=f"{entry.frame_count / 15:.1f} s")
+
+
+class GESTUREGEN_PT_dictionary(bpy.types.Panel):
+    """Your gestures for your words: the scene's gesture dictionary (docs/dictionary.md)."""
+
+    bl_label = "Gesture dictionary"
+    bl_idname = "GESTUREGEN_PT_dictionary"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "Gesture"
+    bl_parent_id = "GESTUREGEN_PT_gesture"
+
+    def draw(self, context):
+        layout = self.layout
+        settings = context.scene.gesturegen
+        layout.prop(settings, "use_dictionary")
+        layout.template_list("GESTUREGEN_UL_dictionary", "", settings, "dictionary", settings, "dictionary_index", rows=3)
+        if 0 <= settings.dictionary_index < len(settings.dictionary):
+            entry = settings.dictionary[settings.dictionary_index]
+            column = layout.column(align=True)
+            for name in ("phrase", "hand", "strength", "offset", "threshold"):
+                column.prop(entry, name)
+            column.operator("gesturegen.dictionary_remove_gesture", icon="REMOVE")
+        box = layout.box()
+        box.label(text="New gesture from the armature", icon="ARMATURE_DATA")
+        column = box.column(align=True)
+        for name in ("gesture_phrase", "gesture_first", "gesture_last", "gesture_stroke", "gesture_hand"):
+            column.prop(settings, name)
+        op = box.operator("gesturegen.dictionary_add_gesture", icon="ADD")
+        op.phrase = settings.gesture_phrase
+        op.frame_first = settings.gesture_first
+        op.frame_last = settings.gesture_last
+        op.stroke_frame = settings.gesture_stroke
+        op.hand = settings.gesture_hand
+        op.bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
+        row = layout.row(align=True)
+        row.operator("gesturegen.dictionary_save", icon="EXPORT")
+        row.operator("gesturegen.dictionary_load", icon="IMPORT")

@@ -1,7 +1,7 @@
 """What the panel edits, per scene: the inputs of one Generate."""
 import bpy
 
-from . import native
+from . import dictionary_store, native
 
 
 _BONEMAP_ITEMS = []  # Blender keeps only pointers to dynamic enum strings: hold them here
@@ -42,3 +42,14 @@ class GestureGenSceneSettings(bpy.types.PropertyGroup):
                     "words, 0 (from the audio alone) to 1 (as trained). Other models need 1")
     bonemap: bpy.props.EnumProperty(name="Bone map", items=bonemap_items)
     bonemap_path: bpy.props.StringProperty(name="Bone-map file", subtype="FILE_PATH")
+    # The gesture dictionary (dictionary_store.py) and the fields of its Add Gesture.
+    dictionary: bpy.props.CollectionProperty(type=dictionary_store.GestureGenDictionaryEntry)
+    dictionary_index: bpy.props.IntProperty(name="Gesture", default=0)
+    use_dictionary: bpy.props.BoolProperty(name="Use gesture dictionary", default=True,
+                                           description="Generate plays the dictionary where its phrases are spoken")
+    gesture_phrase: bpy.props.StringProperty(name="Phrase", description="The words that are to play the gesture")
+    gesture_first: bpy.props.IntProperty(name="First frame", default=1)
+    gesture_last: bpy.props.IntProperty(name="Last frame", default=30)
+    gesture_stroke: bpy.props.IntProperty(name="Stroke frame", default=15,
+                                          description="The frame of the range that lands on the word's onset")
+    gesture_hand: bpy.props.EnumProperty(name="Hand", items=dictionary_store.HANDS, default="both")

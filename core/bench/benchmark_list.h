@@ -29,6 +29,7 @@ nlohmann::json bench_lookup(const BenchOptions& options);
 nlohmann::json bench_long_form(const BenchOptions& options);
 nlohmann::json bench_text_features(const BenchOptions& options);
 nlohmann::json bench_end_to_end(const BenchOptions& options);
+nlohmann::json bench_dictionary(const BenchOptions& options);
 
 // Segments per second of a preset's generator (assets/configs/PRESET.json, initial weights) at
 // `batch` on options.device, and its FLOPs per call (bench_generator.cpp; text_features times

@@ -16,7 +16,7 @@ const std::vector<Benchmark>& benchmark_list() {
     std::vector<Benchmark> entries = {{"gemm", &bench_gemm},           {"generator", &bench_generator},
                                       {"startup", &bench_startup},     {"lookup", &bench_lookup},
                                       {"long_form", &bench_long_form}, {"text_features", &bench_text_features},
-                                      {"end_to_end", &bench_end_to_end}};
+                                      {"end_to_end", &bench_end_to_end}, {"dictionary", &bench_dictionary}};
     // The CLI offers kBenchmarkSections without loading this library: the two name the same.
     const bool same = entries.size() == std::size(kBenchmarkSections) &&
                       std::equal(entries.begin(), entries.end(), std::begin(kBenchmarkSections),

@@ -19,6 +19,8 @@
 //                   generator's ms per unit (timed by this section itself)
 //   end_to_end      `gesturegen generate` on 60 s of speech in a child process: process start
 //                   to clip on disk, and the real-time factor (speech seconds per wall second)
+//   dictionary      in-process generation of 60 s of speech with a transcript (warm), without a
+//                   gesture dictionary and with one of 100 entries, timed in alternation
 // Weights are the presets' initial ones (speed does not depend on trained values); the
 // end-to-end run uses the model a plain `generate` would (the bundled demo model).
 #include <filesystem>
@@ -32,7 +34,7 @@ namespace gesturegen {
 
 // The sections, in the order they run and report (core/bench/benchmark_list.h runs them).
 inline constexpr const char* kBenchmarkSections[] = {"gemm",      "generator",     "startup",   "lookup",
-                                                     "long_form", "text_features", "end_to_end"};
+                                                     "long_form", "text_features", "end_to_end", "dictionary"};
 
 struct BenchOptions {
   std::filesystem::path executable;   // this gesturegen, for the end-to-end child process

@@ -8,6 +8,7 @@
 #include "core/generate/gesture_memory_generation.h"
 #include "core/gesture_dictionary/dictionary_compositing.h"
 #include "core/gesture_dictionary/dictionary_playback.h"
+#include "core/gesture_dictionary/phrase_matching.h"
 #include "core/generate/long_form_generation.h"
 #include "core/model/compute_device.h"
 #include "core/model_files/checkpoint.h"
@@ -44,7 +45,7 @@ class GenerationModel {
       const std::lock_guard<std::mutex> one_at_a_time(mutex_);
       if (settings.dictionary)
         dictionary = plan_dictionary(*settings.dictionary, input.words, generated_frame_count(input.samples.size()),
-                                     similar_phrase_featuriser());
+                                     similar_phrase_features());
       if (gesture_memory) {
         // Retrieved once: the track follows these entries and the provenance names them.
         std::vector<SpokenGesture> gestures = retrieve_spoken_gestures(network_, input, *featuriser_);
@@ -75,10 +76,12 @@ class GenerationModel {
 
  private:
   // MiniLM for the dictionary's similar phrases whatever the model reads (a hashed featuriser
-  // knows no synonyms); null without its weights, and the dictionary then plays said phrases only.
-  static const TextFeaturiser* similar_phrase_featuriser() {
-    if (!find_minilm_weights()) return nullptr;
-    return text_featuriser_for(TextFeatures::MiniLM, "the gesture dictionary's similar phrases").get();
+  // knows no synonyms), kept with the model so each entry phrase is featurised once; null
+  // without its weights, and the dictionary then plays said phrases only. Under mutex_.
+  PhraseFeatures* similar_phrase_features() {
+    if (!phrase_features_ && find_minilm_weights())
+      phrase_features_.emplace(*text_featuriser_for(TextFeatures::MiniLM, "the gesture dictionary's similar phrases"));
+    return phrase_features_ ? &*phrase_features_ : nullptr;
   }
 
   nlohmann::json provenance(const Speech& speech) const {
@@ -100,6 +103,7 @@ class GenerationModel {
   std::filesystem::path path_;
   GestureNetwork network_;
   std::shared_ptr<const TextFeaturiser> featuriser_;
+  std::optional<PhraseFeatures> phrase_features_;
   std::mutex mutex_;  // a network's forward pass is not to be shared between threads
 };
 

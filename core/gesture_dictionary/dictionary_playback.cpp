@@ -7,11 +7,11 @@
 namespace gesturegen {
 
 DictionaryPlan plan_dictionary(const GestureDictionary& dictionary, const Transcript& words, int frames,
-                               const TextFeaturiser* featuriser) {
+                               PhraseFeatures* features) {
   DictionaryPlan plan;
   plan.words = spoken_words(words_per_frame(words, frames));
-  plan.similar_phrases = featuriser != nullptr;
-  const std::vector<PhraseMatch> matches = match_phrases(dictionary, plan.words, featuriser);
+  plan.similar_phrases = features && looks_for_similar_phrases(dictionary);
+  const std::vector<PhraseMatch> matches = match_phrases(dictionary, plan.words, features);
   plan.schedule = schedule_entries(dictionary, matches, plan.words, frames);
   return plan;
 }
@@ -56,7 +56,8 @@ std::vector<std::string> dictionary_report_lines(const nlohmann::json& report) {
     lines.push_back(fmt::format("entry {} \"{}\": {}", u.at("entry").get<size_t>(), u.at("phrase").get<std::string>(),
                                 u.at("reason").get<std::string>()));
   if (!report.at("similar_phrases").get<bool>())
-    lines.push_back("similar phrases were not looked for: no MiniLM weights (only the entries' own words play)");
+    lines.push_back("similar phrases were not looked for (no MiniLM weights, or every threshold is 1): "
+                    "only the entries' own words play");
   return lines;
 }
 

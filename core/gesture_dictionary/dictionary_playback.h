@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/gesture_dictionary/dictionary_schedule.h"
-#include "core/text/text_featuriser.h"
 #include "core/text/timed_word.h"
 
 namespace gesturegen {
@@ -16,13 +15,13 @@ namespace gesturegen {
 struct DictionaryPlan {
   std::vector<SpokenWord> words;  // the speech's, frames at 15 fps
   DictionarySchedule schedule;
-  bool similar_phrases = false;   // whether a featuriser looked for similar phrases
+  bool similar_phrases = false;   // whether similar phrases were looked for
 };
 
-// `frames`: the generated clip's length at 15 fps. `featuriser`: MiniLM for similar phrases;
+// `frames`: the generated clip's length at 15 fps. `features`: MiniLM's for similar phrases;
 // null: said phrases only.
 DictionaryPlan plan_dictionary(const GestureDictionary& dictionary, const Transcript& words, int frames,
-                               const TextFeaturiser* featuriser);
+                               PhraseFeatures* features);
 
 // What a clip's provenance says the dictionary did:
 //   {"entries": n, "similar_phrases": bool,

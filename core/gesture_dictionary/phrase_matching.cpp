@@ -38,6 +38,30 @@ bool runs_overlap(const PhraseMatch& a, const PhraseMatch& b) {
 
 }  // namespace
 
+std::vector<TextFeature> PhraseFeatures::of_phrases(const std::vector<std::vector<std::string>>& phrases) {
+  std::vector<std::vector<std::string>> missing;
+  for (const auto& phrase : phrases)
+    if (!known_.count(phrase) && std::find(missing.begin(), missing.end(), phrase) == missing.end()) missing.push_back(phrase);
+  if (!missing.empty()) {
+    const std::vector<TextFeature> words = featuriser_.words_in_context(missing);
+    size_t row = 0;
+    for (const auto& phrase : missing) {
+      const Feature mean = mean_feature(words, row, phrase.size());
+      TextFeature& kept = known_[phrase];
+      std::copy(mean.data(), mean.data() + kTextFeatureDims, kept.begin());
+      row += phrase.size();
+    }
+  }
+  std::vector<TextFeature> out;
+  for (const auto& phrase : phrases) out.push_back(known_.at(phrase));
+  return out;
+}
+
+bool looks_for_similar_phrases(const GestureDictionary& dictionary) {
+  return std::any_of(dictionary.entries.begin(), dictionary.entries.end(),
+                     [](const DictionaryEntry& e) { return e.enabled && e.similarity_threshold() < 1.f; });
+}
+
 std::vector<std::string> phrase_words(const std::string& text) {
   std::vector<std::string> words;
   std::string current;
@@ -57,31 +81,26 @@ std::vector<std::string> phrase_words(const std::string& text) {
 }
 
 std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, const std::vector<SpokenWord>& words,
-                                       const TextFeaturiser* featuriser) {
+                                       PhraseFeatures* features) {
   std::vector<PhraseMatch> candidates;
   if (words.empty()) return candidates;
   const std::vector<std::string> spoken = normalised(words);
+  const bool similar = features && looks_for_similar_phrases(dictionary);
 
   // Features: the spoken words in their phrases, and each entry's phrase on its own.
   std::vector<WordRange> phrases;
   std::vector<TextFeature> spoken_features, entry_features;
-  std::vector<size_t> entry_feature_first;  // per entry, the first of its words' rows
-  if (featuriser) {
+  if (similar) {
     phrases = context_phrases(words);
     std::vector<std::vector<std::string>> texts;
     for (const WordRange& range : phrases) {
       auto& text = texts.emplace_back();
       for (size_t w = range.begin; w < range.end; ++w) text.push_back(words[w].word);
     }
-    spoken_features = featuriser->words_in_context(texts);
+    spoken_features = features->featuriser().words_in_context(texts);
     std::vector<std::vector<std::string>> entry_texts;
-    size_t rows = 0;
-    for (const DictionaryEntry& entry : dictionary.entries) {
-      entry_feature_first.push_back(rows);
-      entry_texts.push_back(phrase_words(entry.phrase));
-      rows += entry_texts.back().size();
-    }
-    entry_features = featuriser->words_in_context(entry_texts);
+    for (const DictionaryEntry& entry : dictionary.entries) entry_texts.push_back(phrase_words(entry.phrase));
+    entry_features = features->of_phrases(entry_texts);
   }
 
   for (size_t e = 0; e < dictionary.entries.size(); ++e) {
@@ -90,15 +109,13 @@ std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, cons
     const std::vector<std::string> target = phrase_words(entry.phrase);
     const size_t n = target.size();
     if (n == 0 || n > words.size()) continue;
-    const Feature key = featuriser ? mean_feature(entry_features, entry_feature_first[e], n) : Feature::Zero();
-    auto similarity_at = [&](size_t first) {
-      return featuriser ? mean_feature(spoken_features, first, n).dot(key) : 1.f;
-    };
+    const Feature key = similar ? Feature(Eigen::Map<const Feature>(entry_features[e].data())) : Feature::Zero();
+    auto similarity_at = [&](size_t first) { return similar ? mean_feature(spoken_features, first, n).dot(key) : 1.f; };
     std::vector<PhraseMatch> found;
     for (size_t first = 0; first + n <= words.size(); ++first)
       if (std::equal(target.begin(), target.end(), spoken.begin() + long(first)))
         found.push_back({e, first, n, true, similarity_at(first)});
-    if (featuriser)
+    if (similar && entry.similarity_threshold() < 1.f)
       for (const WordRange& range : phrases)
         for (size_t first = range.begin; first + n <= range.end; ++first) {
           const float similarity = similarity_at(first);

@@ -295,6 +295,12 @@ class Bench(unittest.TestCase):
         self.assertAlmostEqual(report["end_to_end"]["speech_s"], 60.0)
         self.assertAlmostEqual(report["end_to_end"]["real_time_factor"],
                                60.0 / report["end_to_end"]["wall_s"], places=6)
+        dictionary = report["dictionary"]
+        self.assertEqual(dictionary["entries"], 100)
+        self.assertGreater(dictionary["played"], 0)  # its phrases are words of the speech
+        self.assertGreater(dictionary["with_s"], 0)
+        self.assertEqual(dictionary["said_only"]["similar_phrases"], False)
+        self.assertGreater(dictionary["said_only"]["played"], 0)
 
     def test_a_section_runs_alone_and_reports_only_its_own_keys(self):
         """bench is a table of sections, none reading another's numbers: text_features alone

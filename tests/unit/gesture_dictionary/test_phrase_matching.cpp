@@ -41,52 +41,81 @@ TEST(PhraseMatching, SaidPhrasesMatchWordForWordIgnoringCaseAndPunctuation) {
 TEST(PhraseMatching, ASimilarWordPlaysTheEntryAboveItsThresholdAndAnUnrelatedOneDoesNot) {
   // enormous (lean 0) and huge (lean 0.75) share an axis: cosine 1 / sqrt(1 + 0.5625) = 0.8.
   const test::AxisFeaturiser featuriser({{"enormous", {0, 0.f}}, {"huge", {0, 0.75f}}, {"tiny", {1, 0.f}}});
+  PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"enormous"});
   const auto words = spoken({"a", "huge", "and", "tiny", "house"});
-  auto matches = match_phrases(dictionary, words, &featuriser);
+  auto matches = match_phrases(dictionary, words, &features);
   ASSERT_EQ(matches.size(), 1u);
   EXPECT_EQ(matches[0].first_word, 1u);
   EXPECT_FALSE(matches[0].said);
   EXPECT_NEAR(matches[0].similarity, 0.8f, 1e-5f);
   dictionary.entries[0].threshold = 0.81f;
-  EXPECT_TRUE(match_phrases(dictionary, words, &featuriser).empty());
+  EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());
   dictionary.entries[0].threshold = 0.79f;
-  EXPECT_EQ(match_phrases(dictionary, words, &featuriser).size(), 1u);
+  EXPECT_EQ(match_phrases(dictionary, words, &features).size(), 1u);
   dictionary.entries[0].enabled = false;
-  EXPECT_TRUE(match_phrases(dictionary, words, &featuriser).empty());
+  EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());
 }
 
 TEST(PhraseMatching, AMultiWordPhraseComparesTheMeanOfAsManyWordsWithinOneSpokenPhrase) {
   // "over there" vs "up there": mean of (over, there) against (up, there). over and up share axis 2
   // (leans 0 and 1, cosine 0.707); there is itself. The mean vectors' cosine is known in closed form.
   const test::AxisFeaturiser featuriser({{"over", {2, 0.f}}, {"up", {2, 1.f}}, {"there", {3, 0.f}}});
+  PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"over there"});
   dictionary.entries[0].threshold = 0.8f;
   const Eigen::Vector4f over(1, 0, 0, 0), up(1 / std::sqrt(2.f), 1 / std::sqrt(2.f), 0, 0), there(0, 0, 1, 0);
   const float expected = (over + there).normalized().dot((up + there).normalized());
   ASSERT_GT(expected, 0.8f);  // 0.854
-  const auto matches = match_phrases(dictionary, spoken({"look", "up", "there"}), &featuriser);
+  const auto matches = match_phrases(dictionary, spoken({"look", "up", "there"}), &features);
   ASSERT_EQ(matches.size(), 1u);
   EXPECT_EQ(matches[0].first_word, 1u);
   EXPECT_NEAR(matches[0].similarity, expected, 1e-5f);
   // The same two words across a pause of a phrase's length are two phrases: no run spans them.
-  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}, kPhrasePauseFrames), &featuriser).empty());
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}, kPhrasePauseFrames), &features).empty());
 }
 
 TEST(PhraseMatching, AnEntryMatchesARunOfWordsOnceThoughItIsSaidAndSimilarThere) {
   const test::AxisFeaturiser featuriser({{"big", {0, 0.f}}, {"large", {0, 0.1f}}});
+  PhraseFeatures features(featuriser);
   const GestureDictionary dictionary = entries({"big"});
-  const auto matches = match_phrases(dictionary, spoken({"big", "large", "big"}), &featuriser);
+  const auto matches = match_phrases(dictionary, spoken({"big", "large", "big"}), &features);
   ASSERT_EQ(matches.size(), 3u);  // three runs of one word each
   EXPECT_TRUE(matches[0].said);
   EXPECT_FALSE(matches[1].said);
   EXPECT_TRUE(matches[2].said);
   // A two-word entry: runs (big large) and (large big) share a word; the said one wins.
   GestureDictionary two = entries({"big large"});
-  const auto runs = match_phrases(two, spoken({"big", "large", "big"}), &featuriser);
+  const auto runs = match_phrases(two, spoken({"big", "large", "big"}), &features);
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_TRUE(runs[0].said);
   EXPECT_EQ(runs[0].first_word, 0u);
+}
+
+// Counts the words it is asked to featurise.
+class CountingFeaturiser : public test::AxisFeaturiser {
+ public:
+  CountingFeaturiser() : AxisFeaturiser({{"big", {0, 0.f}}, {"large", {0, 0.1f}}}) {}
+  std::vector<TextFeature> words_in_context(const std::vector<std::vector<std::string>>& phrases) const override {
+    for (const auto& phrase : phrases) words += phrase.size();
+    return AxisFeaturiser::words_in_context(phrases);
+  }
+  mutable size_t words = 0;
+};
+
+TEST(PhraseMatching, AnEntryPhraseIsFeaturisedOnceAndAThresholdOfOneNeedsNoFeatures) {
+  CountingFeaturiser featuriser;
+  PhraseFeatures features(featuriser);
+  GestureDictionary dictionary = entries({"big", "very big"});
+  const auto words = spoken({"a", "large", "house"});
+  EXPECT_EQ(match_phrases(dictionary, words, &features).size(), 1u);
+  EXPECT_EQ(featuriser.words, 3u + 3u);  // the spoken three, then the entries' three
+  match_phrases(dictionary, words, &features);
+  EXPECT_EQ(featuriser.words, 6u + 3u);  // the speech again, the entries kept
+  for (DictionaryEntry& entry : dictionary.entries) entry.threshold = 1.f;
+  EXPECT_FALSE(looks_for_similar_phrases(dictionary));
+  EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());  // "large" is not said "big"
+  EXPECT_EQ(featuriser.words, 9u);
 }
 
 }  // namespace

@@ -49,6 +49,7 @@ _CLASSES = (
     op_export_fbx.GESTUREGEN_OT_export_fbx,
     op_dictionary.GESTUREGEN_OT_dictionary_add_gesture,
     op_dictionary.GESTUREGEN_OT_dictionary_remove_gesture,
+    op_dictionary.GESTUREGEN_OT_dictionary_preview,
     op_dictionary.GESTUREGEN_OT_dictionary_save,
     op_dictionary.GESTUREGEN_OT_dictionary_load,
     panel.GESTUREGEN_PT_gesture,

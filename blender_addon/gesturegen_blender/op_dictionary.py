@@ -1,8 +1,12 @@
 """The gesture dictionary's operators (docs/dictionary.md, "In Blender"): Add Gesture turns a
 frame range of the active armature's animation into an entry, through the same bone map Generate
 retargets with (the posed bones' heads are the ted10 joints, as gesturegen.retarget reads them);
-Remove Gesture, Save Dictionary and Load Dictionary edit the list the .blend keeps. Every change
-is an undo step."""
+Preview keys an entry on the armature as Generate keys a clip (its own Action is kept, with a fake
+user) and plays it; Remove Gesture, Save Dictionary and Load Dictionary edit the list the .blend
+keeps. Every change is an undo step."""
+import os
+import tempfile
+
 import bpy
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
@@ -123,6 +127,38 @@ class GESTUREGEN_OT_dictionary_remove_gesture(bpy.types.Operator):
             return {"CANCELLED"}
         settings.dictionary.remove(index)
         settings.dictionary_index = min(index, len(settings.dictionary) - 1)
+        return {"FINISHED"}
+
+
+class GESTUREGEN_OT_dictionary_preview(bpy.types.Operator):
+    """Key the selected gesture on the active armature and play it (the armature's own Action is kept)"""
+
+    bl_idname = "gesturegen.dictionary_preview"
+    bl_label = "Preview Gesture"
+    bl_options = {"REGISTER", "UNDO"}
+
+    index: bpy.props.IntProperty(name="Entry", default=-1, description="-1: the selected one")
+    bonemap: bpy.props.StringProperty(name="Bone map", default="AUTO")
+
+    def execute(self, context):
+        settings = context.scene.gesturegen
+        index = self.index if self.index >= 0 else settings.dictionary_index
+        if not 0 <= index < len(settings.dictionary):
+            self.report({"ERROR"}, f"there is no gesture {index} in the dictionary")
+            return {"CANCELLED"}
+        entry = settings.dictionary[index]
+        gesturegen = native.module()
+        with tempfile.TemporaryDirectory(prefix="gesturegen-preview-") as folder:
+            clip = os.path.join(folder, "preview.clip.json")
+            gesturegen.write_clip(clip, dictionary_store.motion_of(entry), fps=15.0, frame="dataset")
+            result = bpy.ops.gesturegen.generate(clip_path=clip, bonemap=self.bonemap)
+        if result != {"FINISHED"}:
+            return result
+        scene = context.scene
+        scene.frame_set(scene.frame_start)
+        if context.screen is not None and not context.screen.is_animation_playing:
+            bpy.ops.screen.animation_play()
+        self.report({"INFO"}, f"gesturegen: previewing '{entry.phrase}' ({entry.frame_count} frames at 15 fps)")
         return {"FINISHED"}
 
 

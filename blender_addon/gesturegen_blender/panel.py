@@ -141,7 +141,10 @@ class GESTUREGEN_PT_dictionary(bpy.types.Panel):
             column = layout.column(align=True)
             for name in ("phrase", "hand", "strength", "offset", "threshold"):
                 column.prop(entry, name)
-            column.operator("gesturegen.dictionary_remove_gesture", icon="REMOVE")
+            row = column.row(align=True)
+            preview = row.operator("gesturegen.dictionary_preview", icon="PLAY")
+            preview.bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
+            row.operator("gesturegen.dictionary_remove_gesture", icon="REMOVE")
         box = layout.box()
         box.label(text="New gesture from the armature", icon="ARMATURE_DATA")
         column = box.column(align=True)

@@ -70,6 +70,21 @@ class AddGesture(unittest.TestCase):
             for b, v in support.posed_vectors(arm, BONEMAP, 1 + 2 * k).items():
                 self.assertLess(support.angle_deg(v, expected[k, b]), 0.5, (k, b))
 
+    def test_preview_keys_the_entry_and_keeps_the_armatures_own_action(self):
+        arm = keyed_speaker()
+        own = arm.animation_data.action
+        entry = add_gesture()
+        motion = dictionary_store.motion_of(entry)
+        self.assertEqual(bpy.ops.gesturegen.dictionary_preview(bonemap="mixamo"), {"FINISHED"})
+        self.assertIsNot(arm.animation_data.action, own)
+        self.assertIn(own.name, bpy.data.actions)  # kept, with a fake user
+        self.assertTrue(own.use_fake_user)
+        _, bonemap, start = stored_clip.load(arm.animation_data.action)
+        expected = support.expected_vectors(motion, arm, bonemap)
+        for k in range(0, len(motion), 4):
+            for b, v in support.posed_vectors(arm, bonemap, start + 2 * k).items():
+                self.assertLess(support.angle_deg(v, expected[k, b]), 1.5, (k, b))
+
     def test_a_stroke_outside_the_range_is_refused_and_nothing_is_added(self):
         keyed_speaker()
         before = len(bpy.context.scene.gesturegen.dictionary)

@@ -32,8 +32,8 @@ while (($#)); do
 done
 
 all=(wav textgrid transcript_json transcript_file clip bone_map model_config checkpoint bvh gltf study_spec study_answers
-     wordpiece)
-json_targets=" transcript_json clip bone_map model_config checkpoint gltf study_spec study_answers "
+     wordpiece gesture_dictionary)
+json_targets=" transcript_json clip bone_map model_config checkpoint gltf study_spec study_answers gesture_dictionary "
 ((${#targets[@]})) || targets=("${all[@]}")
 for target in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $target "* ]] || { echo "fuzz.sh: no target '$target' (targets: ${all[*]})" >&2; exit 2; }

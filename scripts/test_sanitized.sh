@@ -3,7 +3,7 @@
 #   1. the torch-free core built with clang, AddressSanitizer + UndefinedBehaviorSanitizer and
 #      libFuzzer instrumentation (build-fuzz/, the folder scripts/fuzz.sh uses), and its tests:
 #      every unit test and every fuzz target replayed over its seeds and regression inputs;
-#   2. a fuzz smoke: every target fuzzed for FUZZ_SMOKE_SECONDS (default 5; 13 targets ≈ 1 min).
+#   2. a fuzz smoke: every target fuzzed for FUZZ_SMOKE_SECONDS (default 5; 14 targets ≈ 1 min).
 # Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."

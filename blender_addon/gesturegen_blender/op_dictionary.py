@@ -60,6 +60,16 @@ def _posed_joints(scene, armature, bonemap, first, last):
     return joints @ to_body.T, head_tops @ to_body.T
 
 
+def _entry_index(operator, settings):
+    """The entry an operator's `index` names (−1: the list's selected one), or None after
+    reporting that there is no such entry."""
+    index = operator.index if operator.index >= 0 else settings.dictionary_index
+    if 0 <= index < len(settings.dictionary):
+        return index
+    operator.report({"ERROR"}, f"there is no gesture {index} in the dictionary")
+    return None
+
+
 class GESTUREGEN_OT_dictionary_add_gesture(bpy.types.Operator):
     """Add the active armature's motion over a frame range as a gesture for a phrase"""
 
@@ -121,9 +131,8 @@ class GESTUREGEN_OT_dictionary_remove_gesture(bpy.types.Operator):
 
     def execute(self, context):
         settings = context.scene.gesturegen
-        index = self.index if self.index >= 0 else settings.dictionary_index
-        if not 0 <= index < len(settings.dictionary):
-            self.report({"ERROR"}, f"there is no gesture {index} in the dictionary")
+        index = _entry_index(self, settings)
+        if index is None:
             return {"CANCELLED"}
         settings.dictionary.remove(index)
         settings.dictionary_index = min(index, len(settings.dictionary) - 1)
@@ -142,9 +151,8 @@ class GESTUREGEN_OT_dictionary_preview(bpy.types.Operator):
 
     def execute(self, context):
         settings = context.scene.gesturegen
-        index = self.index if self.index >= 0 else settings.dictionary_index
-        if not 0 <= index < len(settings.dictionary):
-            self.report({"ERROR"}, f"there is no gesture {index} in the dictionary")
+        index = _entry_index(self, settings)
+        if index is None:
             return {"CANCELLED"}
         entry = settings.dictionary[index]
         gesturegen = native.module()

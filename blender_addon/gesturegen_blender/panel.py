@@ -32,6 +32,12 @@ def matched_joints(armature, choice, path):
     return _match_cache[key]
 
 
+def bonemap_choice(settings):
+    """What the operators' `bonemap` argument is for the panel's choice: AUTO, a preset, or the
+    chosen file ("FILE" while none is chosen, which the operators refuse by name)."""
+    return (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
+
+
 def _wrapped(text, width=32, lines=6):
     """A long message as short lines the sidebar shows whole."""
     import textwrap
@@ -82,7 +88,7 @@ class GESTUREGEN_PT_gesture(bpy.types.Panel):
         if settings.bonemap == "FILE":
             box.prop(settings, "bonemap_path", text="")
 
-        bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
+        bonemap = bonemap_choice(settings)
         generate = layout.row()
         generate.scale_y = 1.5
         op = generate.operator("gesturegen.generate", icon="PLAY_SOUND")
@@ -143,7 +149,7 @@ class GESTUREGEN_PT_dictionary(bpy.types.Panel):
                 column.prop(entry, name)
             row = column.row(align=True)
             preview = row.operator("gesturegen.dictionary_preview", icon="PLAY")
-            preview.bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
+            preview.bonemap = bonemap_choice(settings)
             row.operator("gesturegen.dictionary_remove_gesture", icon="REMOVE")
         box = layout.box()
         box.label(text="New gesture from the armature", icon="ARMATURE_DATA")
@@ -156,7 +162,7 @@ class GESTUREGEN_PT_dictionary(bpy.types.Panel):
         op.frame_last = settings.gesture_last
         op.stroke_frame = settings.gesture_stroke
         op.hand = settings.gesture_hand
-        op.bonemap = (settings.bonemap_path or "FILE") if settings.bonemap == "FILE" else settings.bonemap
+        op.bonemap = bonemap_choice(settings)
         row = layout.row(align=True)
         row.operator("gesturegen.dictionary_save", icon="EXPORT")
         row.operator("gesturegen.dictionary_load", icon="IMPORT")

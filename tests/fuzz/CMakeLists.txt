@@ -5,7 +5,7 @@
 # (tests/fuzz/regressions/NAME), so a bug found stays fixed in the ordinary suite.
 set(GESTUREGEN_FUZZ_TARGETS
   wav textgrid transcript_json transcript_file clip bone_map model_config checkpoint bvh gltf
-  study_spec study_answers wordpiece
+  study_spec study_answers wordpiece gesture_dictionary
   CACHE INTERNAL "")
 
 # Torch-free sources of the model library that a target reads through (the library itself

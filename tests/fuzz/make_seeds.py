@@ -147,7 +147,18 @@ def transcript_seeds():
 # ---------------------------------------------------------------------------------------------
 # Clips, bone maps, model configs.
 
+def gesture_dictionary_seeds():
+    put("gesture_dictionary", "pointing.dict.json", (EXAMPLES / "pointing.dict.json").read_bytes())
+    entry = {"phrase": "Over, there!", "dir_vecs": clip_document(4)["dir_vecs"], "stroke": 2, "hand": "either",
+             "strength": 0.5, "offset": -3, "enabled": False, "threshold": 0.8,
+             "source": {"file": "take.bvh", "kind": "bvh", "frames": [10, 18], "stroke": 14, "fps": 30}}
+    put("gesture_dictionary", "full.dict.json", json.dumps({
+        "format": "gesturegen-gesture-dictionary", "version": 1,
+        "entries": [entry, {"phrase": "big", "dir_vecs": clip_document(3)["dir_vecs"], "stroke": 0}]}))
+
+
 def json_seeds():
+    gesture_dictionary_seeds()
     put("clip", "minimal.clip.json", (EXAMPLES / "minimal.clip.json").read_bytes())
     put("clip", "full.clip.json", json.dumps(clip_document(
         4, frame="gltf", audio={"path": "speech.wav", "offset_s": 0.5},

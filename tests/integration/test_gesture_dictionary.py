@@ -165,6 +165,14 @@ class DictionaryGeneration(unittest.TestCase):
         self.assertGreater(away_frames, 40)
         self.assertLess(away, 0.05)        # the generation's own motion away from it
 
+    def test_demo_plays_the_dictionary_on_the_default_character(self):
+        out = self.dir / "demo"
+        result = run_cli("demo", "--text", self.SENTENCE, "--dictionary", self.dict, "--no-video", "--out", out)
+        self.assertIn('demo: dictionary: entry 0 "enormous": plays on both arms', result.stderr)
+        clip = json.loads((out / "demo.clip.json").read_text())
+        self.assertEqual([p["phrase"] for p in clip["provenance"]["gesture_dictionary"]["played"]], ["enormous"])
+        self.assertTrue((out / "demo.glb").is_file())
+
     def test_a_bad_dictionary_is_refused_before_anything_is_written(self):
         bad = self.dir / "bad.dict.json"
         document = json.loads(self.dict.read_text())

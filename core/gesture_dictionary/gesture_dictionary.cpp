@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/core.h>
+
 #include "core/common/atomic_file.h"
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
@@ -68,10 +70,10 @@ void check_entry(const DictionaryEntry& entry, const std::string& source, const 
                      "is frame " + std::to_string(entry.stroke) + " of the entry's motion, which has frames 0 to " +
                          std::to_string(entry.frame_count() - 1));
   if (!(entry.strength >= 0.f && entry.strength <= 1.f))
-    throw InputError(source, field_of(field, "strength"), "is " + std::to_string(entry.strength) + "; it must be from 0 to 1");
+    throw InputError(source, field_of(field, "strength"), fmt::format("is {:g}; it must be from 0 to 1", entry.strength));
   if (entry.threshold && !(*entry.threshold > 0.f && *entry.threshold <= 1.f))
     throw InputError(source, field_of(field, "threshold"),
-                     "is " + std::to_string(*entry.threshold) + "; a cosine similarity threshold must be in (0, 1]");
+                     fmt::format("is {:g}; a cosine similarity threshold must be in (0, 1]", *entry.threshold));
   PoseSequence copy = entry.dir_vecs;
   validate_dir_vecs(copy, source, field_of(field, "dir_vecs"));
 }

@@ -72,7 +72,10 @@ int default_stroke(const PoseSequence& dir_vecs) {
   const PoseFrame first = dir_vecs.row(0);
   for (Eigen::Index f = 0; f < dir_vecs.rows(); ++f) {
     const double d = arm_angle_deg(first, PoseFrame(dir_vecs.row(f)));
-    if (d > farthest + 1e-9) farthest = d, best = int(f);
+    if (d > farthest + 1e-9) {
+      farthest = d;
+      best = int(f);
+    }
   }
   return best;
 }

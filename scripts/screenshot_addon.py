@@ -20,6 +20,9 @@ import bpy
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
 OUT = pathlib.Path(sys.argv[sys.argv.index("--") + 1] if "--" in sys.argv else "addon_panel.png").resolve()
 TAB_FROM_TOP = int(os.environ.get("GESTUREGEN_TAB_FROM_TOP", "0"))  # override the tab's offset (pixels)
+# GESTUREGEN_SCREENSHOT_DICTIONARY=BVH: the scene's gesture dictionary holds two entries from that
+# BVH and the New gesture fields are filled in, for docs/dictionary.md's picture of the panel.
+DICTIONARY_BVH = os.environ.get("GESTUREGEN_SCREENSHOT_DICTIONARY", "")
 
 
 def install():
@@ -52,9 +55,24 @@ def prepare():
     settings = bpy.context.scene.gesturegen
     settings.audio_path = "//speech/talk.wav"
     settings.transcript_path = "//speech/talk.TextGrid"
+    if DICTIONARY_BVH:
+        fill_dictionary(settings)
     area.spaces.active.show_region_ui = True
     area.spaces.active.shading.type = "SOLID"
     return window, area
+
+
+def fill_dictionary(settings):
+    from gesturegen_blender import dictionary_store, native
+
+    gesturegen = native.module()
+    dictionary = gesturegen.GestureDictionary()
+    dictionary.add("goodbye", DICTIONARY_BVH, frames=(20, 100), stroke=45)
+    dictionary.add("over there", DICTIONARY_BVH, hand="either")
+    dictionary_store.from_dictionary(settings.dictionary, dictionary)
+    settings.dictionary_index = 0
+    settings.gesture_phrase = "enormous"
+    settings.gesture_first, settings.gesture_last, settings.gesture_stroke = 1, 40, 22
 
 
 def frame_character():

@@ -138,6 +138,8 @@ class GESTUREGEN_PT_dictionary(bpy.types.Panel):
     bl_parent_id = "GESTUREGEN_PT_gesture"
 
     def draw(self, context):
+        # The main panel's rules at the sidebar's default width: a text or choice field's label on
+        # its own line above it, one button a line (side by side they are cut to "Preview …").
         layout = self.layout
         settings = context.scene.gesturegen
         layout.prop(settings, "use_dictionary")
@@ -145,17 +147,19 @@ class GESTUREGEN_PT_dictionary(bpy.types.Panel):
         if 0 <= settings.dictionary_index < len(settings.dictionary):
             entry = settings.dictionary[settings.dictionary_index]
             column = layout.column(align=True)
-            for name in ("phrase", "hand", "strength", "offset", "threshold"):
+            _labelled(column, entry, ("phrase", "hand"))
+            for name in ("strength", "offset", "threshold"):
                 column.prop(entry, name)
-            row = column.row(align=True)
-            preview = row.operator("gesturegen.dictionary_preview", icon="PLAY")
+            preview = column.operator("gesturegen.dictionary_preview", icon="PLAY")
             preview.bonemap = bonemap_choice(settings)
-            row.operator("gesturegen.dictionary_remove_gesture", icon="REMOVE")
+            column.operator("gesturegen.dictionary_remove_gesture", icon="REMOVE")
         box = layout.box()
-        box.label(text="New gesture from the armature", icon="ARMATURE_DATA")
+        box.label(text="New gesture", icon="ARMATURE_DATA")
         column = box.column(align=True)
-        for name in ("gesture_phrase", "gesture_first", "gesture_last", "gesture_stroke", "gesture_hand"):
+        _labelled(column, settings, ("gesture_phrase",))
+        for name in ("gesture_first", "gesture_last", "gesture_stroke"):
             column.prop(settings, name)
+        _labelled(column, settings, ("gesture_hand",))
         op = box.operator("gesturegen.dictionary_add_gesture", icon="ADD")
         op.phrase = settings.gesture_phrase
         op.frame_first = settings.gesture_first
@@ -163,6 +167,13 @@ class GESTUREGEN_PT_dictionary(bpy.types.Panel):
         op.stroke_frame = settings.gesture_stroke
         op.hand = settings.gesture_hand
         op.bonemap = bonemap_choice(settings)
-        row = layout.row(align=True)
-        row.operator("gesturegen.dictionary_save", icon="EXPORT")
-        row.operator("gesturegen.dictionary_load", icon="IMPORT")
+        column = layout.column(align=True)
+        column.operator("gesturegen.dictionary_save", icon="EXPORT")
+        column.operator("gesturegen.dictionary_load", icon="IMPORT")
+
+
+def _labelled(column, owner, names):
+    """Each field with its label on the line above it."""
+    for name in names:
+        column.label(text=owner.bl_rna.properties[name].name)
+        column.prop(owner, name, text="")

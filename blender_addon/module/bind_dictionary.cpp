@@ -37,12 +37,6 @@ nlohmann::json json_of(const py::handle& object) {
 }
 py::object python_of(const nlohmann::json& value) { return py::module_::import("json").attr("loads")(value.dump()); }
 
-GestureHand hand_of(const std::string& name) {
-  for (const GestureHand hand : {GestureHand::Both, GestureHand::Left, GestureHand::Right, GestureHand::Either})
-    if (name == hand_name(hand)) return hand;
-  throw InputError("hand", "", "is '" + name + "'; it must be 'both', 'left', 'right' or 'either'");
-}
-
 size_t index_of(const GestureDictionary& dictionary, long index) {
   if (index < 0) index += long(dictionary.entries.size());
   if (index < 0 || size_t(index) >= dictionary.entries.size())
@@ -117,7 +111,7 @@ void bind_dictionary(py::module_& m) {
             entry.phrase = phrase;
             entry.dir_vecs = std::move(got.dir_vecs);
             entry.stroke = got.stroke;
-            entry.hand = hand_of(hand);
+            entry.hand = parse_hand_name(hand, "hand");
             entry.strength = strength;
             entry.offset = offset;
             entry.threshold = threshold;
@@ -140,7 +134,7 @@ void bind_dictionary(py::module_& m) {
              std::optional<bool> enabled) {
             DictionaryEntry entry = d.entries[index_of(d, index)];
             if (phrase) entry.phrase = *phrase;
-            if (hand) entry.hand = hand_of(*hand);
+            if (hand) entry.hand = parse_hand_name(*hand, "hand");
             if (strength) entry.strength = *strength;
             if (offset) entry.offset = *offset;
             if (!threshold.is(py::ellipsis())) {

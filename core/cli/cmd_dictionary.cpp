@@ -15,12 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-GestureHand parse_hand(const std::string& text) {
-  for (const GestureHand hand : {GestureHand::Both, GestureHand::Left, GestureHand::Right, GestureHand::Either})
-    if (text == hand_name(hand)) return hand;
-  throw InputError("--hand", "", "is \"" + text + "\"; it must be both, left, right or either");
-}
-
 size_t entry_index(const GestureDictionary& dictionary, int index, const std::string& path) {
   if (index < 0 || size_t(index) >= dictionary.entries.size())
     throw InputError(path, "entries[" + std::to_string(index) + "]",
@@ -74,7 +68,7 @@ void add_add(CLI::App& parent) {
     entry.phrase = options->phrase;
     entry.dir_vecs = std::move(motion.dir_vecs);
     entry.stroke = motion.stroke;
-    entry.hand = parse_hand(options->hand);
+    entry.hand = parse_hand_name(options->hand, "--hand");
     if (options->strength) entry.strength = *options->strength;
     if (options->offset) entry.offset = *options->offset;
     entry.threshold = options->threshold;

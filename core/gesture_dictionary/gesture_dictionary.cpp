@@ -57,6 +57,12 @@ DictionaryEntry parse_entry(const json& object, const std::string& source, const
 
 std::string hand_name(GestureHand hand) { return hand_names().name(hand); }
 
+GestureHand parse_hand_name(const std::string& text, const std::string& who) {
+  for (const auto& [hand, name] : hand_names().entries)
+    if (text == name) return hand;
+  throw InputError(who, "", "is \"" + text + "\"; it must be " + hand_names().list());
+}
+
 void check_entry(const DictionaryEntry& entry, const std::string& source, const std::string& field) {
   if (phrase_words(entry.phrase).empty())
     throw InputError(source, field_of(field, "phrase"),

@@ -34,6 +34,9 @@ constexpr float kDefaultSimilarityThreshold = 0.6f;
 // that arm is busy with another entry and the other is free, the mirror image on the other arm.
 enum class GestureHand { Both, Left, Right, Either };
 std::string hand_name(GestureHand hand);  // "both", "left", "right", "either"
+// The hand a name names (the file's names, above); InputError(who, "", "is \"x\"; it must be both,
+// left, right or either") for any other text.
+GestureHand parse_hand_name(const std::string& text, const std::string& who);
 
 struct DictionaryEntry {
   std::string phrase;     // as the user wrote it; matched by phrase_words (phrase_matching.h)

@@ -1,8 +1,13 @@
 # libgesture_core: everything that needs no libtorch (skeleton, audio, text, data, metrics).
 # Sources are picked up per concern folder, so adding a file needs no edit here.
 file(GLOB GESTURE_CORE_SOURCES CONFIGURE_DEPENDS
-  common/*.cpp skeleton/*.cpp gesture_memory/*.cpp gesture_dictionary/*.cpp audio/*.cpp text/*.cpp speech/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
-add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES} networks/networks_library.cpp)
+  common/*.cpp skeleton/*.cpp gesture_memory/*.cpp gesture_dictionary/*.cpp runtime/*.cpp audio/*.cpp text/*.cpp speech/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
+# The torch-free files of the model folders: the model config and what a model file holds
+# (core/runtime reads them without libtorch; the fuzz targets too).
+set(GESTURE_MODEL_FORMAT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model/model_config.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/minilm_config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/model_files/safetensors_layout.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model_files/checkpoint_metadata.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/model_files/minilm_file_metadata.cpp)
+add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES} ${GESTURE_MODEL_FORMAT_SOURCES} networks/networks_library.cpp)
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -19,6 +24,7 @@ gesturegen_warnings(gesture_core)
 # (≈20 s per translation unit), so it gets a precompiled header.
 file(GLOB GESTURE_MODEL_SOURCES CONFIGURE_DEPENDS
   model/*.cpp model_files/*.cpp model_inputs/*.cpp train/*.cpp generate/*.cpp evaluate/*.cpp bench/*.cpp)
+list(REMOVE_ITEM GESTURE_MODEL_SOURCES ${GESTURE_MODEL_FORMAT_SOURCES})
 if(GESTUREGEN_WITH_TORCH AND GESTURE_MODEL_SOURCES)
   add_library(gesture_model STATIC ${GESTURE_MODEL_SOURCES})
   target_link_libraries(gesture_model PUBLIC gesture_core PRIVATE ${TORCH_LIBRARIES} ${GLOO_LIBRARY})

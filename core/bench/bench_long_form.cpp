@@ -8,6 +8,7 @@
 #include "core/generate/clip_generation.h"
 #include "core/generate/long_form_generation.h"
 #include "core/model_files/checkpoint.h"
+#include "core/runtime/runtime_long_form.h"
 
 namespace gesturegen {
 
@@ -18,12 +19,15 @@ namespace gesturegen {
 // numbers are for speech with a timed transcript (speech_transcript: the words a user's
 // transcript gives the dictionary); `without_transcript` repeats them for audio alone. The two
 // schedules are timed in alternation (paired_seconds_per_call): sequential_s and batched_s are
-// medians per call, speedup the median of the rounds' ratios.
+// medians per call, speedup the median of the rounds' ratios. `runtime` times the torch-free
+// runtime's batched schedule in alternation with libtorch's (libtorch_over_runtime: the median
+// ratio, above 1 when the runtime is faster) and gives its largest difference from libtorch's clip.
 nlohmann::json bench_long_form(const BenchOptions& options) {
   constexpr double kSpeechSeconds = 60.0;
   const std::filesystem::path model = options.model.empty() ? default_model_path() : options.model;
   LoadedCheckpoint loaded = load_checkpoint(model);
   const TextFeaturiser& featuriser = text_featuriser_for(loaded.network);
+  const auto runtime_model = runtime::RuntimeModel::read(model);
   // Both schedules on one input; with a transcript (what a user gives the dictionary) and without.
   auto compare = [&](const GenerationInput& input, const std::string& what) {
     PoseSequence sequential, batched;
@@ -39,9 +43,24 @@ nlohmann::json bench_long_form(const BenchOptions& options) {
                      " s, batched " + std::to_string(timing.b_s) + " s (" + std::to_string(timing.ratio) + "× over " +
                      std::to_string(timing.rounds) + " rounds), " +
                      (identical ? "identical" : "NOT identical") + " (max difference " + std::to_string(max_difference) + ")");
+    // The torch-free runtime's batched schedule on the same model file and input, timed in
+    // alternation with libtorch's.
+    PoseSequence on_runtime;
+    const PairedSeconds runtime_timing = paired_seconds_per_call(
+        [&] { batched = generate_gestures(loaded.network, input, featuriser, UnitSchedule::Batched); },
+        [&] { on_runtime = runtime::generate_gestures(*runtime_model, input.samples, input.words, featuriser); },
+        options.min_seconds);
+    const double runtime_difference =
+        on_runtime.rows() == batched.rows() ? double((on_runtime - batched).cwiseAbs().maxCoeff()) : -1.0;
+    say(options, "long form, 60 s of speech " + what + " on the runtime: " + std::to_string(runtime_timing.b_s) +
+                     " s beside libtorch's " + std::to_string(runtime_timing.a_s) + " s (max difference " +
+                     std::to_string(runtime_difference) + ")");
     return nlohmann::json{{"sequential_s", timing.a_s}, {"batched_s", timing.b_s}, {"speedup", timing.ratio},
                           {"rounds", timing.rounds}, {"identical", identical},
-                          {"bitwise", bitwise}, {"max_abs_difference", max_difference}, {"frames", batched.rows()}};
+                          {"bitwise", bitwise}, {"max_abs_difference", max_difference}, {"frames", batched.rows()},
+                          {"runtime", {{"runtime_s", runtime_timing.b_s}, {"libtorch_batched_s", runtime_timing.a_s},
+                                       {"libtorch_over_runtime", runtime_timing.ratio}, {"rounds", runtime_timing.rounds},
+                                       {"max_abs_difference", runtime_difference}}}};
   };
   GenerationInput input;
   input.samples = speech_like_signal(kSpeechSeconds).samples;

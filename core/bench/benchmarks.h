@@ -4,7 +4,8 @@
 //   gemm            a square float GEMM's GFLOP/s: what this machine's BLAS can do
 //   segments_per_s  each backbone's preset (UNet, AST, Mixed; dynamic memory) generating
 //                   34-frame segments at batch 1 and 64, beside the generator's FLOPs per
-//                   segment and the GFLOP/s it achieves (flop_counter.h)
+//                   segment and the GFLOP/s it achieves (flop_counter.h); the same on the
+//                   torch-free runtime (runtime_segments_per_s, runtime_gflop_per_s)
 //   startup         a torch-free subcommand's start-up (`gesturegen metrics`, `--help`: process
 //                   start to exit) beside the time a fresh process takes to open the networks
 //                   library, i.e. to load libtorch (core/networks/networks_library.h)

@@ -5,63 +5,74 @@
 
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
-#include "core/generate/gesture_memory_generation.h"
 #include "core/gesture_dictionary/dictionary_compositing.h"
 #include "core/gesture_dictionary/dictionary_playback.h"
 #include "core/gesture_dictionary/phrase_matching.h"
-#include "core/generate/long_form_generation.h"
-#include "core/model/compute_device.h"
-#include "core/model_files/checkpoint.h"
 #include "core/model_inputs/text_featuriser_choice.h"
+#include "core/runtime/generation_units.h"
+#include "core/runtime/runtime_long_form.h"
 
 namespace gesturegen {
 
+namespace {
+
+// Generation runs on the torch-free runtime, on the CPU: "cpu" is the one device it takes.
+void check_generation_device(const std::string& device) {
+  if (device != "cpu")
+    throw InputError("--device", "",
+                     "is '" + device + "'; generation runs on the CPU (gesturegen's torch-free runtime), so cpu is the "
+                     "one choice here (train, evaluate and bench take cuda)");
+}
+
+}  // namespace
+
 class GenerationModel {
  public:
-  GenerationModel(std::filesystem::path path, const std::string& device)
-      : path_(std::move(path)), network_(load_checkpoint(path_, compute_device(device)).network) {
-    const ModelConfig& config = network_->config();
+  GenerationModel(std::filesystem::path path, const std::string& device) : path_(std::move(path)) {
+    check_generation_device(device);
+    model_ = runtime::RuntimeModel::read(path_);
+    const ModelConfig& config = model_->config();
     // A model that reads no text feature needs no featuriser's weights.
     featuriser_ = text_featuriser_for(reads_text_features(config) ? config.text_features : TextFeatures::Hashed,
                                       path_.string());
   }
 
   Clip generate(const Speech& speech, const GenerationSettings& settings) {
-    const bool gesture_memory = bool(network_->gesture_memory());
+    const GestureMemoryEntries* gesture_memory = model_->gesture_memory();
     if (!(settings.memory_strength >= 0.f && settings.memory_strength <= 1.f))
       throw InputError("arguments", "memory_strength", "is " + std::to_string(settings.memory_strength) + "; it must be from 0 to 1");
     if (!gesture_memory && settings.memory_strength != 1.f)
       throw InputError("arguments", "memory_strength",
-                       "is given, but model " + path_.string() + " (config " + network_->config().name +
+                       "is given, but model " + path_.string() + " (config " + model_->config().name +
                            ") has no gesture memory to follow");
-    GenerationInput input;
-    input.memory_strength = settings.memory_strength;
-    input.samples = speech.audio.samples;
-    input.words = speech.words;
+    const std::vector<float>& samples = speech.audio.samples;
+    const Transcript& words = speech.words;
     Clip clip;
     nlohmann::json followed;
     std::optional<DictionaryPlan> dictionary;
+    runtime::GestureMemoryInput memory;
+    memory.strength = settings.memory_strength;
     {
       const std::lock_guard<std::mutex> one_at_a_time(mutex_);
       if (settings.dictionary)
-        dictionary = plan_dictionary(*settings.dictionary, input.words, generated_frame_count(input.samples.size()),
+        dictionary = plan_dictionary(*settings.dictionary, words, generated_frame_count(samples.size()),
                                      similar_phrase_features());
       if (gesture_memory) {
         // Retrieved once: the track follows these entries and the provenance names them.
-        std::vector<SpokenGesture> gestures = retrieve_spoken_gestures(network_, input, *featuriser_);
+        std::vector<SpokenGesture> gestures = gesture_memory->retrieve(spoken_words_of(samples.size(), words), *featuriser_);
         // The user's entries win: a word spoken where one plays follows no learned gesture.
         if (dictionary)
           for (SpokenGesture& g : gestures)
             for (const PlayedEntry& p : dictionary->schedule.played)
               if (g.word.onset >= p.start && g.word.onset < p.end) g.entries.clear();
-        input.gesture_entries.emplace();
+        memory.entries.emplace();
         for (const SpokenGesture& g : gestures) {
-          auto& list = input.gesture_entries->emplace_back();
+          auto& list = memory.entries->emplace_back();
           for (const RetrievedEntry& e : g.entries) list.push_back(e.entry);
         }
-        followed = followed_gestures_json(network_, gestures);
+        followed = gesture_memory->followed_json(gestures);
       }
-      clip.dir_vecs = generate_gestures(network_, input, *featuriser_);
+      clip.dir_vecs = runtime::generate_gestures(*model_, samples, words, *featuriser_, memory);
     }
     if (dictionary) play_entries(clip.dir_vecs, *settings.dictionary, dictionary->schedule);
     clip.fps = 15.0;
@@ -69,7 +80,7 @@ class GenerationModel {
     if (!speech.words.empty()) clip.transcript = speech.words;
     clip.provenance = provenance(speech);
     if (gesture_memory)
-      clip.provenance["gesture_memory"] = {{"strength", input.memory_strength}, {"followed", std::move(followed)}};
+      clip.provenance["gesture_memory"] = {{"strength", memory.strength}, {"followed", std::move(followed)}};
     if (dictionary) clip.provenance["gesture_dictionary"] = dictionary_report_json(*settings.dictionary, *dictionary);
     return clip;
   }
@@ -85,7 +96,7 @@ class GenerationModel {
   }
 
   nlohmann::json provenance(const Speech& speech) const {
-    const ModelConfig& config = network_->config();
+    const ModelConfig& config = model_->config();
     nlohmann::json provenance = {{"model", path_.string()},
                                  {"config", config.name},
                                  {"family", to_string(config.family)},
@@ -101,10 +112,10 @@ class GenerationModel {
   }
 
   std::filesystem::path path_;
-  GestureNetwork network_;
+  std::shared_ptr<const runtime::RuntimeModel> model_;
   std::shared_ptr<const TextFeaturiser> featuriser_;
   std::optional<PhraseFeatures> phrase_features_;
-  std::mutex mutex_;  // a network's forward pass is not to be shared between threads
+  std::mutex mutex_;  // calls take turns (the featurisers' caches, the dictionary's phrase features)
 };
 
 std::filesystem::path default_model_path() {

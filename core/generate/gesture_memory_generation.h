@@ -1,8 +1,6 @@
 #pragma once
-// The gesture memory at generation (docs/model.md "The gesture memory"): each spoken word of the
-// speech, keyed by the model's featuriser in its phrase, takes its nearest entry of the model's
-// gesture memory, and the entries' motion is laid on a track at the words' onsets
-// (core/gesture_memory/gesture_track.h) that the decoder follows.
+// The gesture memory at generation for a libtorch network (training's evaluation; the rules
+// and the work: core/runtime/gesture_memory_entries.h, which the runtime's generation uses).
 #include <cstdint>
 #include <vector>
 
@@ -10,21 +8,17 @@
 #include <torch/torch.h>
 
 #include "core/generate/long_form_generation.h"
-#include "core/gesture_memory/gesture_retrieval.h"
-#include "core/gesture_memory/spoken_words.h"
+#include "core/runtime/gesture_memory_entries.h"
 
 namespace gesturegen {
-
-struct SpokenGesture {
-  SpokenWord word;                       // frames at 15 fps from the speech's start
-  std::vector<RetrievedEntry> entries;   // the top_k entries followed, nearest first; none below
-                                         // gesture_memory.min_similarity
-};
 
 // The spoken words of `input` as generation cuts them (the frames its units cover).
 std::vector<SpokenWord> spoken_words_of(const GenerationInput& input);
 
-// Each spoken word with its top_k nearest entries. The network must have a gesture memory.
+// The network's entries as the runtime reads them. The network must have a gesture memory.
+GestureMemoryEntries gesture_memory_entries(GestureNetwork& network);
+
+// Each spoken word with its top_k nearest entries.
 std::vector<SpokenGesture> retrieve_spoken_gestures(GestureNetwork& network, const GenerationInput& input,
                                                     const TextFeaturiser& featuriser);
 
@@ -34,8 +28,7 @@ std::vector<SpokenGesture> retrieve_spoken_gestures(GestureNetwork& network, con
 torch::Tensor generation_gesture_track(GestureNetwork& network, const GenerationInput& input,
                                        const TextFeaturiser& featuriser, int frames);
 
-// What a clip's provenance says was followed: [{"word", "frame" (its onset), "entries":
-// [{"similarity", "from_clip", "from_word", "from_frame"}]}] for every word that took entries.
+// What a clip's provenance says was followed (GestureMemoryEntries::followed_json).
 nlohmann::json followed_gestures_json(GestureNetwork& network, const std::vector<SpokenGesture>& gestures);
 
 }  // namespace gesturegen

@@ -19,37 +19,6 @@
 
 namespace gesturegen {
 
-int generated_frame_count(size_t sample_count) {
-  const double seconds = double(sample_count) / kModelSampleRate;
-  return std::max(1, int(std::ceil(seconds * 15.0 - 1e-9)));
-}
-
-int unit_count(int frames) {
-  if (frames <= kSegmentFrames) return 1;
-  return 1 + int(std::ceil(double(frames - kSegmentFrames) / kGenerationStride));
-}
-
-float cross_fade_weight(int overlap_frame) {
-  const float x = float(overlap_frame + 1) / float(kCrossFadeFrames + 1);
-  return x * x * (3.f - 2.f * x);
-}
-
-PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames) {
-  PoseSequence out = PoseSequence::Zero(frames, ted10::kPoseDims);
-  for (size_t u = 0; u < units.size(); ++u) {
-    const int start = int(u) * kGenerationStride;
-    for (int f = 0; f < kSegmentFrames && start + f < frames; ++f) {
-      if (u > 0 && f < kCrossFadeFrames) {
-        const float w = cross_fade_weight(f);
-        out.row(start + f) = (1.f - w) * out.row(start + f) + w * units[u].row(f);
-      } else {
-        out.row(start + f) = units[u].row(f);
-      }
-    }
-  }
-  return out;
-}
-
 const TextFeaturiser& text_featuriser_for(const GestureNetwork& network) {
   const ModelConfig& config = network->config();
   // The featurisers are shared and kept for the whole process (text_featuriser_choice.h).
@@ -87,40 +56,7 @@ SegmentInputs all_unit_inputs(const std::vector<float>& samples, const LogMelSpe
   return in;
 }
 
-// How an input is cut into units: frame counts, and each unit's 34 words (one per frame).
-struct UnitPlan {
-  int frames = 0, units = 0;
-  int covered_frames = 0;  // what the units reach, past the end of the speech for the last one
-  std::vector<std::vector<std::string>> words;
-};
-
-UnitPlan plan_units(const GenerationInput& input) {
-  if (input.samples.empty()) throw InputError("audio", "", "is empty: there is no speech to gesture to");
-  UnitPlan plan;
-  plan.frames = generated_frame_count(input.samples.size());
-  plan.units = unit_count(plan.frames);
-  plan.covered_frames = (plan.units - 1) * kGenerationStride + kSegmentFrames;
-  const std::vector<std::string> words = words_per_frame(input.words, plan.covered_frames);
-  plan.words.resize(size_t(plan.units));
-  for (int u = 0; u < plan.units; ++u)
-    plan.words[size_t(u)].assign(words.begin() + u * kGenerationStride, words.begin() + u * kGenerationStride + kSegmentFrames);
-  return plan;
-}
-
-// Each unit's text feature (zeros for a network that reads none). Batched: every unit at once;
-// sequential: unit by unit at batch 1, as a lone unit is featurised.
-std::vector<TextFeature> unit_text_features(const ModelConfig& config, const TextFeaturiser& featuriser,
-                                            const UnitPlan& plan, bool batched) {
-  if (reads_text_features(config) && to_string(config.text_features) != featuriser.name())
-    throw InputError("model", "text_features",
-                     "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
-                         featuriser.name() + "\" features");
-  std::vector<TextFeature> features(size_t(plan.units), TextFeature{});
-  if (!reads_text_features(config)) return features;
-  if (batched) return featuriser.featurise_all(plan.words);
-  for (int u = 0; u < plan.units; ++u) features[size_t(u)] = featuriser.featurise(plan.words[size_t(u)]);
-  return features;
-}
+UnitPlan plan_units(const GenerationInput& input) { return plan_units(input.samples.size(), input.words); }
 
 // Gives `in` the memory ablation's rows when `input` has them (a row per unit, checked).
 void attach_memory_override(SegmentInputs& in, const GenerationInput& input, int64_t units) {
@@ -185,8 +121,7 @@ PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& i
   // Pad the audio with silence to cover the last unit's window, so every unit's mel slice is
   // real spectrogram (the dataset builder pads past a clip's end by mirroring; silence is the
   // honest answer for speech that has ended).
-  std::vector<float> samples = input.samples;
-  samples.resize(std::max(samples.size(), size_t(std::ceil(covered_frames / 15.0 * kModelSampleRate))), 0.f);
+  const std::vector<float> samples = samples_covering(input.samples, plan);
   const LogMelSpectrogram clip_mel = log_mel(samples);
   const std::vector<std::vector<std::string>>& unit_words = plan.words;
 

@@ -32,14 +32,13 @@
 #include <vector>
 
 #include "core/model/gesture_network.h"
+#include "core/runtime/generation_units.h"
 #include "core/skeleton/pose_sequence.h"
 #include "core/text/text_featuriser.h"
 #include "core/text/timed_word.h"
 
 namespace gesturegen {
 
-constexpr int kGenerationStride = 30;   // frames between unit starts
-constexpr int kCrossFadeFrames = 4;     // = l_seed
 constexpr float kScheduleTolerance = 1e-5f;  // largest |batched − sequential| of a unit dir-vec
 
 enum class UnitSchedule { Batched, Sequential };
@@ -59,12 +58,6 @@ struct GenerationInput {
   float memory_strength = 1.f;
 };
 
-// Units of 34 frames at stride 30 that cover `frames` frames: the last one reaches the final frame.
-int unit_count(int frames);
-
-// Frames generated for `sample_count` samples at 16 kHz: ceil(duration · 15), at least 1.
-int generated_frame_count(size_t sample_count);
-
 // The text featuriser whose features `network` reads (its dictionary's queries): the one place
 // generation and long-form evaluation get it from. The config's "text_features"
 // (core/model_inputs/text_featuriser_choice.h); hashed for a network that reads none. Throws InputError
@@ -82,10 +75,5 @@ DictionaryLookup read_unit_memory(GestureNetwork& network, const GenerationInput
 PoseSequence generate_gestures(GestureNetwork& network, const GenerationInput& input,
                                const TextFeaturiser& featuriser, UnitSchedule schedule = UnitSchedule::Batched);
 
-// The join rule on its own, in the model's mean-subtracted space: units (each 34 × 27) placed at
-// stride 30 with the 4-frame smoothstep cross-fade; the result has `frames` rows.
-PoseSequence blend_units(const std::vector<PoseSequence>& units, int frames);
-// The new unit's weight in overlap frame j = 0..kCrossFadeFrames − 1.
-float cross_fade_weight(int overlap_frame);
 
 }  // namespace gesturegen

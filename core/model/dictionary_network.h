@@ -39,14 +39,11 @@
 #include <torch/torch.h>
 
 #include "core/model/dictionary_index.h"
+#include "core/model/dictionary_slots.h"
 #include "core/model/model_config.h"
 
 namespace gesturegen {
 
-// slot_clip values besides a clip index: a slot never written, and one written before model
-// files recorded who wrote a slot (such a file loads with every slot marked so: all may answer).
-constexpr int64_t kNeverWritten = -1;
-constexpr int64_t kUnknownWriter = -2;
 
 struct DictionaryLookup {
   torch::Tensor query;         // B × d, unit rows, carries the query encoder's gradient

@@ -11,29 +11,16 @@
 // Inference only: no dropout, no pooler (sentence-transformers does not use BERT's pooler).
 // Parameters carry the Hugging Face names (embeddings.word_embeddings.weight,
 // encoder.layer.3.attention.self.query.bias, …), so weights load by name
-// (core/model_files/minilm_file.h). Device-agnostic: move it with ->to(device).
+// (core/model_files/minilm_file.h). The runtime runs the same pass without libtorch
+// (core/runtime/minilm_encoder.h). Device-agnostic: move it with ->to(device).
 #include <cstdint>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
+#include "core/model/minilm_config.h"
+
 namespace gesturegen {
-
-struct MiniLmConfig {
-  int64_t vocab_size = 30522;
-  int64_t hidden = 384;
-  int64_t layers = 6;
-  int64_t heads = 12;
-  int64_t intermediate = 1536;
-  int64_t max_positions = 512;
-  int64_t type_vocab = 2;
-  double layer_norm_eps = 1e-12;
-
-  // From the model's config.json (hidden_size, num_hidden_layers, …); refuses an activation,
-  // position embedding or model type the forward pass does not implement.
-  static MiniLmConfig from_json(const nlohmann::json& config, const std::string& source);
-};
 
 class MiniLmEncoderImpl : public torch::nn::Module {
  public:

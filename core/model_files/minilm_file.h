@@ -7,23 +7,21 @@
 //   max_input_chars_per_word, config (config.json), tokenizer_config (tokenizer_config.json),
 //   vocab (vocab.txt).
 // Loading is pure data (no pickle, no Python, no code from the file). float16 weights are
-// widened to float32: the encoder always computes in float32.
+// widened to float32: the encoder always computes in float32. What the file says besides its
+// weights is read and checked torch-free (minilm_file_metadata.h), once for this libtorch
+// loader and the runtime's (core/runtime/minilm_file.h).
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "core/model/minilm_encoder.h"
 #include "core/model/minilm_text_featuriser.h"
-#include "core/text/wordpiece_tokenizer.h"
+#include "core/model_files/minilm_file_metadata.h"
 
 namespace gesturegen {
 
-constexpr const char* kTextEncoderFormat = "gesturegen-text-encoder";
-
-struct MiniLmFile {
-  MiniLmEncoder encoder{nullptr};                      // CPU, float32, eval mode
-  std::shared_ptr<const WordPieceTokenizer> tokenizer;
-  std::string model, licence, source, dtype;           // from the metadata
+struct MiniLmFile : MiniLmFileMetadata {
+  MiniLmEncoder encoder{nullptr};  // CPU, float32, eval mode
   std::filesystem::path path;
 };
 

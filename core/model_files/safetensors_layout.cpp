@@ -37,6 +37,12 @@ bool whole_number(const nlohmann::json& value, uint64_t& out) {
 
 }  // namespace
 
+std::string shape_text(const std::vector<int64_t>& shape) {
+  std::string text = "[";
+  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
 int safetensors_element_bytes(const std::string& dtype) {
   for (const auto& d : kDTypes)
     if (dtype == d.name) return d.bytes;

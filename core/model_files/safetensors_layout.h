@@ -25,6 +25,9 @@ struct SafetensorsLayout {
   uint64_t data_offset = 0;  // where the data section starts in the file: 8 + header length
 };
 
+// "[2, 3, 4]": a tensor's shape in messages (the weight readers name what they found and needed).
+std::string shape_text(const std::vector<int64_t>& shape);
+
 // Bytes per element of a dtype name, or 0 for a dtype this reader does not know.
 int safetensors_element_bytes(const std::string& dtype);
 

@@ -2,8 +2,10 @@
 // Text features X ∈ R^384 for a segment's words (the dictionary network's query input).
 // Two featurisers fill this one interface, picked by the model config's "text_features"
 // (model_config.h; core/model_inputs/text_featuriser_choice.h makes them):
-//   "minilm"  the paper's sentence encoder, all-MiniLM-L6-v2 run in libtorch
-//             (core/model/minilm_text_featuriser.h): words of like meaning give nearby vectors;
+//   "minilm"  the paper's sentence encoder, all-MiniLM-L6-v2 (sentence_encoder_featuriser.h
+//             holds its rules; libtorch runs it in core/model/minilm_text_featuriser.h, the
+//             torch-free runtime in core/runtime/minilm_text_featuriser.h): words of like
+//             meaning give nearby vectors;
 //   "hashed"  below: words and word bigrams hashed into 384 signed buckets and L2-normalised;
 //             deterministic, needs no download; the same words give the same vector and
 //             segments sharing words give nearby vectors (cosine grows with the shared words),

@@ -8,19 +8,13 @@ set(GESTUREGEN_FUZZ_TARGETS
   study_spec study_answers wordpiece gesture_dictionary
   CACHE INTERNAL "")
 
-# Torch-free sources of the model library that a target reads through (the library itself
-# needs libtorch, which no fuzz build links).
-set(fuzz_extra_model_config ${PROJECT_SOURCE_DIR}/core/model/model_config.cpp)
-set(fuzz_extra_checkpoint ${PROJECT_SOURCE_DIR}/core/model/model_config.cpp
-    ${PROJECT_SOURCE_DIR}/core/model_files/safetensors_layout.cpp ${PROJECT_SOURCE_DIR}/core/model_files/checkpoint_metadata.cpp)
-
 foreach(name IN LISTS GESTUREGEN_FUZZ_TARGETS)
   set(target fuzz_${name})
   if(GESTUREGEN_FUZZ)
-    add_executable(${target} fuzz_${name}.cpp ${fuzz_extra_${name}})
+    add_executable(${target} fuzz_${name}.cpp)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(${target} fuzz_${name}.cpp replay_main.cpp ${fuzz_extra_${name}})
+    add_executable(${target} fuzz_${name}.cpp replay_main.cpp)
   endif()
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
   target_link_libraries(${target} PRIVATE gesture_core gesture_retarget)

@@ -21,6 +21,7 @@ LAYERS = [
     ["core/data", "core/speech", "core/gesture_memory"],  # gesture_memory: the gesture memory's rules, torch-free
     ["core/figure", "core/model", "retarget", "core/gesture_dictionary"],  # gesture_dictionary: the user's entries, torch-free
     ["core/model_files"],   # safetensors, checkpoints, the MiniLM file: what a model file holds
+    ["core/runtime"],       # the torch-free inference runtime: the networks on Eigen, from a model file
     ["core/model_inputs"],  # the text featuriser a model reads, per-frame word features
     ["core/generate", "core/train"],  # the wall: neither includes the other
     ["core/evaluate"],      # long-form evaluation: generates, as a user would, and scores
@@ -32,8 +33,12 @@ LAYERS = [
 SCANNED = ["core", "retarget", "blender_addon/module"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*"((?:core|retarget|blender_addon)/[^"]+)"')
 
-RUNTIME = ["core/gesture_memory", "core/gesture_dictionary", "core/model", "core/model_files", "core/model_inputs", "core/generate"]
+RUNTIME = ["core/gesture_memory", "core/gesture_dictionary", "core/model", "core/model_files", "core/runtime", "core/model_inputs",
+           "core/generate"]
 TRAINING = ["core/train", "core/evaluate"]
+# Folders whose every file builds without libtorch (issue #31: generation loads none).
+TORCH_FREE = ["core/runtime"]
+TORCH_INCLUDE = re.compile(r'^\s*#\s*include\s*<(?:torch|ATen|c10)/')
 
 
 def folder_of(path):
@@ -65,6 +70,27 @@ def project_includes(source_dir):
                 if match:
                     found.append((name, number, match.group(1)))
     return found
+
+
+def torch_includers(source_dir, includes):
+    """The project files that include libtorch, directly (<torch/…>, <ATen/…>, <c10/…>) or through
+    project headers that do, each with the chain of includes that reaches it."""
+    chains = {}
+    for top in SCANNED:
+        for file in (source_dir / top).rglob("*"):
+            if file.suffix in (".h", ".cpp") and file.is_file():
+                for line in file.read_text(encoding="utf-8").splitlines():
+                    if TORCH_INCLUDE.match(line):
+                        chains[file.relative_to(source_dir).as_posix()] = [line.strip()]
+                        break
+    changed = True
+    while changed:
+        changed = False
+        for name, _, included in includes:
+            if name not in chains and included in chains:
+                chains[name] = [f'#include "{included}"'] + chains[included]
+                changed = True
+    return chains
 
 
 def layer_violations(includes):
@@ -128,6 +154,14 @@ class IncludeLayers(unittest.TestCase):
         if problems:
             self.fail("the runtime reaches across the wall:\n" + "\n".join(problems))
 
+    def test_the_torch_free_folders_reach_no_libtorch(self):
+        chains = torch_includers(SOURCE_DIR, self.includes)
+        self.assertIn("core/model/minilm_encoder.h", chains)  # the scan finds libtorch where it is
+        problems = [f"{name}: " + " -> ".join(chain) for name, chain in sorted(chains.items())
+                    if folder_of(name) in TORCH_FREE]
+        if problems:
+            self.fail("torch-free folders that include libtorch:\n" + "\n".join(problems))
+
     def test_training_includes_nothing_from_generation_or_evaluation(self):
         problems = crossings(self.includes, ["core/train"], ["core/generate", "core/evaluate"])
         if problems:
@@ -147,10 +181,12 @@ class IncludeLayers(unittest.TestCase):
                ("core/newfolder/thing.cpp", 1, "core/common/input_error.h")]
         problems = layer_violations(bad)
         self.assertEqual(len(problems), len(bad), problems)
+        wall = layer_index()["core/generate"]  # counted, so a layer added below keeps this test true
         self.assertTrue(problems[0].startswith(
-            'core/generate/long_form_generation.cpp:7: #include "core/train/trainer.h": core/generate (layer 7) may include'))
-        self.assertIn("core/train (layer 7) is beside it", problems[0])
-        self.assertIn("core/generate (layer 7) is above it", problems[1])
+            'core/generate/long_form_generation.cpp:7: #include "core/train/trainer.h": '
+            f'core/generate (layer {wall}) may include'))
+        self.assertIn(f"core/train (layer {wall}) is beside it", problems[0])
+        self.assertIn(f"core/generate (layer {wall}) is above it", problems[1])
         self.assertIn("core/newfolder is in no layer", problems[4])
         self.assertEqual(len(crossings(bad, RUNTIME, TRAINING)), 1)
         self.assertEqual(len(crossings(bad, ["core/train"], ["core/generate", "core/evaluate"])), 1)

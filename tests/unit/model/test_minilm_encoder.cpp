@@ -11,26 +11,15 @@
 
 #include "core/common/input_error.h"
 #include "core/model/minilm_encoder.h"
+#include "test_support/minilm_weights.h"
 
 using namespace gesturegen;
 
 namespace {
 
-MiniLmConfig small_config() {
-  MiniLmConfig c;
-  c.vocab_size = 11;
-  c.hidden = 8;
-  c.layers = 2;
-  c.heads = 2;
-  c.intermediate = 12;
-  c.max_positions = 10;
-  c.layer_norm_eps = 1e-12;
-  return c;
-}
-
 MiniLmEncoder random_encoder(uint64_t seed) {
   torch::manual_seed(seed);
-  MiniLmEncoder encoder(small_config());
+  MiniLmEncoder encoder(test::small_minilm_config());
   torch::NoGradGuard no_grad;
   for (auto& p : encoder->named_parameters()) {
     if (p.key().find("LayerNorm.weight") != std::string::npos) {
@@ -160,7 +149,7 @@ TEST(MiniLmEncoder, PaddingTokensChangeNothing) {
 }
 
 TEST(MiniLmEncoder, ParametersCarryTheHuggingFaceNames) {
-  MiniLmEncoder encoder(small_config());
+  MiniLmEncoder encoder(test::small_minilm_config());
   std::set<std::string> names;
   for (const auto& item : encoder->named_parameters()) names.insert(item.key());
   for (const char* name : {"embeddings.word_embeddings.weight", "embeddings.position_embeddings.weight",

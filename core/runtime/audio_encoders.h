@@ -1,0 +1,24 @@
+#pragma once
+// The generator's audio encoders (core/model/audio_encoder.h) for inference: a segment's 70
+// log-Mel frames → one feature per pose frame. UNet (paper Fig. 3), AST (one patch token per pose
+// frame through a transformer) and Mixed (the UNet with a transformer at its bottleneck), read
+// from the model file under the torch modules' names ("generator.audio_encoder.…").
+#include <memory>
+
+#include "core/model/model_config.h"
+#include "core/runtime/sequence_layers.h"
+
+namespace gesturegen::runtime {
+
+class AudioEncoder {
+ public:
+  virtual ~AudioEncoder() = default;
+  // 128 mels × (batch · 70), dB → audio_feature_dims × (batch · 34).
+  virtual Sequences encode(const Sequences& log_mel_db) const = 0;
+};
+
+// `weights` scoped to the encoder ("generator.audio_encoder."). Throws InputError naming the file
+// and tensor for weights that do not fit `config`.
+std::unique_ptr<AudioEncoder> read_audio_encoder(const ModelWeights& weights, const GeneratorConfig& config);
+
+}  // namespace gesturegen::runtime

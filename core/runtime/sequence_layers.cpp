@@ -1,0 +1,172 @@
+#include "core/runtime/sequence_layers.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gesturegen::runtime {
+
+namespace {
+
+// A row-major file array (rows × cols) as a column-major matrix.
+Matrix row_major(const std::vector<float>& values, int64_t rows, int64_t cols) {
+  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), rows, cols);
+}
+
+Vector vector_of(const std::vector<float>& values) { return Eigen::Map<const Vector>(values.data(), Eigen::Index(values.size())); }
+
+Vector bias_or_zero(const ModelWeights& weights, const std::string& name, int64_t out, bool with_bias) {
+  return with_bias ? vector_of(weights.floats(name + ".bias", {out}).values) : Vector::Zero(out);
+}
+
+}  // namespace
+
+Linear Linear::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, bool with_bias) {
+  return {row_major(weights.floats(name + ".weight", {out, in}).values, out, in), bias_or_zero(weights, name, out, with_bias)};
+}
+
+Matrix Linear::operator()(const Matrix& columns) const {
+  Matrix y(weight.rows(), columns.cols());
+  y.noalias() = weight * columns;
+  y.colwise() += bias;
+  return y;
+}
+
+Conv1d Conv1d::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t kernel,
+                    int64_t stride, int64_t padding) {
+  const std::vector<float>& weight = weights.floats(name + ".weight", {out, in, kernel}).values;  // asked first: named first
+  return from_torch(weight, weights.floats(name + ".bias", {out}).values, in, out, kernel, stride, padding);
+}
+
+Conv1d Conv1d::from_torch(const std::vector<float>& w, const std::vector<float>& bias, int64_t in, int64_t out,
+                          int64_t kernel, int64_t stride, int64_t padding) {
+  Conv1d conv;
+  conv.weight.resize(out, kernel * in);
+  for (int64_t o = 0; o < out; ++o)
+    for (int64_t c = 0; c < in; ++c)
+      for (int64_t j = 0; j < kernel; ++j) conv.weight(o, j * in + c) = w[size_t((o * in + c) * kernel + j)];
+  conv.bias = vector_of(bias);
+  conv.kernel = kernel, conv.stride = stride, conv.padding = padding;
+  return conv;
+}
+
+Sequences Conv1d::operator()(const Sequences& x) const {
+  const int64_t in = x.channels(), frames_out = output_frames(x.frames);
+  if (in * kernel != weight.cols()) throw std::logic_error("Conv1d: input channels do not match the weights");
+  Sequences y{Matrix(weight.rows(), x.batch * frames_out), x.batch, frames_out};
+  if (kernel == 1 && stride == 1 && padding == 0) {
+    y.values.noalias() = weight * x.values;
+  } else {
+    // Unfolded input: for each output column, the kernel's input frames stacked tap by tap.
+    Matrix unfolded = Matrix::Zero(kernel * in, x.batch * frames_out);
+    for (int64_t b = 0; b < x.batch; ++b)
+      for (int64_t t = 0; t < frames_out; ++t)
+        for (int64_t j = 0; j < kernel; ++j) {
+          const int64_t source = t * stride - padding + j * dilation;
+          if (source >= 0 && source < x.frames)
+            unfolded.block(j * in, b * frames_out + t, in, 1) = x.values.col(b * x.frames + source);
+        }
+    y.values.noalias() = weight * unfolded;
+  }
+  y.values.colwise() += bias;
+  return y;
+}
+
+ConvTranspose1d ConvTranspose1d::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out,
+                                      int64_t kernel, int64_t stride, int64_t padding) {
+  const std::vector<float>& w = weights.floats(name + ".weight", {in, out, kernel}).values;
+  ConvTranspose1d conv;
+  conv.weight.resize(kernel * out, in);
+  for (int64_t c = 0; c < in; ++c)
+    for (int64_t o = 0; o < out; ++o)
+      for (int64_t j = 0; j < kernel; ++j) conv.weight(j * out + o, c) = w[size_t((c * out + o) * kernel + j)];
+  conv.bias = vector_of(weights.floats(name + ".bias", {out}).values);
+  conv.out_channels = out, conv.kernel = kernel, conv.stride = stride, conv.padding = padding;
+  return conv;
+}
+
+Sequences ConvTranspose1d::operator()(const Sequences& x) const {
+  if (x.channels() != weight.cols()) throw std::logic_error("ConvTranspose1d: input channels do not match the weights");
+  const int64_t frames_out = output_frames(x.frames), out = out_channels;
+  // Every input frame's contribution to each tap, then scattered to the frames they land on.
+  Matrix taps(weight.rows(), x.values.cols());
+  taps.noalias() = weight * x.values;
+  Sequences y{Matrix(out, x.batch * frames_out), x.batch, frames_out};
+  y.values.colwise() = bias;
+  for (int64_t b = 0; b < x.batch; ++b)
+    for (int64_t s = 0; s < x.frames; ++s)
+      for (int64_t j = 0; j < kernel; ++j) {
+        const int64_t t = s * stride - padding + j;
+        if (t >= 0 && t < frames_out) y.values.col(b * frames_out + t) += taps.block(j * out, b * x.frames + s, out, 1);
+      }
+  return y;
+}
+
+BatchNorm BatchNorm::read(const ModelWeights& weights, const std::string& name, int64_t channels) {
+  constexpr double kEps = 1e-5;  // torch::nn::BatchNorm1d's default, which gesturegen trains with
+  const auto& gamma = weights.floats(name + ".weight", {channels}).values;
+  const auto& beta = weights.floats(name + ".bias", {channels}).values;
+  const auto& mean = weights.floats(name + ".running_mean", {channels}).values;
+  const auto& var = weights.floats(name + ".running_var", {channels}).values;
+  BatchNorm norm{Vector(channels), Vector(channels)};
+  for (int64_t c = 0; c < channels; ++c) {
+    const double scale = gamma[size_t(c)] / std::sqrt(double(var[size_t(c)]) + kEps);
+    norm.scale[c] = float(scale);
+    norm.shift[c] = float(beta[size_t(c)] - mean[size_t(c)] * scale);
+  }
+  return norm;
+}
+
+void BatchNorm::apply(Matrix& x) const {
+  x = (x.array().colwise() * scale.array()).colwise() + shift.array();
+}
+
+LayerNorm LayerNorm::read(const ModelWeights& weights, const std::string& name, int64_t dims, double eps) {
+  return {vector_of(weights.floats(name + ".weight", {dims}).values), vector_of(weights.floats(name + ".bias", {dims}).values),
+          eps};
+}
+
+void LayerNorm::apply(Matrix& x) const {
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    auto column = x.col(c);
+    const float mean = column.mean();
+    const float variance = (column.array() - mean).square().mean();
+    const float inverse = float(1.0 / std::sqrt(double(variance) + eps));
+    column = ((column.array() - mean) * inverse * gamma.array() + beta.array()).matrix();
+  }
+}
+
+void leaky_relu(Matrix& x, float negative_slope) {
+  x = x.array().max(x.array() * negative_slope);  // slope < 1: the larger of x and slope · x
+}
+
+void gelu(Matrix& x) {
+  x = x.unaryExpr([](float v) { return 0.5f * v * (1.f + std::erf(v * float(M_SQRT1_2))); });
+}
+
+Sequences resample_frames(const Sequences& x, int64_t frames) {
+  if (x.frames == frames) return x;
+  Sequences y{Matrix(x.channels(), x.batch * frames), x.batch, frames};
+  const float scale = float(x.frames) / float(frames);
+  for (int64_t t = 0; t < frames; ++t) {
+    // torch's source index for align_corners false: centres matched, clamped at the start.
+    const float source = std::max(0.f, scale * (float(t) + 0.5f) - 0.5f);
+    const int64_t first = int64_t(source);
+    const int64_t second = first + (first < x.frames - 1 ? 1 : 0);
+    const float weight = source - float(first);
+    for (int64_t b = 0; b < x.batch; ++b)
+      y.values.col(b * frames + t) =
+          (1.f - weight) * x.values.col(b * x.frames + first) + weight * x.values.col(b * x.frames + second);
+  }
+  return y;
+}
+
+Sequences stack_channels(const Sequences& top, const Sequences& bottom) {
+  if (top.batch != bottom.batch || top.frames != bottom.frames)
+    throw std::logic_error("stack_channels: the sequences differ in batch or length");
+  Sequences y{Matrix(top.channels() + bottom.channels(), top.values.cols()), top.batch, top.frames};
+  y.values.topRows(top.channels()) = top.values;
+  y.values.bottomRows(bottom.channels()) = bottom.values;
+  return y;
+}
+
+}  // namespace gesturegen::runtime

@@ -1,0 +1,124 @@
+#include "core/runtime/word_features.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+#include "core/text/frame_alignment.h"
+
+namespace gesturegen {
+
+namespace {
+
+bool is_pad(const std::string& word) { return word.empty() || word == kPadToken; }
+
+}  // namespace
+
+WordRetrieval word_retrieval_of(const ModelConfig& config) {
+  return {config.generator.word_vocabulary, config.generator.word_retrieval_similarity};
+}
+
+namespace {
+
+// What one featuriser with one retrieval rule gives each word, kept for the process: the
+// vocabulary of a corpus is small (hundreds of words), every batch of every epoch and every
+// unit of a clip asks for the same words again, and a word's feature (its own or the one it
+// retrieves) never changes.
+class WordFeatureTable {
+ public:
+  WordFeatureTable(const TextFeaturiser& featuriser, const WordRetrieval& retrieval)
+      : featuriser_(featuriser), retrieval_(retrieval), known_(retrieval.vocabulary.begin(), retrieval.vocabulary.end()) {
+    if (retrieval_.enabled()) vocabulary_features_ = featuriser_.featurise_all(alone(retrieval_.vocabulary));
+  }
+
+  // Makes sure every word of `words` has its feature (one featurise_all for the new ones).
+  void add(std::vector<std::string> words) {
+    words.erase(std::remove_if(words.begin(), words.end(), [&](const std::string& w) { return feature_.count(w) > 0; }),
+                words.end());
+    if (words.empty()) return;
+    std::sort(words.begin(), words.end());
+    words.erase(std::unique(words.begin(), words.end()), words.end());
+    const std::vector<TextFeature> own = featuriser_.featurise_all(alone(words));
+    for (size_t i = 0; i < words.size(); ++i) feature_.emplace(words[i], chosen(words[i], own[i]));
+  }
+
+  const TextFeature& at(const std::string& word) const { return feature_.at(word); }
+
+ private:
+  static std::vector<std::vector<std::string>> alone(const std::vector<std::string>& words) {
+    std::vector<std::vector<std::string>> out;
+    out.reserve(words.size());
+    for (const auto& word : words) out.push_back({word});
+    return out;
+  }
+
+  // The feature a word is gestured with: its own, or that of the known word it retrieves.
+  TextFeature chosen(const std::string& word, const TextFeature& own) const {
+    if (!retrieval_.enabled() || known_.count(word)) return own;
+    // The features are unit length (or zero), so a dot product is the cosine.
+    double best = -2.0;
+    const TextFeature* nearest = nullptr;
+    for (const TextFeature& candidate : vocabulary_features_) {
+      double cosine = 0.0;
+      for (size_t i = 0; i < candidate.size(); ++i) cosine += double(own[i]) * double(candidate[i]);
+      if (cosine > best) {
+        best = cosine;
+        nearest = &candidate;
+      }
+    }
+    return nearest && best >= retrieval_.min_similarity ? *nearest : own;
+  }
+
+  const TextFeaturiser& featuriser_;
+  const WordRetrieval retrieval_;
+  const std::set<std::string> known_;
+  std::vector<TextFeature> vocabulary_features_;  // in vocabulary order (the first wins a tie)
+  std::map<std::string, TextFeature> feature_;
+};
+
+}  // namespace
+
+std::vector<float> frame_word_feature_values(const TextFeaturiser& featuriser,
+                                             const std::vector<std::vector<std::string>>& frame_words,
+                                             const WordRetrieval& retrieval) {
+  static std::mutex mutex;
+  using Key = std::tuple<const TextFeaturiser*, double, std::vector<std::string>>;
+  static std::map<Key, std::unique_ptr<WordFeatureTable>> tables;
+  const int64_t batch = int64_t(frame_words.size());
+  const int64_t frames = batch ? int64_t(frame_words[0].size()) : 0;
+  std::vector<std::string> words;
+  for (const auto& segment : frame_words) {
+    if (int64_t(segment.size()) != frames)
+      throw std::invalid_argument("frame_word_features: segments of different lengths");
+    for (const auto& word : segment)
+      if (!is_pad(word)) words.push_back(word);
+  }
+  std::vector<float> out(size_t(batch * frames * kTextFeatureDims), 0.f);
+  std::lock_guard<std::mutex> lock(mutex);
+  // A retrieval that is off is one table whatever its vocabulary says.
+  const bool retrieving = retrieval.enabled();
+  Key key{&featuriser, retrieving ? retrieval.min_similarity : 0.0,
+          retrieving ? retrieval.vocabulary : std::vector<std::string>{}};
+  auto found = tables.find(key);
+  if (found == tables.end())
+    found = tables.emplace(key, std::make_unique<WordFeatureTable>(featuriser, retrieving ? retrieval : WordRetrieval{}))
+                .first;
+  WordFeatureTable& table = *found->second;
+  table.add(std::move(words));
+  float* data = out.data();
+  for (int64_t b = 0; b < batch; ++b)
+    for (int64_t t = 0; t < frames; ++t) {
+      const std::string& word = frame_words[size_t(b)][size_t(t)];
+      if (is_pad(word)) continue;
+      const TextFeature& f = table.at(word);
+      std::copy(f.begin(), f.end(), data + (b * frames + t) * kTextFeatureDims);
+    }
+  return out;
+}
+
+}  // namespace gesturegen

@@ -6,9 +6,5 @@ set_target_properties(gesturegen_python PROPERTIES
   OUTPUT_NAME gesturegen
   LIBRARY_OUTPUT_DIRECTORY "${GESTUREGEN_PYTHON_DIR}")
 target_link_libraries(gesturegen_python PRIVATE gesture_core gesture_retarget)
-if(TARGET gesturegen_networks)
-  # load_model() and Model.generate() open libgesturegen_networks.so (and so libtorch) on first
-  # use: `import gesturegen` stays torch-free (core/networks/networks_library.h).
-  target_compile_definitions(gesturegen_python PRIVATE GESTUREGEN_HAVE_MODEL=1)
-  add_dependencies(gesturegen_python gesturegen_networks)
-endif()
+# Generation runs on the torch-free runtime inside gesture_core: the module links no libtorch
+# and opens no networks library (core/networks/networks_library.h is for train, evaluate, bench).

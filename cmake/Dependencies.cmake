@@ -2,6 +2,11 @@
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# The inference runtime's matrix products (core/runtime) go to OpenBLAS through Eigen's BLAS
+# back end (EIGEN_USE_BLAS): it picks its kernels for the CPU it runs on (SSE to AVX-512) and
+# uses every core, where Eigen's own products are compiled for the build's baseline ISA only.
+set(BLA_VENDOR OpenBLAS)
+find_package(BLAS REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -2,20 +2,26 @@
 # Sources are picked up per concern folder, so adding a file needs no edit here.
 file(GLOB GESTURE_CORE_SOURCES CONFIGURE_DEPENDS
   common/*.cpp skeleton/*.cpp gesture_memory/*.cpp gesture_dictionary/*.cpp runtime/*.cpp audio/*.cpp text/*.cpp speech/*.cpp data/*.cpp metrics/*.cpp image/*.cpp figure/*.cpp study/*.cpp)
-# The torch-free files of the model folders: the model config and what a model file holds
-# (core/runtime reads them without libtorch; the fuzz targets too).
-set(GESTURE_MODEL_FORMAT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model/model_config.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/minilm_config.cpp
+# The torch-free files of the model folders, compiled into gesture_core and left out of
+# gesture_model: the model config and what a model file holds (core/runtime reads them, the fuzz
+# targets too), the text featuriser a model reads (on the runtime's MiniLM) and clip generation
+# itself, which runs on core/runtime — so generate, demo, study plan and the Python module's
+# generation load no libtorch.
+set(GESTURE_TORCH_FREE_MODEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model/model_config.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/minilm_config.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model_files/safetensors_layout.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model_files/checkpoint_metadata.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/model_files/minilm_file_metadata.cpp)
-add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES} ${GESTURE_MODEL_FORMAT_SOURCES} networks/networks_library.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/model_files/minilm_file_metadata.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model_inputs/text_featuriser_choice.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/generate/clip_generation.cpp)
+add_library(gesture_core STATIC ${GESTURE_CORE_SOURCES} ${GESTURE_TORCH_FREE_MODEL_SOURCES} networks/networks_library.cpp)
 target_include_directories(gesture_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gesture_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::FFTW3 PkgConfig::ESPEAK_NG PkgConfig::UTF8PROC gesturegen_pocketsphinx fmt::fmt
-          Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
+          Threads::Threads ZLIB::ZLIB OpenEXR::OpenEXR BLAS::BLAS ${CMAKE_DL_LIBS})
 target_compile_definitions(gesture_core PUBLIC
   GESTUREGEN_VERSION="${PROJECT_VERSION}"
   GESTUREGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Eigen's float matrix products call BLAS sgemm (cmake/Dependencies.cmake says why).
+set_property(SOURCE ${GESTURE_CORE_SOURCES} ${GESTURE_TORCH_FREE_MODEL_SOURCES} APPEND PROPERTY COMPILE_DEFINITIONS EIGEN_USE_BLAS)
 set_property(SOURCE speech/speech_model.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   GESTUREGEN_POCKETSPHINX_MODEL_DIR="${POCKETSPHINX_MODEL_DIR}")
 gesturegen_warnings(gesture_core)
@@ -24,7 +30,7 @@ gesturegen_warnings(gesture_core)
 # (≈20 s per translation unit), so it gets a precompiled header.
 file(GLOB GESTURE_MODEL_SOURCES CONFIGURE_DEPENDS
   model/*.cpp model_files/*.cpp model_inputs/*.cpp train/*.cpp generate/*.cpp evaluate/*.cpp bench/*.cpp)
-list(REMOVE_ITEM GESTURE_MODEL_SOURCES ${GESTURE_MODEL_FORMAT_SOURCES})
+list(REMOVE_ITEM GESTURE_MODEL_SOURCES ${GESTURE_TORCH_FREE_MODEL_SOURCES})
 if(GESTUREGEN_WITH_TORCH AND GESTURE_MODEL_SOURCES)
   add_library(gesture_model STATIC ${GESTURE_MODEL_SOURCES})
   target_link_libraries(gesture_model PUBLIC gesture_core PRIVATE ${TORCH_LIBRARIES} ${GLOO_LIBRARY})

@@ -12,7 +12,7 @@ all_venvs_made() {  # each pinned requirements file has its venv, made from that
   done
 }
 
-if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev libgloo-dev libutf8proc-dev libpocketsphinx-dev pocketsphinx-en-us flite >/dev/null 2>&1 \
+if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev libopenblas-dev libgloo-dev libutf8proc-dev libpocketsphinx-dev pocketsphinx-en-us flite >/dev/null 2>&1 \
    || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]] \
    || ! all_venvs_made; then
   scripts/setup.sh

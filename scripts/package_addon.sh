@@ -4,16 +4,15 @@
 # Extensions > Install from Disk..., which reads blender_manifest.toml):
 #   gesturegen_blender/            the add-on (blender_addon/gesturegen_blender: *.py, the manifest)
 #   gesturegen_blender/gesturegen*.so          the compiled module from BUILD_DIR/python
-#   gesturegen_blender/libgesturegen_networks.so the generator (libtorch), which the module opens
-#                                              beside itself on load_model(), when it was built
 #   gesturegen_blender/assets/rigs/default.glb the default character, when it has been made
 #   gesturegen_blender/assets/models/demo*     the demo model, when it exists
 #   gesturegen_blender/assets/models/minilm/   the MiniLM text encoder in float16 (45 MB), when
 #                                              scripts/setup.sh installed it (docs/text_features.md)
 # usage: scripts/package_addon.sh [BUILD_DIR (default build)] [OUT_ZIP (default dist/gesturegen_blender.zip)]
-# The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and links the
-# system's shared libraries (libsndfile, libsamplerate, libfftw3, libespeak-ng; the networks library links
-# libtorch): the zip installs on machines with those packages (scripts/setup.sh).
+# The module is built for /usr/bin/python3 (3.11, Blender's Python on Debian 12) and generates on
+# gesturegen's torch-free runtime: no libtorch goes in. It links the system's shared libraries
+# (libsndfile, libsamplerate, libfftw3, libespeak-ng): the zip installs on machines with those
+# packages (scripts/setup.sh).
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -35,9 +34,6 @@ addon="$staging/gesturegen_blender"
 mkdir -p "$addon"
 cp "$repo"/blender_addon/gesturegen_blender/*.py "$repo/blender_addon/gesturegen_blender/blender_manifest.toml" "$addon/"
 cp "${modules[0]}" "$addon/"
-if [ -f "$build/lib/libgesturegen_networks.so" ]; then
-  cp "$build/lib/libgesturegen_networks.so" "$addon/"
-fi
 if [ -f "$repo/assets/rigs/default.glb" ]; then
   mkdir -p "$addon/assets/rigs"
   cp "$repo/assets/rigs/default.glb" "$addon/assets/rigs/"

@@ -10,6 +10,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ccache pkg-config git
   libtorch-dev libopenblas0-pthread          # neural nets; OpenBLAS or libtorch runs 15x slower
+  libopenblas-dev                            # the inference runtime's matrix products (Eigen's BLAS back end)
   libgloo-dev                                # the headers of the Gloo collectives libtorch's c10d runs on (train --nproc)
   libhnswlib-dev                             # the dictionary's ANN index (header-only)
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev

@@ -1,6 +1,5 @@
-// Python: the generator (core/generate/clip_generation.h), present when the module is built with
-// libtorch (GESTUREGEN_HAVE_MODEL). It runs in libgesturegen_networks.so, opened by the first
-// load_model() (core/networks/networks_library.h): importing the module never loads libtorch.
+// Python: the generator (core/generate/clip_generation.h) on gesturegen's torch-free runtime
+// (core/runtime), in every build: the module never loads libtorch.
 //   load_model(path=None, device="cpu") -> Model   opens the file now (a bad one raises here);
 //                                      None: $GESTUREGEN_MODEL, else assets/models/demo.safetensors
 //   Model.path                          the model file
@@ -20,11 +19,11 @@
 // to a temporary file otherwise, for Blender's sound strip); clip["audio"] is that file. Words
 // the call aligned or recognised go to words_path when given, and clip["transcription"] says
 // what happened ({"method", "words_path" (or None), "summary"}). No other file is written.
-#if defined(GESTUREGEN_HAVE_MODEL)
 #include <dlfcn.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
 #include <filesystem>
 #include <optional>
 #include <pybind11/stl.h>
@@ -33,7 +32,7 @@
 #include "core/audio/audio_io.h"
 #include "core/common/input_error.h"
 #include "core/generate/clip_generation.h"
-#include "core/networks/networks_library.h"
+#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/speech/speech.h"
 #include "core/text/transcript_io.h"
 
@@ -94,18 +93,13 @@ py::dict transcription_dict(const Transcription& transcription, const std::optio
 
 }  // namespace
 
-const NetworksLibrary& python_networks() {
-  static const NetworksLibrary& library = [] () -> const NetworksLibrary& {
-    const NetworksLibrary& opened = networks();
-    // The Blender add-on's zip carries the MiniLM weights in assets/models/minilm beside this
-    // module; look there too (text_featuriser_choice.h).
+void register_bundled_minilm() {
+  static std::once_flag registered;
+  std::call_once(registered, [] {
     Dl_info self{};
     if (::dladdr(reinterpret_cast<void*>(&temporary_file), &self) && self.dli_fname)
-      opened.add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" /
-                                      "minilm");
-    return opened;
-  }();
-  return library;
+      add_minilm_search_folder(std::filesystem::path(self.dli_fname).parent_path() / "assets" / "models" / "minilm");
+  });
 }
 
 void bind_model(py::module_& m) {
@@ -129,7 +123,7 @@ void bind_model(py::module_& m) {
               py::gil_scoped_release release;
               speech = read_speech(request);
               if (speech.transcription && words_path) write_transcript_json(*words_path, speech.words);
-              clip = python_networks().generate_clip(*model.opened, speech, settings);
+              clip = generate_clip(*model.opened, speech, settings);
               if (const auto file = audio_file_for_clip(speech, request, wav_path))
                 clip.audio = AudioReference{file->string(), 0.0};
             }
@@ -155,19 +149,16 @@ void bind_model(py::module_& m) {
   m.def(
       "load_model",
       [](std::optional<std::string> path, const std::string& device) {
-        // Here, not at import, the networks library (libtorch) is opened: enabling the add-on
-        // and torch-free calls stay instant.
-        const NetworksLibrary& library = python_networks();
-        Model model{path ? std::filesystem::path(*path) : library.default_model_path(), nullptr};
+        register_bundled_minilm();
+        Model model{path ? std::filesystem::path(*path) : default_model_path(), nullptr};
         py::gil_scoped_release release;
-        model.opened = library.open_generation_model(model.path, device);
+        model.opened = open_generation_model(model.path, device);
         return model;
       },
       py::arg("path") = py::none(), py::arg("device") = "cpu",
-      "Opens a model file (None: $GESTUREGEN_MODEL, else the bundled assets/models/demo.safetensors) on "
-      "device ('cpu', 'cuda', 'cuda:N'), loading the networks library (libtorch) on its first call. "
-      "Raises gesturegen.InputError naming the file for a missing or bad model.");
+      "Opens a model file (None: $GESTUREGEN_MODEL, else the bundled assets/models/demo.safetensors) for "
+      "generation on gesturegen's torch-free runtime (device: 'cpu', the one choice). Raises "
+      "gesturegen.InputError naming the file for a missing or bad model.");
 }
 
 }  // namespace gesturegen::python
-#endif  // GESTUREGEN_HAVE_MODEL

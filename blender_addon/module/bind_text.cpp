@@ -9,9 +9,7 @@
 #include "core/text/frame_alignment.h"
 #include "core/text/text_featuriser.h"
 #include "core/text/transcript_io.h"
-#if defined(GESTUREGEN_HAVE_MODEL)
-#include "core/networks/networks_library.h"
-#endif
+#include "core/model_inputs/text_featuriser_choice.h"
 
 namespace gesturegen::python {
 
@@ -69,12 +67,9 @@ void bind_text(py::module_& m) {
         if (featuriser == "hashed") {
           feature = HashedTextFeaturiser().featurise(frames);
         } else if (featuriser == "minilm") {
-#if defined(GESTUREGEN_HAVE_MODEL)
+          register_bundled_minilm();
           py::gil_scoped_release release;
-          feature = python_networks().text_featuriser_for(TextFeatures::MiniLM, "text_feature")->featurise(frames);
-#else
-          throw InputError("text_feature", "featuriser", "\"minilm\" needs a gesturegen built with libtorch");
-#endif
+          feature = text_featuriser_for(TextFeatures::MiniLM, "text_feature")->featurise(frames);
         } else {
           throw InputError("text_feature", "featuriser", "must be \"hashed\" or \"minilm\", got \"" + featuriser + "\"");
         }

@@ -27,7 +27,7 @@ void bind_retarget(py::module_& m);
 void bind_audio(py::module_& m);
 void bind_speech(py::module_& m);
 void bind_dictionary(py::module_& m);
-void bind_model(py::module_& m);  // only with libtorch (GESTUREGEN_HAVE_MODEL)
+void bind_model(py::module_& m);
 
 // (frames, 9, 3) float32 array that owns `poses` (moved in; no copy).
 py::array_t<float> to_numpy(PoseSequence&& poses);
@@ -51,11 +51,10 @@ py::array_t<float> to_numpy(std::vector<float>&& values);
 // caller may change it meanwhile) or a .dict.json path (read and checked).
 std::shared_ptr<const GestureDictionary> dictionary_from_argument(const py::handle& argument);
 
-#if defined(GESTUREGEN_HAVE_MODEL)
-// The networks library (core/networks/networks_library.h), opened on the first call — never at
-// import — with the MiniLM weights beside this module registered (bind_model.cpp).
-const gesturegen::NetworksLibrary& python_networks();
-#endif
+// Registers, once, the MiniLM weights the add-on's zip carries beside this module
+// (assets/models/minilm) as a place to find them (text_featuriser_choice.h); every call that
+// may featurise with MiniLM makes it first (bind_model.cpp).
+void register_bundled_minilm();
 
 // A 1-D array of samples (any numeric dtype, converted to float32); `what` names it in errors.
 std::vector<float> samples_from_numpy(const py::handle& object, const char* what);

@@ -13,7 +13,5 @@ PYBIND11_MODULE(gesturegen, m) {
   bind_audio(m);
   bind_speech(m);
   bind_dictionary(m);
-#if defined(GESTUREGEN_HAVE_MODEL)
   bind_model(m);
-#endif
 }

@@ -13,7 +13,6 @@
 #include "core/common/atomic_file.h"
 #include "core/common/child_process.h"
 #include "core/generate/clip_generation.h"
-#include "core/networks/networks_library.h"
 #include "retarget/bvh_export.h"
 #include "retarget/gltf_export.h"
 
@@ -74,7 +73,6 @@ void add_demo_command(CLI::App& app) {
   sub->add_option("--rig", options->rig, "Character .glb/.gltf (default: assets/rigs/default.glb)");
   sub->add_flag("--no-video", options->no_video, "Skip the Blender render");
   add_dictionary_option(sub, options->dictionary);
-#if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     GenerationSettings settings;
     settings.dictionary = read_dictionary_option(options->dictionary);
@@ -84,12 +82,12 @@ void add_demo_command(CLI::App& app) {
     if (!request.audio_file && !request.text) request.text = bundled_sentence();
     check_speech_request(request);
     // The model first: a bad model file is reported before any speech is decoded or spoken.
-    const std::shared_ptr<GenerationModel> model = networks().open_generation_model(options->model, "cpu");
+    const std::shared_ptr<GenerationModel> model = open_generation_model(options->model, "cpu");
     const fs::path clip_path = out / "demo.clip.json";
     if (request.text) fmt::print("demo: speaking \"{}\"\n", *request.text);
     const Speech speech = read_command_speech(request, clip_path, "demo");
-    Clip clip = networks().generate_clip(*model, speech, settings);
-    fs::path wav = networks().save_generated_clip(clip_path, clip, speech);
+    Clip clip = generate_clip(*model, speech, settings);
+    fs::path wav = save_generated_clip(clip_path, clip, speech);
     print_dictionary_report(clip, "demo");
     if (speech.audio_file) wav = fs::absolute(*speech.audio_file);
     fmt::print("demo: {} frames of gestures ({:.1f} s) → {}\n", clip.frame_count(), clip.duration_s(),
@@ -115,9 +113,6 @@ void add_demo_command(CLI::App& app) {
     render_video(retarget.out_path, wav, out / "demo.mp4");
     fmt::print("demo: video with sound → {}\n", (out / "demo.mp4").string());
   });
-#else
-  sub->callback([] { throw PendingCommand("demo", "this gesturegen was built without libtorch, so it has no generator"); });
-#endif
 }
 
 }  // namespace gesturegen::cli

@@ -129,7 +129,7 @@ void add_evaluate_command(CLI::App& app) {
     for (const CLI::Option* option : unused)
       if (option->count() > 0)
         throw InputError("arguments", option->get_name(), std::string("is not read by ") + mode + " evaluation; leave it out");
-    const std::filesystem::path model = options->model.empty() ? networks().default_model_path() : std::filesystem::path(options->model);
+    const std::filesystem::path model = options->model.empty() ? default_model_path() : std::filesystem::path(options->model);
     nlohmann::json report;
     if (!options->corpus.empty()) {
       CorpusEvaluationOptions evaluation;

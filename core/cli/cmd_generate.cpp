@@ -9,7 +9,6 @@
 #include "core/cli/speech_step.h"
 #include "core/data/clip.h"
 #include "core/generate/clip_generation.h"
-#include "core/networks/networks_library.h"
 
 namespace gesturegen::cli {
 
@@ -31,13 +30,12 @@ void add_generate_command(CLI::App& app) {
   sub->add_option("--model", options->model, "Model file (model.safetensors from gesturegen train; default: the bundled demo model)");
   add_speech_options(sub, options->speech, "Text to speak with the built-in voice instead of --audio");
   sub->add_option("--out", options->out, "Clip to write (.clip.json)")->required();
-  add_device_option(sub, options->device);
+  add_generation_device_option(sub, options->device);
   sub->add_option("--memory-strength", options->memory_strength,
                   "How strongly a gesture-memory model follows the gestures it retrieves for the words: 0 (audio only)\n"
                   "to 1 (as trained, the default); other models refuse it")
       ->check(CLI::Range(0.0, 1.0));
   add_dictionary_option(sub, options->dictionary);
-#if defined(GESTUREGEN_HAVE_MODEL)
   sub->callback([options] {
     // The model and the dictionary first: a bad file is reported before any speech is decoded or
     // transcribed, and before anything is written.
@@ -46,18 +44,15 @@ void add_generate_command(CLI::App& app) {
     GenerationSettings settings;
     settings.memory_strength = options->memory_strength;
     settings.dictionary = read_dictionary_option(options->dictionary);
-    const std::shared_ptr<GenerationModel> model = networks().open_generation_model(options->model, options->device);
+    const std::shared_ptr<GenerationModel> model = open_generation_model(options->model, options->device);
     const std::filesystem::path out = options->out;
     const Speech speech = read_command_speech(request, out, "generate");
-    Clip clip = networks().generate_clip(*model, speech, settings);
-    networks().save_generated_clip(out, clip, speech);
+    Clip clip = generate_clip(*model, speech, settings);
+    save_generated_clip(out, clip, speech);
     print_dictionary_report(clip, "generate");
     fmt::print("{}: {} frames ({:.2f} s) from {}\n", out.string(), clip.frame_count(), clip.duration_s(),
                clip.provenance["model"].get<std::string>());
   });
-#else
-  sub->callback([] { throw PendingCommand("generate", "this gesturegen was built without libtorch; nothing was done"); });
-#endif
 }
 
 }  // namespace gesturegen::cli

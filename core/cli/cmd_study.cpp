@@ -21,10 +21,7 @@
 #include "core/study/questionnaire_page.h"
 #include "core/study/study_key.h"
 #include "core/study/study_spec.h"
-#if defined(GESTUREGEN_HAVE_MODEL)
 #include "core/generate/clip_generation.h"
-#include "core/networks/networks_library.h"
-#endif
 
 namespace gesturegen::cli {
 
@@ -227,7 +224,6 @@ void add_plan(CLI::App& study_app) {
   sub->add_option("--bonemap", options->bonemap, "The character's bone map: auto, a preset name or a .json (default auto)");
   sub->add_flag("--stickman", options->stickman, "Overlay each video with the stick figure of its clip");
   sub->callback([options] {
-#if defined(GESTUREGEN_HAVE_MODEL)
     if (!options->names.empty() && options->names.size() != options->models.size())
       throw InputError("arguments", "--name", "give one --name per --model or none");
     const fs::path out = fs::absolute(options->out);
@@ -246,7 +242,7 @@ void add_plan(CLI::App& study_app) {
     // Every model first (a bad one is reported before the speech is read), then the speech once
     // for all of them: the study's words are its transcript's, never transcribed.
     std::vector<std::shared_ptr<GenerationModel>> models;
-    for (const std::string& model : options->models) models.push_back(networks().open_generation_model(model, "cpu"));
+    for (const std::string& model : options->models) models.push_back(open_generation_model(model, "cpu"));
     SpeechRequest request;
     request.audio_file = fs::path(options->audio);
     if (!options->transcript.empty()) request.transcript = fs::path(options->transcript);
@@ -254,18 +250,15 @@ void add_plan(CLI::App& study_app) {
     const Speech speech = read_speech(request);
     for (std::size_t i = 0; i < models.size(); ++i) {
       const std::string name = options->names.empty() ? condition_name(options->models[i]) : options->names[i];
-      Clip clip = networks().generate_clip(*models[i], speech, {});
+      Clip clip = generate_clip(*models[i], speech, {});
       const fs::path clip_path = clips / (name + ".clip.json");
-      networks().save_generated_clip(clip_path, clip, speech);
+      save_generated_clip(clip_path, clip, speech);
       spec["conditions"].push_back({{"name", name}, {"clip", fs::relative(clip_path, out.parent_path()).string()}});
       fmt::print("[{}/{}] {}: {} frames → {}\n", i + 1, models.size(), name, clip.frame_count(), clip_path.string());
     }
     study::parse_study_spec(spec, out.string(), out.parent_path());  // the same checks as the reader
     write_text_atomically(out, spec.dump(2) + "\n");
     fmt::print("wrote {} ({} conditions)\n", out.string(), options->models.size());
-#else
-    throw PendingCommand("study plan", "this gesturegen was built without the models (GESTUREGEN_WITH_TORCH=OFF)");
-#endif
   });
 }
 

@@ -8,7 +8,7 @@
 #include "core/common/input_error.h"
 #include "core/common/json_fields.h"
 #include "core/data/text_featured_dataset.h"
-#include "core/model_files/minilm_file.h"
+#include "core/runtime/minilm_file.h"
 
 namespace gesturegen {
 
@@ -79,7 +79,7 @@ std::shared_ptr<const TextFeaturiser> text_featuriser_for(TextFeatures features,
   static std::map<fs::path, std::shared_ptr<const TextFeaturiser>> loaded;
   std::lock_guard<std::mutex> guard(lock());
   auto& slot = loaded[fs::weakly_canonical(*weights)];
-  if (!slot) slot = make_minilm_featuriser(load_minilm_file(*weights));
+  if (!slot) slot = runtime::make_minilm_featuriser(runtime::load_minilm_file(*weights));
   return slot;
 }
 

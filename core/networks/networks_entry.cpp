@@ -8,10 +8,6 @@ extern "C" __attribute__((visibility("default"))) const gesturegen::NetworksLibr
     NetworksLibrary table;
     table.abi_version = kNetworksAbiVersion;
     table.gesturegen_version = GESTUREGEN_VERSION;
-    table.default_model_path = &default_model_path;
-    table.open_generation_model = &open_generation_model;
-    table.generate_clip = &generate_clip;
-    table.save_generated_clip = &save_generated_clip;
     table.read_model_config = &read_model_config;
     table.train_model = &train_model;
     table.evaluate_model_file = &evaluate_model_file;
@@ -19,8 +15,6 @@ extern "C" __attribute__((visibility("default"))) const gesturegen::NetworksLibr
     table.evaluate_corpus = &evaluate_corpus;
     table.corpus_evaluation_to_json = static_cast<nlohmann::json (*)(const CorpusEvaluationReport&)>(&to_json);
     table.run_benchmarks = &run_benchmarks;
-    table.add_minilm_search_folder = &add_minilm_search_folder;
-    table.text_featuriser_for = &text_featuriser_for;
     return table;
   }();
   return &library;

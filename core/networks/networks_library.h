@@ -1,9 +1,9 @@
 #pragma once
-// The neural half of gesturegen — everything that runs libtorch (core/model, train, generate,
-// bench) — is a shared library, libgesturegen_networks.so, that the CLI and the Python module
-// open on first use. Loading libtorch costs most of a second (its operator registry initialises
-// at load), so the subcommands and Python calls that never run a network (metrics, retarget,
-// export-*, rig, figure, study, reading clips) start without it.
+// The training half of gesturegen — everything that runs libtorch (core/model, train, evaluate,
+// bench) — is a shared library, libgesturegen_networks.so, that the CLI opens on first use.
+// Generation needs none of it: it runs on the torch-free runtime (core/runtime) in gesture_core,
+// so generate, demo, study plan, the Python module and the add-on never load libtorch (≈0.7 s of
+// start-up, 131 MB and its libraries). Only train, evaluate and bench open this table.
 //
 // The library is looked for beside the binary that calls networks() (the add-on zip carries it
 // next to the Python module) and in ../lib from there (the build tree: bin/gesturegen and
@@ -15,26 +15,20 @@
 
 #include "core/bench/benchmarks.h"
 #include "core/evaluate/corpus_evaluation.h"
-#include "core/generate/clip_generation.h"
 #include "core/model/model_config.h"
-#include "core/model_inputs/text_featuriser_choice.h"
 #include "core/train/evaluation.h"
 #include "core/train/trainer.h"
 
 namespace gesturegen {
 
 // Bumped whenever the table or a type that crosses it changes, so a stale library is refused.
-constexpr int kNetworksAbiVersion = 7;
+constexpr int kNetworksAbiVersion = 8;
 constexpr const char* kNetworksLibraryName = "libgesturegen_networks.so";
 
 // One entry per function of the torch-free headers that the CLI and the Python module call.
 struct NetworksLibrary {
   int abi_version = 0;
   const char* gesturegen_version = nullptr;
-  std::filesystem::path (*default_model_path)() = nullptr;
-  std::shared_ptr<GenerationModel> (*open_generation_model)(const std::filesystem::path&, const std::string&) = nullptr;
-  Clip (*generate_clip)(GenerationModel&, const Speech&, const GenerationSettings&) = nullptr;
-  std::filesystem::path (*save_generated_clip)(const std::filesystem::path&, Clip&, const Speech&) = nullptr;
   ModelConfig (*read_model_config)(const std::filesystem::path&) = nullptr;
   TrainResult (*train_model)(const ModelConfig&, const Dataset&, const TrainOptions&) = nullptr;
   EvaluationReport (*evaluate_model_file)(const std::filesystem::path&, const Dataset&, const std::filesystem::path&,
@@ -44,8 +38,6 @@ struct NetworksLibrary {
                                             const CorpusEvaluationOptions&) = nullptr;
   nlohmann::json (*corpus_evaluation_to_json)(const CorpusEvaluationReport&) = nullptr;
   nlohmann::json (*run_benchmarks)(const BenchOptions&) = nullptr;
-  void (*add_minilm_search_folder)(const std::filesystem::path&) = nullptr;
-  std::shared_ptr<const TextFeaturiser> (*text_featuriser_for)(TextFeatures, const std::string&) = nullptr;
 };
 
 // This build has no networks library (GESTUREGEN_WITH_TORCH=OFF), or it cannot be opened. The

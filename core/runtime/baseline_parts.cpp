@@ -12,7 +12,7 @@ namespace {
 
 int64_t seed_frames(const SegmentBatch& batch) { return batch.seed.values.size() == 0 ? 0 : batch.seed.frames; }
 
-void refuse(const std::string& field, const std::string& problem) {
+[[noreturn]] void refuse(const std::string& field, const std::string& problem) {
   throw std::invalid_argument("SegmentBatch." + field + ": " + problem);
 }
 

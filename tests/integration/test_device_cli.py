@@ -1,6 +1,6 @@
 """--device on train, generate, evaluate and bench: cpu is the default bit for bit; cuda runs
 where libtorch has a GPU and is refused with the option named where it has none; other names are
-refused."""
+refused. generate runs on the torch-free runtime, on the CPU: it takes cpu and refuses the rest."""
 import json
 import unittest
 
@@ -36,9 +36,15 @@ class DeviceOption(unittest.TestCase):
             self.assertIn("--device: is cuda but this libtorch sees no CUDA GPU", r.stderr)
             self.assertFalse((self.dir / "run" / "model.safetensors").exists())
 
+    def test_generate_takes_only_the_cpu(self):
+        for device in ("cuda", "gpu0"):
+            r = run_cli("generate", "--text", "hello", "--out", self.dir / "x.clip.json", "--device", device, check=False)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(f"--device: is '{device}'; generation runs on the CPU", r.stderr)
+            self.assertFalse((self.dir / "x.clip.json").exists())
+
     def test_other_device_names_are_refused_by_every_command(self):
         commands = [
-            ("generate", "--text", "hello", "--out", self.dir / "x.clip.json"),
             ("evaluate", "--corpus", self.dir, "--out", self.dir / "x.json"),
             ("bench", "--only", "generator", "--quick"),
         ]

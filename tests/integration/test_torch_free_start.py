@@ -1,7 +1,8 @@
-"""What runs no network starts without libtorch: the CLI and the Python module are not linked
-against it and open libgesturegen_networks.so (and so libtorch) only for train, generate,
-evaluate, bench, demo and gesturegen.load_model (core/networks/networks_library.h). Checked with
-ldd, with the dynamic loader's own log (LD_DEBUG=files) and with /proc/self/maps."""
+"""Generation and everything else but training run without libtorch: the CLI and the Python
+module are not linked against it, generate, demo and the module's load_model/generate run on the
+torch-free runtime (core/runtime), and libgesturegen_networks.so (and so libtorch) is opened only
+for train, evaluate and bench (core/networks/networks_library.h). Checked with ldd, with the
+dynamic loader's own log (LD_DEBUG=files) and with /proc/self/maps."""
 import os
 import subprocess
 import sys
@@ -43,6 +44,9 @@ class Cli(unittest.TestCase):
             "export-bvh": ["export-bvh", "--clip", clip, "--out", folder / "a.bvh"],
             "generate --help": ["generate", "--help"],
         }
+        if (SOURCE_DIR / "assets" / "models" / "demo.safetensors").exists():
+            runs["generate"] = ["generate", "--text", "hello there, look at this", "--out", folder / "g.clip.json"]
+            runs["demo"] = ["demo", "--no-video", "--out", folder / "demo"]
         for name, args in runs.items():
             opened, result = opened_libraries(*args)
             self.assertEqual(result.returncode, 0, f"{name}: {result.stderr[-2000:]}")
@@ -75,17 +79,16 @@ class PythonModule(unittest.TestCase):
                 f"print({self.MAPPED_TORCH})\n")
         self.assertEqual(self.run_python(code), ["False"])
 
-    def test_load_model_opens_libtorch(self):
-        if not hasattr(gesturegen, "load_model"):
-            self.skipTest("the module was built without the generator")
+    def test_generation_never_loads_libtorch(self):
         model = SOURCE_DIR / "assets" / "models" / "demo.safetensors"
         if not model.exists():
             self.skipTest("no bundled demo model")
         code = ("import gesturegen\n"
-                f"print({self.MAPPED_TORCH})\n"
-                f"gesturegen.load_model({str(model)!r})\n"
+                f"m = gesturegen.load_model({str(model)!r})\n"
+                "c = m.generate(text='hello there, look at this')\n"
+                "print(c['dir_vecs'].shape[0] > 0)\n"
                 f"print({self.MAPPED_TORCH})\n")
-        self.assertEqual(self.run_python(code), ["False", "True"])
+        self.assertEqual(self.run_python(code), ["True", "False"])
 
     def test_the_module_is_not_linked_against_libtorch(self):
         modules = [f for f in os.listdir(PYTHON_MODULE_DIR) if f.startswith("gesturegen") and f.endswith(".so")]

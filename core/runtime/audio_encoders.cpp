@@ -8,31 +8,13 @@
 
 namespace gesturegen::runtime {
 
-namespace {
-
-constexpr float kLeakySlope = 0.2f;
-
-// The network's input scale (core/model/audio_encoder.h scale_log_mel): dB / 40 + 1.
 Sequences scaled_log_mel(const Sequences& log_mel_db) {
   Sequences x = log_mel_db;
   x.values = (x.values.array() / 40.f + 1.f).matrix();
   return x;
 }
 
-// Conv1d (kernel 3, padding 1) → BatchNorm → leaky ReLU.
-struct ConvNorm {
-  Conv1d conv;
-  BatchNorm norm;
-  static ConvNorm read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t stride) {
-    return {Conv1d::read(weights, name + ".conv", in, out, 3, stride, 1), BatchNorm::read(weights, name + ".norm", out)};
-  }
-  Sequences operator()(const Sequences& x) const {
-    Sequences y = conv(x);
-    norm.apply(y.values);
-    leaky_relu(y.values, kLeakySlope);
-    return y;
-  }
-};
+namespace {
 
 // Linear in → model dims, learned positions, the encoder layers, LayerNorm, Linear → out.
 struct TokenTransformer {

@@ -10,6 +10,9 @@
 
 namespace gesturegen::runtime {
 
+// The networks' input scale of a log-Mel (core/model/audio_encoder.h scale_log_mel): dB / 40 + 1.
+Sequences scaled_log_mel(const Sequences& log_mel_db);
+
 class AudioEncoder {
  public:
   virtual ~AudioEncoder() = default;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/data/dataset.h"
+#include "core/runtime/audio_encoders.h"
 #include "core/runtime/baseline_parts.h"
 #include "core/runtime/gru.h"
 #include "core/skeleton/ted10.h"
@@ -13,20 +14,7 @@ namespace gesturegen::runtime {
 
 namespace {
 
-constexpr float kLeakySlope = 0.2f;
 constexpr int kSpeechLayers = 4;
-
-// conv (kernel 3, padding 1) → BatchNorm → leaky ReLU 0.2: core/model/audio_encoder.h's ConvNorm.
-struct ConvNormLayer {
-  Conv1d conv;
-  BatchNorm norm;
-  Sequences operator()(const Sequences& x) const {
-    Sequences y = conv(x);
-    norm.apply(y.values);
-    leaky_relu(y.values, kLeakySlope);
-    return y;
-  }
-};
 
 class JointEmbeddingNetwork : public BaselineNetwork {
  public:
@@ -36,8 +24,7 @@ class JointEmbeddingNetwork : public BaselineNetwork {
       // The first layer keeps the 70 frames; each later one halves them (70 → 35 → 18 → 9).
       const int64_t stride = i == 0 ? 1 : 2;
       const std::string name = "speech_encoder." + std::to_string(i);
-      speech_.push_back({Conv1d::read(weights, name + ".conv", i == 0 ? kMels : c.hidden, c.hidden, 3, stride, 1),
-                         BatchNorm::read(weights, name + ".norm", c.hidden)});
+      speech_.push_back(ConvNorm::read(weights, name, i == 0 ? kMels : c.hidden, c.hidden, stride));
       frames = speech_.back().conv.output_frames(frames);
     }
     speech_frames_ = frames;
@@ -60,9 +47,8 @@ class JointEmbeddingNetwork : public BaselineNetwork {
       throw std::invalid_argument("SegmentBatch.log_mel: is " + std::to_string(mel.channels()) + " × " +
                                   std::to_string(mel.values.cols()) + "; a batch of " + std::to_string(in.batch) +
                                   " needs 128 mels × (batch · 70 frames)");
-    // dB / 40 + 1, as every encoder of the log-Mel reads it (core/model/audio_encoder.h).
-    Sequences x{(mel.values.array() / 40.f + 1.f).matrix(), mel.batch, mel.frames};
-    for (const ConvNormLayer& layer : speech_) x = layer(x);
+    Sequences x = scaled_log_mel(mel);
+    for (const ConvNorm& layer : speech_) x = layer(x);
     // Each sample's hidden × frames block is contiguous: one column of the flattened input.
     const Matrix embedding = speech_embedding_(Eigen::Map<const Matrix>(x.values.data(), hidden_ * speech_frames_, in.batch));
     const Sequences per_frame =
@@ -73,7 +59,7 @@ class JointEmbeddingNetwork : public BaselineNetwork {
 
  private:
   int64_t hidden_, speech_frames_ = 0;
-  std::vector<ConvNormLayer> speech_;
+  std::vector<ConvNorm> speech_;
   Linear speech_embedding_;
   Gru decoder_;
   Linear output_;

@@ -139,6 +139,17 @@ void leaky_relu(Matrix& x, float negative_slope) {
   x = x.array().max(x.array() * negative_slope);  // slope < 1: the larger of x and slope · x
 }
 
+ConvNorm ConvNorm::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t stride) {
+  return {Conv1d::read(weights, name + ".conv", in, out, 3, stride, 1), BatchNorm::read(weights, name + ".norm", out)};
+}
+
+Sequences ConvNorm::operator()(const Sequences& x) const {
+  Sequences y = conv(x);
+  norm.apply(y.values);
+  leaky_relu(y.values, 0.2f);
+  return y;
+}
+
 void gelu(Matrix& x) {
   x = x.unaryExpr([](float v) { return 0.5f * v * (1.f + std::erf(v * float(M_SQRT1_2))); });
 }

@@ -82,6 +82,16 @@ struct LayerNorm {
 };
 
 void leaky_relu(Matrix& x, float negative_slope);
+
+// Conv1d (kernel 3, padding 1) → BatchNorm → leaky ReLU 0.2: core/model/audio_encoder.h's
+// ConvNorm, the block of the audio encoders and of JointEmbedding's speech encoder, stored as
+// "<name>.conv" and "<name>.norm".
+struct ConvNorm {
+  Conv1d conv;
+  BatchNorm norm;
+  static ConvNorm read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t stride);
+  Sequences operator()(const Sequences& x) const;
+};
 void gelu(Matrix& x);  // exact: x · Φ(x), with erf
 
 // F::interpolate(mode linear, align_corners false) along time: every sample to `frames`.

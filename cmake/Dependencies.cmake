@@ -37,12 +37,16 @@ target_include_directories(gesturegen_pocketsphinx SYSTEM INTERFACE ${POCKETSPHI
 target_link_directories(gesturegen_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARY_DIRS})
 target_link_libraries(gesturegen_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARIES})
 
-# pybind11 must target Blender's Python, /usr/bin/python3 (3.11): the pyenv python3 on PATH
-# breaks pybind11's interpreter finder.
+# pybind11 from PyPI (tools/venvs/packaging, made by scripts/setup.sh): Debian's 2.10 predates
+# CPython 3.13, and one pybind11 builds both modules (blender_addon/CMakeLists.txt). The module
+# must target Blender's Python, /usr/bin/python3 (3.11): the pyenv python3 on PATH breaks
+# pybind11's interpreter finder.
 if(NOT PYTHON_EXECUTABLE)
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
 endif()
-find_package(pybind11 2.10 REQUIRED)
+file(GLOB GESTUREGEN_PYBIND11_DIRS
+     "${PROJECT_SOURCE_DIR}/tools/venvs/packaging/lib/python3*/site-packages/pybind11/share/cmake/pybind11")
+find_package(pybind11 3.1 CONFIG REQUIRED HINTS ${GESTUREGEN_PYBIND11_DIRS})
 
 if(GESTUREGEN_WITH_TORCH)
   find_package(Torch REQUIRED)

@@ -14,7 +14,7 @@ all_venvs_made() {  # each pinned requirements file has its venv, made from that
 
 if ! command -v cmake >/dev/null || ! dpkg-query -W libtorch-dev libopenblas-dev libgloo-dev libutf8proc-dev libpocketsphinx-dev pocketsphinx-en-us flite >/dev/null 2>&1 \
    || ! command -v blender >/dev/null || [[ ! -f tools/node_modules/gltf-validator/package.json ]] \
-   || ! all_venvs_made; then
+   || ! all_venvs_made || [[ ! -f tools/python3.13/SOURCE ]]; then
   scripts/setup.sh
 elif [[ ! -f tools/models/minilm/SOURCE ]]; then
   scripts/setup_minilm.sh   # the MiniLM weights alone (a checkout made before they were part of set-up)

@@ -56,6 +56,14 @@ if(GESTUREGEN_SANITIZE)
   return()  # the integration and Blender tests need the Python module, which this build leaves out
 endif()
 
+# The add-on tests install the zip a user installs. Packaging it bundles libraries and data
+# (about 30 s), so it is made once per ctest run, by the fixture addon.package, and every test
+# of the zip reads that one ($GESTUREGEN_ADDON_ZIP): the Blender tests install it,
+# integration.test_extension_zip checks what is inside.
+set(GESTUREGEN_ADDON_ZIP "${CMAKE_BINARY_DIR}/dist/gesturegen_blender.zip")
+add_test(NAME addon.package COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/package_addon.sh" "${CMAKE_BINARY_DIR}" "${GESTUREGEN_ADDON_ZIP}")
+set_tests_properties(addon.package PROPERTIES FIXTURES_SETUP addon_zip TIMEOUT 600)
+list(APPEND GESTUREGEN_TEST_ENV "GESTUREGEN_ADDON_ZIP=${GESTUREGEN_ADDON_ZIP}")
 # Integration tests drive the CLI and the Python module as a user would, with /usr/bin/python3
 # (Blender's interpreter, the one the module is built for).
 file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS "integration/test_*.py")
@@ -66,6 +74,7 @@ foreach(script IN LISTS INTEGRATION_TESTS)
            WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/integration")
   set_tests_properties(integration.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}")
 endforeach()
+set_tests_properties(integration.test_extension_zip PROPERTIES FIXTURES_REQUIRED addon_zip)
 
 # Oracle tests compare gesturegen with the reference implementations themselves, from PyPI
 # (librosa, lmdb, pyarrow), in the venv scripts/setup.sh makes: tools/venvs/oracles.
@@ -98,13 +107,15 @@ foreach(script IN LISTS BLENDER_TESTS)
   else()
     add_test(NAME blender34.${name} COMMAND sh -c "echo 'blender is not installed: run scripts/setup.sh'; exit 1")
   endif()
-  set_tests_properties(blender34.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600)
+  set_tests_properties(blender34.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600
+                       FIXTURES_REQUIRED addon_zip)
   foreach(version IN LISTS GESTUREGEN_BPY_VERSIONS)
     set(bpy_python "${PROJECT_SOURCE_DIR}/tools/venvs/bpy${version}/bin/python")
     # Checked when the test runs, not at configure time: setup.sh may make the venv later.
     add_test(NAME blender${version}.${name}
              COMMAND sh -c "[ -x \"$0\" ] || { echo \"no $0: run scripts/setup.sh\"; exit 1; }; exec \"$0\" \"$@\""
                      "${bpy_python}" "${BLENDER_HARNESS}" "${script}")
-    set_tests_properties(blender${version}.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600)
+    set_tests_properties(blender${version}.${name} PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600
+                         FIXTURES_REQUIRED addon_zip)
   endforeach()
 endforeach()

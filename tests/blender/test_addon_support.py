@@ -54,7 +54,12 @@ def write_wav(path, seconds, rate=16000):
 
 
 def package_addon(folder):
-    """Runs scripts/package_addon.sh as a user would; returns the zip's path."""
+    """The zip scripts/package_addon.sh makes: the one ctest's fixture addon.package made
+    ($GESTUREGEN_ADDON_ZIP), else (a test run by hand) one packaged into `folder` now."""
+    if os.environ.get("GESTUREGEN_ADDON_ZIP"):
+        zip_path = pathlib.Path(os.environ["GESTUREGEN_ADDON_ZIP"])
+        assert zip_path.is_file(), f"no {zip_path}: the ctest fixture addon.package makes it"
+        return zip_path
     zip_path = pathlib.Path(folder) / "gesturegen_blender.zip"
     subprocess.run(["bash", str(SOURCE_DIR / "scripts" / "package_addon.sh"), str(BUILD_DIR), str(zip_path)],
                    check=True)

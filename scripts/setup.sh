@@ -80,4 +80,7 @@ scripts/setup_minilm.sh
 # CPython 3.13's headers (Debian 13's, unpacked into tools/python3.13): the module for Blender 5.1+.
 scripts/setup_python313_headers.sh
 
+# Minimal Debian roots holding only Blender (tools/clean_roots): the extension's clean-root tier.
+scripts/setup_clean_roots.sh
+
 echo "setup: done"

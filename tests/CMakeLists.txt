@@ -76,6 +76,24 @@ foreach(script IN LISTS INTEGRATION_TESTS)
 endforeach()
 set_tests_properties(integration.test_extension_zip PROPERTIES FIXTURES_REQUIRED addon_zip)
 
+# The clean-root tier: the extension zip installed and used in roots holding only Blender's bpy
+# (tools/clean_roots, made by scripts/setup_clean_roots.sh; chroot needs root), one test per root.
+file(GLOB CLEAN_ROOTS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tools/clean_root_requirements/*.txt")
+foreach(requirements IN LISTS CLEAN_ROOTS)
+  get_filename_component(root "${requirements}" NAME_WE)
+  add_test(NAME cleanroot.${root}.journey
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/clean_root/run_journey.py" "${root}")
+  set_tests_properties(cleanroot.${root}.journey PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600
+                       FIXTURES_REQUIRED addon_zip)
+endforeach()
+# The add-on's generate tests in the current LTS's root too (Blender 5.2, Python 3.13), where no
+# other tier runs them.
+add_test(NAME cleanroot.debian13-bpy52.test_addon_generate
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/clean_root/run_journey.py" debian13-bpy52
+                 "${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon_generate.py")
+set_tests_properties(cleanroot.debian13-bpy52.test_addon_generate PROPERTIES
+                     ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600 FIXTURES_REQUIRED addon_zip)
+
 # Oracle tests compare gesturegen with the reference implementations themselves, from PyPI
 # (librosa, lmdb, pyarrow), in the venv scripts/setup.sh makes: tools/venvs/oracles.
 file(GLOB ORACLE_TESTS CONFIGURE_DEPENDS "oracles/test_*.py")

@@ -98,10 +98,9 @@ class GenerateFromSpeech(unittest.TestCase):
         np.testing.assert_allclose(clip["dir_vecs"], gesturegen.read_clip(str(out))["dir_vecs"], atol=1e-5)
 
     def test_speech_without_a_transcript_gets_its_words_recognised(self):
-        # flite's voice: the one PocketSphinx's recogniser understands (tests/unit/speech).
-        sentence = "We point over there, and then we come back home to sit by a warm fire."
+        sentence = support.FLITE_SENTENCE
         wav = pathlib.Path(WORK.name) / "flite.wav"
-        subprocess.run(["flite", "-voice", "awb", "-t", sentence, "-o", str(wav)], check=True)
+        support.flite_speech(sentence, wav)
         arm, words_file, _ = self.generate_from_speech(wav)
         heard = {w["word"] for w in json.loads(words_file.read_text())}
         said = {w.strip(",.").lower() for w in sentence.split()}

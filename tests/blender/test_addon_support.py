@@ -13,6 +13,7 @@ import importlib
 import math
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -51,6 +52,23 @@ def write_wav(path, seconds, rate=16000):
         out.setsampwidth(2)
         out.setframerate(rate)
         out.writeframes(samples.tobytes())
+
+
+FLITE_SENTENCE = "We point over there, and then we come back home to sit by a warm fire."
+
+
+def flite_speech(sentence, wav):
+    """flite's voice saying `sentence`, written to `wav`: the voice PocketSphinx's recogniser
+    understands (it hears little of espeak-ng's). A clean root has no flite; there the runner
+    (tests/clean_root/run_journey.py) speaks outside and $GESTUREGEN_FLITE_SPEECH names its WAV,
+    with the sentence it says beside it (.txt)."""
+    made = os.environ.get("GESTUREGEN_FLITE_SPEECH")
+    if made:
+        said = pathlib.Path(made).with_suffix(".txt").read_text()
+        assert said == sentence, f"{made} says {said!r}, not {sentence!r}"
+        shutil.copyfile(made, wav)
+    else:
+        subprocess.run(["flite", "-voice", "awb", "-t", sentence, "-o", str(wav)], check=True)
 
 
 def package_addon(folder):

@@ -47,6 +47,10 @@ class Cli(unittest.TestCase):
         if (SOURCE_DIR / "assets" / "models" / "demo.safetensors").exists():
             runs["generate"] = ["generate", "--text", "hello there, look at this", "--out", folder / "g.clip.json"]
             runs["demo"] = ["demo", "--no-video", "--out", folder / "demo"]
+            # demo's speech, recognised (no script), then aligned to the words recognised
+            runs["transcribe"] = ["transcribe", "--audio", folder / "demo" / "demo.wav", "--out", folder / "w.json"]
+            runs["transcribe --text"] = ["transcribe", "--audio", folder / "demo" / "demo.wav",
+                                         "--text", folder / "w.json", "--out", folder / "a.json"]
         for name, args in runs.items():
             opened, result = opened_libraries(*args)
             self.assertEqual(result.returncode, 0, f"{name}: {result.stderr[-2000:]}")

@@ -86,13 +86,17 @@ foreach(requirements IN LISTS CLEAN_ROOTS)
   set_tests_properties(cleanroot.${root}.journey PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600
                        FIXTURES_REQUIRED addon_zip)
 endforeach()
-# The add-on's generate tests in the current LTS's root too (Blender 5.2, Python 3.13), where no
-# other tier runs them.
-add_test(NAME cleanroot.debian13-bpy52.test_addon_generate
-         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/clean_root/run_journey.py" debian13-bpy52
-                 "${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon_generate.py")
-set_tests_properties(cleanroot.debian13-bpy52.test_addon_generate PROPERTIES
-                     ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600 FIXTURES_REQUIRED addon_zip)
+# The add-on's own tests (those that install the zip, and compat's) in the current LTS's root
+# too: Blender 5.2 on Python 3.13, which no other tier runs. The other Blender tests import the
+# build tree's module, which needs the host's libraries.
+file(GLOB ADDON_TESTS CONFIGURE_DEPENDS "blender/test_addon_*.py" "blender/test_compat.py")
+foreach(script IN LISTS ADDON_TESTS)
+  get_filename_component(name "${script}" NAME_WE)
+  add_test(NAME cleanroot.debian13-bpy52.${name}
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/clean_root/run_journey.py" debian13-bpy52 "${script}")
+  set_tests_properties(cleanroot.debian13-bpy52.${name} PROPERTIES
+                       ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600 FIXTURES_REQUIRED addon_zip)
+endforeach()
 
 # Oracle tests compare gesturegen with the reference implementations themselves, from PyPI
 # (librosa, lmdb, pyarrow), in the venv scripts/setup.sh makes: tools/venvs/oracles.

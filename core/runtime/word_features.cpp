@@ -32,9 +32,7 @@ namespace {
 class WordFeatureTable {
  public:
   WordFeatureTable(const TextFeaturiser& featuriser, const WordRetrieval& retrieval)
-      : featuriser_(featuriser), retrieval_(retrieval), known_(retrieval.vocabulary.begin(), retrieval.vocabulary.end()) {
-    if (retrieval_.enabled()) vocabulary_features_ = featuriser_.featurise_all(alone(retrieval_.vocabulary));
-  }
+      : featuriser_(featuriser), retrieval_(retrieval), known_(retrieval.vocabulary.begin(), retrieval.vocabulary.end()) {}
 
   // Makes sure every word of `words` has its feature (one featurise_all for the new ones).
   void add(std::vector<std::string> words) {
@@ -43,6 +41,12 @@ class WordFeatureTable {
     if (words.empty()) return;
     std::sort(words.begin(), words.end());
     words.erase(std::unique(words.begin(), words.end()), words.end());
+    // The vocabulary's own features are wanted only once a word outside it comes: a transcript
+    // of known words (or none) never pays for featurising the whole vocabulary.
+    const bool retrieves = retrieval_.enabled() &&
+                           std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !known_.count(w); });
+    if (retrieves && vocabulary_features_.empty())
+      vocabulary_features_ = featuriser_.featurise_all(alone(retrieval_.vocabulary));
     const std::vector<TextFeature> own = featuriser_.featurise_all(alone(words));
     for (size_t i = 0; i < words.size(); ++i) feature_.emplace(words[i], chosen(words[i], own[i]));
   }
@@ -77,7 +81,7 @@ class WordFeatureTable {
   const TextFeaturiser& featuriser_;
   const WordRetrieval retrieval_;
   const std::set<std::string> known_;
-  std::vector<TextFeature> vocabulary_features_;  // in vocabulary order (the first wins a tie)
+  std::vector<TextFeature> vocabulary_features_;  // in vocabulary order (the first wins a tie); made on first need
   std::map<std::string, TextFeature> feature_;
 };
 

@@ -84,6 +84,34 @@ TEST(FrameWordFeatures, EachRetrievalRuleKeepsItsOwnAnswersFromCallToCall) {
   EXPECT_FALSE(torch::equal(small_only[0][0], first[0][0]));
 }
 
+namespace {
+// HandMadeFeaturiser that writes down each word it is asked to featurise.
+class CountingFeaturiser : public HandMadeFeaturiser {
+ public:
+  TextFeature featurise(const std::vector<std::string>& words) const override {
+    asked.push_back(words.at(0));
+    return HandMadeFeaturiser::featurise(words);
+  }
+  mutable std::vector<std::string> asked;
+};
+}  // namespace
+
+TEST(FrameWordFeatures, TheVocabularyIsFeaturisedOnlyWhenAWordOutsideItComes) {
+  // Generation of known words (or none) must not pay for featurising every vocabulary word; the
+  // first unknown word makes the table featurise the vocabulary, once.
+  const CountingFeaturiser featuriser;
+  const WordRetrieval retrieval{{"small", "big", "tiny"}, 0.5};
+  frame_word_features(featuriser, {{"", "big", ""}}, retrieval);
+  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"big"}));
+  featuriser.asked.clear();
+  const torch::Tensor unknown = frame_word_features(featuriser, {{"gigantic"}}, retrieval);
+  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"small", "big", "tiny", "gigantic"}));
+  EXPECT_TRUE(torch::equal(unknown[0][0], frame_word_features(featuriser, {{"big"}}, retrieval)[0][0]));
+  featuriser.asked.clear();
+  frame_word_features(featuriser, {{"zebra"}}, retrieval);
+  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"zebra"}));
+}
+
 TEST(FrameWordFeatures, AWordMovesTheOutputOnlyNearItsOwnFrames) {
   ModelConfig c = read_model_config(test::source_dir() / "assets" / "configs" / "tiny.json");
   c.generator.word_feature_dims = 8;

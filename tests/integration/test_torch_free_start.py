@@ -94,13 +94,15 @@ class PythonModule(unittest.TestCase):
                 f"print({self.MAPPED_TORCH})\n")
         self.assertEqual(self.run_python(code), ["True", "False"])
 
-    def test_the_module_is_not_linked_against_libtorch(self):
-        modules = [f for f in os.listdir(PYTHON_MODULE_DIR) if f.startswith("gesturegen") and f.endswith(".so")]
-        self.assertEqual(len(modules), 1, modules)
-        linked = subprocess.run(["ldd", os.path.join(PYTHON_MODULE_DIR, modules[0])], capture_output=True,
-                                text=True, check=True).stdout
-        self.assertIn("libc.so", linked)
-        self.assertNotIn("libtorch", linked)
+    def test_the_modules_are_not_linked_against_libtorch(self):
+        # One module per CPython ABI (3.11 and 3.13, blender_addon/CMakeLists.txt).
+        modules = sorted(f for f in os.listdir(PYTHON_MODULE_DIR) if f.startswith("gesturegen") and f.endswith(".so"))
+        self.assertEqual([m.split(".")[1] for m in modules], ["cpython-311-x86_64-linux-gnu", "cpython-313-x86_64-linux-gnu"])
+        for module in modules:
+            linked = subprocess.run(["ldd", os.path.join(PYTHON_MODULE_DIR, module)], capture_output=True,
+                                    text=True, check=True).stdout
+            self.assertIn("libc.so", linked, module)
+            self.assertNotIn("libtorch", linked, module)
 
 
 if __name__ == "__main__":

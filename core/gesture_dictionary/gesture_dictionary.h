@@ -24,10 +24,11 @@ constexpr int kGestureDictionaryVersion = 1;
 constexpr double kDictionaryFps = 15.0;
 // Shorter motion is a twitch, not a gesture; the blend into and out of it would swallow it.
 constexpr int kMinEntryFrames = 3;
-// The cosine between a spoken phrase's MiniLM feature in its sentence and the entry phrase's above
-// which the entry plays though its words were not said (docs/dictionary.md, "Similar phrases":
-// synonyms in a sentence measured 0.76–0.87, unrelated words at most 0.33).
-constexpr float kDefaultSimilarityThreshold = 0.6f;
+// The cosine, word by word, between the spoken words' MiniLM features and the entry phrase's (each
+// word alone) at or above which the entry plays though its words were not said
+// (docs/dictionary.md, "Similar phrases": synonyms measured 0.79–0.90, antonyms 0.62, unrelated
+// words at most 0.44).
+constexpr float kDefaultSimilarityThreshold = 0.7f;
 
 // Which arms an entry drives. Both: the clavicles, upper arms and forearms of both sides; Left or
 // Right: that side's three; Either: one side, the motion's own active arm (active_hand) or, where

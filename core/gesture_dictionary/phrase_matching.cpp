@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "core/text/utf8_text.h"
+#include "core/text/word_alone_features.h"
 
 namespace gesturegen {
 
@@ -12,11 +13,9 @@ namespace {
 
 using Feature = Eigen::Matrix<float, kTextFeatureDims, 1>;
 
-Feature mean_feature(const std::vector<TextFeature>& features, size_t first, size_t count) {
-  Feature sum = Feature::Zero();
-  for (size_t i = first; i < first + count; ++i) sum += Eigen::Map<const Feature>(features[i].data());
-  const float norm = sum.norm();
-  return norm > 0 ? Feature(sum / norm) : sum;
+// The cosine of two features (unit length, or zero: a dot product is the cosine).
+float cosine(const TextFeature& a, const TextFeature& b) {
+  return Eigen::Map<const Feature>(a.data()).dot(Eigen::Map<const Feature>(b.data()));
 }
 
 // The spoken words normalised as phrase_words normalises a phrase ("" for a word that is only
@@ -37,25 +36,6 @@ bool runs_overlap(const PhraseMatch& a, const PhraseMatch& b) {
 }
 
 }  // namespace
-
-std::vector<TextFeature> PhraseFeatures::of_phrases(const std::vector<std::vector<std::string>>& phrases) {
-  std::vector<std::vector<std::string>> missing;
-  for (const auto& phrase : phrases)
-    if (!known_.count(phrase) && std::find(missing.begin(), missing.end(), phrase) == missing.end()) missing.push_back(phrase);
-  if (!missing.empty()) {
-    const std::vector<TextFeature> words = featuriser_.words_in_context(missing);
-    size_t row = 0;
-    for (const auto& phrase : missing) {
-      const Feature mean = mean_feature(words, row, phrase.size());
-      TextFeature& kept = known_[phrase];
-      std::copy(mean.data(), mean.data() + kTextFeatureDims, kept.begin());
-      row += phrase.size();
-    }
-  }
-  std::vector<TextFeature> out;
-  for (const auto& phrase : phrases) out.push_back(known_.at(phrase));
-  return out;
-}
 
 bool looks_for_similar_phrases(const GestureDictionary& dictionary) {
   return std::any_of(dictionary.entries.begin(), dictionary.entries.end(),
@@ -87,20 +67,15 @@ std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, cons
   const std::vector<std::string> spoken = normalised(words);
   const bool similar = features && looks_for_similar_phrases(dictionary);
 
-  // Features: the spoken words in their phrases, and each entry's phrase on its own.
+  // Features: each spoken word alone, normalised as the entry's words are ("Huge," is "huge":
+  // punctuation would move its feature), and each entry phrase's words alone. The per-frame word
+  // features of a model take the transcript's words alone too, from the same cache, so a word
+  // written the same way (a lower-case, unpunctuated transcript's every word) is featurised once.
   std::vector<WordRange> phrases;
-  std::vector<TextFeature> spoken_features, entry_features;
+  std::vector<TextFeature> spoken_features;
   if (similar) {
     phrases = context_phrases(words);
-    std::vector<std::vector<std::string>> texts;
-    for (const WordRange& range : phrases) {
-      auto& text = texts.emplace_back();
-      for (size_t w = range.begin; w < range.end; ++w) text.push_back(words[w].word);
-    }
-    spoken_features = features->featuriser().words_in_context(texts);
-    std::vector<std::vector<std::string>> entry_texts;
-    for (const DictionaryEntry& entry : dictionary.entries) entry_texts.push_back(phrase_words(entry.phrase));
-    entry_features = features->of_phrases(entry_texts);
+    spoken_features = word_alone_features(features->featuriser(), spoken);
   }
 
   for (size_t e = 0; e < dictionary.entries.size(); ++e) {
@@ -109,8 +84,15 @@ std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, cons
     const std::vector<std::string> target = phrase_words(entry.phrase);
     const size_t n = target.size();
     if (n == 0 || n > words.size()) continue;
-    const Feature key = similar ? Feature(Eigen::Map<const Feature>(entry_features[e].data())) : Feature::Zero();
-    auto similarity_at = [&](size_t first) { return similar ? mean_feature(spoken_features, first, n).dot(key) : 1.f; };
+    const std::vector<TextFeature> key = similar ? word_alone_features(features->featuriser(), target)
+                                                 : std::vector<TextFeature>{};
+    // A run is as similar as its least similar word to the entry's word at that place: "of the"
+    // is not "of course" however alike their first words are.
+    auto similarity_at = [&](size_t first) {
+      float least = 1.f;
+      for (size_t i = 0; similar && i < n; ++i) least = std::min(least, cosine(spoken_features[first + i], key[i]));
+      return least;
+    };
     std::vector<PhraseMatch> found;
     for (size_t first = 0; first + n <= words.size(); ++first)
       if (std::equal(target.begin(), target.end(), spoken.begin() + long(first)))

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/text/frame_alignment.h"
+#include "core/text/word_alone_features.h"
 
 namespace gesturegen {
 
@@ -28,13 +29,14 @@ namespace {
 // What one featuriser with one retrieval rule gives each word, kept for the process: the
 // vocabulary of a corpus is small (hundreds of words), every batch of every epoch and every
 // unit of a clip asks for the same words again, and a word's feature (its own or the one it
-// retrieves) never changes.
+// retrieves) never changes. A word's own feature comes from word_alone_features, which the
+// gesture dictionary's similar phrases read too.
 class WordFeatureTable {
  public:
   WordFeatureTable(const TextFeaturiser& featuriser, const WordRetrieval& retrieval)
       : featuriser_(featuriser), retrieval_(retrieval), known_(retrieval.vocabulary.begin(), retrieval.vocabulary.end()) {}
 
-  // Makes sure every word of `words` has its feature (one featurise_all for the new ones).
+  // Makes sure every word of `words` has its feature.
   void add(std::vector<std::string> words) {
     words.erase(std::remove_if(words.begin(), words.end(), [&](const std::string& w) { return feature_.count(w) > 0; }),
                 words.end());
@@ -46,21 +48,14 @@ class WordFeatureTable {
     const bool retrieves = retrieval_.enabled() &&
                            std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !known_.count(w); });
     if (retrieves && vocabulary_features_.empty())
-      vocabulary_features_ = featuriser_.featurise_all(alone(retrieval_.vocabulary));
-    const std::vector<TextFeature> own = featuriser_.featurise_all(alone(words));
+      vocabulary_features_ = word_alone_features(featuriser_, retrieval_.vocabulary);
+    const std::vector<TextFeature> own = word_alone_features(featuriser_, words);
     for (size_t i = 0; i < words.size(); ++i) feature_.emplace(words[i], chosen(words[i], own[i]));
   }
 
   const TextFeature& at(const std::string& word) const { return feature_.at(word); }
 
  private:
-  static std::vector<std::vector<std::string>> alone(const std::vector<std::string>& words) {
-    std::vector<std::vector<std::string>> out;
-    out.reserve(words.size());
-    for (const auto& word : words) out.push_back({word});
-    return out;
-  }
-
   // The feature a word is gestured with: its own, or that of the known word it retrieves.
   TextFeature chosen(const std::string& word, const TextFeature& own) const {
     if (!retrieval_.enabled() || known_.count(word)) return own;

@@ -190,7 +190,7 @@ class DictionaryGeneration(unittest.TestCase):
         clip, _ = self.generate("They built a huge wall around the old city.", "--dictionary", self.dict)
         played = clip["provenance"]["gesture_dictionary"]["played"]
         self.assertEqual([(p["said"], p["match"]) for p in played], [("huge", "similar")])
-        self.assertGreaterEqual(played[0]["similarity"], 0.6)
+        self.assertGreaterEqual(played[0]["similarity"], 0.7)  # the default threshold (gesture_dictionary.h)
         clip, _ = self.generate("The cat sat on the little mat by the door.", "--dictionary", self.dict)
         self.assertEqual(clip["provenance"]["gesture_dictionary"]["played"], [])
 
@@ -224,6 +224,8 @@ class RealMotionCaptureEntries(unittest.TestCase):
         played = clip["provenance"]["gesture_dictionary"]["played"]
         self.assertEqual(sorted(p["phrase"] for p in played), sorted(phrases[:len(takes)]))
         followed, away, away_frames = played_figures(clip, plain, json.loads(dictionary.read_text()))
+        print(f"motion-capture entries: arms vs entry {[round(f, 2) for f in followed]}°, "
+              f"{away:.2f}° away from them over {away_frames} frames", flush=True)
         self.assertLess(max(followed), 10.0)
         self.assertGreater(away_frames, 0)
         self.assertLess(away, 2.0)

@@ -3,6 +3,8 @@
 // match per run of words, disabled entries never.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/gesture_dictionary/phrase_matching.h"
 #include "tests/unit/gesture_dictionary/dictionary_fixtures.h"
 
@@ -40,7 +42,7 @@ TEST(PhraseMatching, SaidPhrasesMatchWordForWordIgnoringCaseAndPunctuation) {
 
 TEST(PhraseMatching, ASimilarWordPlaysTheEntryAboveItsThresholdAndAnUnrelatedOneDoesNot) {
   // enormous (lean 0) and huge (lean 0.75) share an axis: cosine 1 / sqrt(1 + 0.5625) = 0.8.
-  const test::AxisFeaturiser featuriser({{"enormous", {0, 0.f}}, {"huge", {0, 0.75f}}, {"tiny", {1, 0.f}}});
+  static const test::AxisFeaturiser featuriser({{"enormous", {0, 0.f}}, {"huge", {0, 0.75f}}, {"tiny", {1, 0.f}}});
   PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"enormous"});
   const auto words = spoken({"a", "huge", "and", "tiny", "house"});
@@ -57,26 +59,29 @@ TEST(PhraseMatching, ASimilarWordPlaysTheEntryAboveItsThresholdAndAnUnrelatedOne
   EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());
 }
 
-TEST(PhraseMatching, AMultiWordPhraseComparesTheMeanOfAsManyWordsWithinOneSpokenPhrase) {
-  // "over there" vs "up there": mean of (over, there) against (up, there). over and up share axis 2
-  // (leans 0 and 1, cosine 0.707); there is itself. The mean vectors' cosine is known in closed form.
-  const test::AxisFeaturiser featuriser({{"over", {2, 0.f}}, {"up", {2, 1.f}}, {"there", {3, 0.f}}});
+TEST(PhraseMatching, AMultiWordPhraseIsAsSimilarAsItsLeastSimilarWordWithinOneSpokenPhrase) {
+  // "over there" vs "up there", word by word: over and up share axis 2 (leans 0 and 1, cosine
+  // 1/sqrt(2)); there is itself (cosine 1). The run's similarity is the lesser, 0.707.
+  static const test::AxisFeaturiser featuriser({{"over", {2, 0.f}}, {"up", {2, 1.f}}, {"there", {3, 0.f}}});
   PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"over there"});
-  dictionary.entries[0].threshold = 0.8f;
-  const Eigen::Vector4f over(1, 0, 0, 0), up(1 / std::sqrt(2.f), 1 / std::sqrt(2.f), 0, 0), there(0, 0, 1, 0);
-  const float expected = (over + there).normalized().dot((up + there).normalized());
-  ASSERT_GT(expected, 0.8f);  // 0.854
+  dictionary.entries[0].threshold = 0.7f;
   const auto matches = match_phrases(dictionary, spoken({"look", "up", "there"}), &features);
   ASSERT_EQ(matches.size(), 1u);
   EXPECT_EQ(matches[0].first_word, 1u);
-  EXPECT_NEAR(matches[0].similarity, expected, 1e-5f);
+  EXPECT_NEAR(matches[0].similarity, 1 / std::sqrt(2.f), 1e-5f);
+  dictionary.entries[0].threshold = 0.71f;
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}), &features).empty());
+  // One word the same is not enough: "over here" shares "over" (cosine 1), but "here" is not
+  // "there" (an unrelated axis, cosine 0); the mean of the two words would have given 0.5.
+  dictionary.entries[0].threshold = 0.5f;
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "over", "here"}), &features).empty());
   // The same two words across a pause of a phrase's length are two phrases: no run spans them.
   EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}, kPhrasePauseFrames), &features).empty());
 }
 
 TEST(PhraseMatching, AnEntryMatchesARunOfWordsOnceThoughItIsSaidAndSimilarThere) {
-  const test::AxisFeaturiser featuriser({{"big", {0, 0.f}}, {"large", {0, 0.1f}}});
+  static const test::AxisFeaturiser featuriser({{"big", {0, 0.f}}, {"large", {0, 0.1f}}});
   PhraseFeatures features(featuriser);
   const GestureDictionary dictionary = entries({"big"});
   const auto matches = match_phrases(dictionary, spoken({"big", "large", "big"}), &features);
@@ -92,30 +97,32 @@ TEST(PhraseMatching, AnEntryMatchesARunOfWordsOnceThoughItIsSaidAndSimilarThere)
   EXPECT_EQ(runs[0].first_word, 0u);
 }
 
-// Counts the words it is asked to featurise.
+// Counts the words it is asked to featurise (each alone).
 class CountingFeaturiser : public test::AxisFeaturiser {
  public:
   CountingFeaturiser() : AxisFeaturiser({{"big", {0, 0.f}}, {"large", {0, 0.1f}}}) {}
-  std::vector<TextFeature> words_in_context(const std::vector<std::vector<std::string>>& phrases) const override {
-    for (const auto& phrase : phrases) words += phrase.size();
-    return AxisFeaturiser::words_in_context(phrases);
+  TextFeature featurise(const std::vector<std::string>& words) const override {
+    this->words += words.size();
+    return AxisFeaturiser::featurise(words);
   }
   mutable size_t words = 0;
 };
 
-TEST(PhraseMatching, AnEntryPhraseIsFeaturisedOnceAndAThresholdOfOneNeedsNoFeatures) {
-  CountingFeaturiser featuriser;
+TEST(PhraseMatching, EachDistinctWordIsFeaturisedOnceAndAThresholdOfOneNeedsNoFeatures) {
+  // Spoken words and entry phrases are compared by their words' features alone, which
+  // word_alone_features keeps for the process (the per-frame word features share them).
+  static const CountingFeaturiser featuriser;
   PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"big", "very big"});
   const auto words = spoken({"a", "large", "house"});
   EXPECT_EQ(match_phrases(dictionary, words, &features).size(), 1u);
-  EXPECT_EQ(featuriser.words, 3u + 3u);  // the spoken three, then the entries' three
+  EXPECT_EQ(featuriser.words, 3u + 2u);  // a, large, house; then big, very
   match_phrases(dictionary, words, &features);
-  EXPECT_EQ(featuriser.words, 6u + 3u);  // the speech again, the entries kept
+  EXPECT_EQ(featuriser.words, 5u);  // every word known
   for (DictionaryEntry& entry : dictionary.entries) entry.threshold = 1.f;
   EXPECT_FALSE(looks_for_similar_phrases(dictionary));
-  EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());  // "large" is not said "big"
-  EXPECT_EQ(featuriser.words, 9u);
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"a", "large", "barn"}), &features).empty());  // "large" is not said "big"
+  EXPECT_EQ(featuriser.words, 5u);  // said phrases only: "barn" is never featurised
 }
 
 }  // namespace

@@ -98,14 +98,16 @@ class CountingFeaturiser : public HandMadeFeaturiser {
 
 TEST(FrameWordFeatures, TheVocabularyIsFeaturisedOnlyWhenAWordOutsideItComes) {
   // Generation of known words (or none) must not pay for featurising every vocabulary word; the
-  // first unknown word makes the table featurise the vocabulary, once.
-  const CountingFeaturiser featuriser;
+  // first unknown word makes the table featurise the vocabulary, once, and a word featurised
+  // before is not featurised again (word_alone_features keeps it). Static: its own address, so
+  // no earlier test's featuriser has answered for it (core/text/word_alone_features.h).
+  static const CountingFeaturiser featuriser;
   const WordRetrieval retrieval{{"small", "big", "tiny"}, 0.5};
   frame_word_features(featuriser, {{"", "big", ""}}, retrieval);
   EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"big"}));
   featuriser.asked.clear();
   const torch::Tensor unknown = frame_word_features(featuriser, {{"gigantic"}}, retrieval);
-  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"small", "big", "tiny", "gigantic"}));
+  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"small", "tiny", "gigantic"}));
   EXPECT_TRUE(torch::equal(unknown[0][0], frame_word_features(featuriser, {{"big"}}, retrieval)[0][0]));
   featuriser.asked.clear();
   frame_word_features(featuriser, {{"zebra"}}, retrieval);

@@ -1,0 +1,22 @@
+#pragma once
+// Each word's feature alone: the featuriser applied to that one word (featurise({word})), the
+// sentence embedding of a one-word sentence for MiniLM. Two readers want the same numbers for the
+// same spoken words: the per-frame word features a model reads (core/runtime/word_features.h)
+// and the gesture dictionary's similar phrases (core/gesture_dictionary/phrase_matching.h). A
+// word's feature never changes, so it is computed once per featuriser for the whole process and
+// both take it from here: generation with a dictionary pays MiniLM once per distinct word.
+// The featuriser is known by its address, so it must live as long as the process
+// (text_featuriser_for's do) or, in a test, answer every word as any featuriser later made at
+// that address would (a test's featurisers with their own answers are `static`).
+#include <string>
+#include <vector>
+
+#include "core/text/text_featuriser.h"
+
+namespace gesturegen {
+
+// One feature per word, in order; an empty word's is zeros (it is not featurised). Words not yet
+// known go through the featuriser in one featurise_all call. Thread-safe.
+std::vector<TextFeature> word_alone_features(const TextFeaturiser& featuriser, const std::vector<std::string>& words);
+
+}  // namespace gesturegen

@@ -2,9 +2,10 @@
 // end-to-end model, warm, with a gesture dictionary of 100 entries whose phrases are words of that
 // speech (each entry 24 frames of motion) against the same generation without one, timed in
 // alternation (paired_seconds_per_call): once as the entries come (similar phrases looked for:
-// MiniLM runs over the speech's phrases) and once with every threshold 1 (said phrases only: no
-// features). `ratio` is with / without, the median of the rounds' ratios. The entry phrases'
-// own features are kept with the opened model, so warm rounds do not pay for them.
+// every spoken and entry word's MiniLM feature alone, which the model's per-frame word features
+// have already put in the process's cache, core/text/word_alone_features.h) and once with every
+// threshold 1 (said phrases only: no features). `ratio` is with / without, the median of the
+// rounds' ratios.
 #include <set>
 
 #include "core/bench/bench_harness.h"

@@ -84,7 +84,7 @@ foreach(requirements IN LISTS CLEAN_ROOTS)
   add_test(NAME cleanroot.${root}.journey
            COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/clean_root/run_journey.py" "${root}")
   set_tests_properties(cleanroot.${root}.journey PROPERTIES ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600
-                       FIXTURES_REQUIRED addon_zip)
+                       FIXTURES_REQUIRED addon_zip SKIP_RETURN_CODE 77)  # 77: not root (run_journey.py)
 endforeach()
 # The add-on's own tests (those that install the zip, and compat's) in the current LTS's root
 # too: Blender 5.2 on Python 3.13, which no other tier runs. The other Blender tests import the
@@ -95,7 +95,7 @@ foreach(script IN LISTS ADDON_TESTS)
   add_test(NAME cleanroot.debian13-bpy52.${name}
            COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/clean_root/run_journey.py" debian13-bpy52 "${script}")
   set_tests_properties(cleanroot.debian13-bpy52.${name} PROPERTIES
-                       ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600 FIXTURES_REQUIRED addon_zip)
+                       ENVIRONMENT "${GESTUREGEN_TEST_ENV}" TIMEOUT 600 FIXTURES_REQUIRED addon_zip SKIP_RETURN_CODE 77)
 endforeach()
 
 # Oracle tests compare gesturegen with the reference implementations themselves, from PyPI

@@ -22,6 +22,7 @@ import sys
 import tempfile
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
+SKIP = 77  # ctest's SKIP_RETURN_CODE for the clean-root tests
 SENTENCE = "We point over there, and then we come back home to sit by a warm fire."  # = test_addon_support.FLITE_SENTENCE
 
 
@@ -37,7 +38,11 @@ def main():
         SOURCE_DIR / "tests" / "clean_root" / "test_extension_journey.py"
     root = SOURCE_DIR / "tools" / "clean_roots" / sys.argv[1]
     if os.geteuid() != 0:
-        fail("needs root (chroot and mount): the clean-root tier runs where scripts/setup.sh ran as root")
+        # ctest counts this exit status as a skip (SKIP_RETURN_CODE in tests/CMakeLists.txt): a
+        # developer without root still runs every other tier.
+        print("run_journey: skipped: chroot and mount need root, and scripts/setup.sh makes the roots only as root",
+              flush=True)
+        raise SystemExit(SKIP)
     if not (root / "opt" / "bpy" / "bin" / "python").exists():
         fail(f"no clean root {root}: scripts/setup.sh makes it (scripts/setup_clean_roots.sh)")
     zip_path = pathlib.Path(os.environ.get("GESTUREGEN_ADDON_ZIP", ""))

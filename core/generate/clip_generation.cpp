@@ -56,7 +56,7 @@ class GenerationModel {
       const std::lock_guard<std::mutex> one_at_a_time(mutex_);
       if (settings.dictionary)
         dictionary = plan_dictionary(*settings.dictionary, words, generated_frame_count(samples.size()),
-                                     similar_phrase_features());
+                                     similar_phrase_featuriser());
       if (gesture_memory) {
         // Retrieved once: the track follows these entries and the provenance names them.
         std::vector<SpokenGesture> gestures = gesture_memory->retrieve(spoken_words_of(samples.size(), words), *featuriser_);
@@ -87,12 +87,12 @@ class GenerationModel {
 
  private:
   // MiniLM for the dictionary's similar phrases whatever the model reads (a hashed featuriser
-  // knows no synonyms), kept with the model so each entry phrase is featurised once; null
-  // without its weights, and the dictionary then plays said phrases only. Under mutex_.
-  PhraseFeatures* similar_phrase_features() {
-    if (!phrase_features_ && find_minilm_weights())
-      phrase_features_.emplace(*text_featuriser_for(TextFeatures::MiniLM, "the gesture dictionary's similar phrases"));
-    return phrase_features_ ? &*phrase_features_ : nullptr;
+  // knows no synonyms; text_featuriser_for keeps it for the process); null without its weights,
+  // and the dictionary then plays said phrases only. Under mutex_.
+  const TextFeaturiser* similar_phrase_featuriser() {
+    if (!phrase_featuriser_ && find_minilm_weights())
+      phrase_featuriser_ = text_featuriser_for(TextFeatures::MiniLM, "the gesture dictionary's similar phrases");
+    return phrase_featuriser_.get();
   }
 
   nlohmann::json provenance(const Speech& speech) const {
@@ -114,7 +114,7 @@ class GenerationModel {
   std::filesystem::path path_;
   std::shared_ptr<const runtime::RuntimeModel> model_;
   std::shared_ptr<const TextFeaturiser> featuriser_;
-  std::optional<PhraseFeatures> phrase_features_;
+  std::shared_ptr<const TextFeaturiser> phrase_featuriser_;
   std::mutex mutex_;  // calls take turns (the featurisers' caches, the dictionary's phrase features)
 };
 

@@ -7,11 +7,11 @@
 namespace gesturegen {
 
 DictionaryPlan plan_dictionary(const GestureDictionary& dictionary, const Transcript& words, int frames,
-                               PhraseFeatures* features) {
+                               const TextFeaturiser* featuriser) {
   DictionaryPlan plan;
   plan.words = spoken_words(words_per_frame(words, frames));
-  plan.similar_phrases = features && looks_for_similar_phrases(dictionary);
-  const std::vector<PhraseMatch> matches = match_phrases(dictionary, plan.words, features);
+  plan.similar_phrases = featuriser && looks_for_similar_phrases(dictionary);
+  const std::vector<PhraseMatch> matches = match_phrases(dictionary, plan.words, featuriser);
   plan.schedule = schedule_entries(dictionary, matches, plan.words, frames);
   return plan;
 }

@@ -18,10 +18,10 @@ struct DictionaryPlan {
   bool similar_phrases = false;   // whether similar phrases were looked for
 };
 
-// `frames`: the generated clip's length at 15 fps. `features`: MiniLM's for similar phrases;
-// null: said phrases only.
+// `frames`: the generated clip's length at 15 fps. `featuriser`: MiniLM's for similar phrases
+// (match_phrases); null: said phrases only.
 DictionaryPlan plan_dictionary(const GestureDictionary& dictionary, const Transcript& words, int frames,
-                               PhraseFeatures* features);
+                               const TextFeaturiser* featuriser);
 
 // What a clip's provenance says the dictionary did:
 //   {"entries": n, "similar_phrases": bool,

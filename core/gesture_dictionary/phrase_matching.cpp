@@ -61,11 +61,11 @@ std::vector<std::string> phrase_words(const std::string& text) {
 }
 
 std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, const std::vector<SpokenWord>& words,
-                                       PhraseFeatures* features) {
+                                       const TextFeaturiser* featuriser) {
   std::vector<PhraseMatch> candidates;
   if (words.empty()) return candidates;
   const std::vector<std::string> spoken = normalised(words);
-  const bool similar = features && looks_for_similar_phrases(dictionary);
+  const bool similar = featuriser && looks_for_similar_phrases(dictionary);
 
   // Features: each spoken word alone, normalised as the entry's words are ("Huge," is "huge":
   // punctuation would move its feature), and each entry phrase's words alone. The per-frame word
@@ -75,7 +75,7 @@ std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, cons
   std::vector<TextFeature> spoken_features;
   if (similar) {
     phrases = context_phrases(words);
-    spoken_features = word_alone_features(features->featuriser(), spoken);
+    spoken_features = word_alone_features(*featuriser, spoken);
   }
 
   for (size_t e = 0; e < dictionary.entries.size(); ++e) {
@@ -84,7 +84,7 @@ std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, cons
     const std::vector<std::string> target = phrase_words(entry.phrase);
     const size_t n = target.size();
     if (n == 0 || n > words.size()) continue;
-    const std::vector<TextFeature> key = similar ? word_alone_features(features->featuriser(), target)
+    const std::vector<TextFeature> key = similar ? word_alone_features(*featuriser, target)
                                                  : std::vector<TextFeature>{};
     // A run is as similar as its least similar word to the entry's word at that place: "of the"
     // is not "of course" however alike their first words are.

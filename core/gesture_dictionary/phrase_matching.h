@@ -37,23 +37,14 @@ struct PhraseMatch {
   float similarity = 0;   // the least cosine above (1 for a said phrase when no featuriser ran)
 };
 
-// The featuriser similar phrases are judged by (MiniLM's, for similar phrases to mean anything;
-// the hashed featuriser has no synonyms). It must live as long as the process
-// (word_alone_features keeps its answers by its address).
-class PhraseFeatures {
- public:
-  explicit PhraseFeatures(const TextFeaturiser& featuriser) : featuriser_(featuriser) {}
-  const TextFeaturiser& featuriser() const { return featuriser_; }
- private:
-  const TextFeaturiser& featuriser_;
-};
-
 // Whether any enabled entry can play on a similar phrase (its threshold below 1).
 bool looks_for_similar_phrases(const GestureDictionary& dictionary);
 
-// Matches of every enabled entry, in spoken order (then entry order). `features` null, or no
-// entry looking for similar phrases: said phrases only.
+// Matches of every enabled entry, in spoken order (then entry order). `featuriser`: the one
+// similar phrases are judged by (MiniLM's, for similar phrases to mean anything; the hashed
+// featuriser has no synonyms), living as long as the process (word_alone_features keeps its
+// answers by its address); null, or no entry looking for similar phrases: said phrases only.
 std::vector<PhraseMatch> match_phrases(const GestureDictionary& dictionary, const std::vector<SpokenWord>& words,
-                                       PhraseFeatures* features);
+                                       const TextFeaturiser* featuriser);
 
 }  // namespace gesturegen

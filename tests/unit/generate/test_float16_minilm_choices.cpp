@@ -108,9 +108,8 @@ TEST(Float16MiniLm, MakesTheFloat32FilesChoicesOnTheTestSpeech) {
   std::vector<SpokenWord> spoken;
   for (size_t w = 0; w < words.size(); ++w) spoken.push_back({words[w], int(4 * w), int(4 * w + 4)});
   const GestureDictionary dictionary = entries({"enormous", "farewell", "over there", "of course", "happy"});
-  PhraseFeatures with_f32(*f32), with_f16(*f16);
-  const std::vector<PhraseMatch> a = match_phrases(dictionary, spoken, &with_f32);
-  const std::vector<PhraseMatch> b = match_phrases(dictionary, spoken, &with_f16);
+  const std::vector<PhraseMatch> a = match_phrases(dictionary, spoken, f32.get());
+  const std::vector<PhraseMatch> b = match_phrases(dictionary, spoken, f16.get());
   ASSERT_EQ(a.size(), b.size());
   int similar = 0;
   for (size_t i = 0; i < a.size(); ++i) {

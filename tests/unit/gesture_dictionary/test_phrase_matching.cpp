@@ -43,55 +43,52 @@ TEST(PhraseMatching, SaidPhrasesMatchWordForWordIgnoringCaseAndPunctuation) {
 TEST(PhraseMatching, ASimilarWordPlaysTheEntryAboveItsThresholdAndAnUnrelatedOneDoesNot) {
   // enormous (lean 0) and huge (lean 0.75) share an axis: cosine 1 / sqrt(1 + 0.5625) = 0.8.
   static const test::AxisFeaturiser featuriser({{"enormous", {0, 0.f}}, {"huge", {0, 0.75f}}, {"tiny", {1, 0.f}}});
-  PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"enormous"});
   const auto words = spoken({"a", "huge", "and", "tiny", "house"});
-  auto matches = match_phrases(dictionary, words, &features);
+  auto matches = match_phrases(dictionary, words, &featuriser);
   ASSERT_EQ(matches.size(), 1u);
   EXPECT_EQ(matches[0].first_word, 1u);
   EXPECT_FALSE(matches[0].said);
   EXPECT_NEAR(matches[0].similarity, 0.8f, 1e-5f);
   dictionary.entries[0].threshold = 0.81f;
-  EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());
+  EXPECT_TRUE(match_phrases(dictionary, words, &featuriser).empty());
   dictionary.entries[0].threshold = 0.79f;
-  EXPECT_EQ(match_phrases(dictionary, words, &features).size(), 1u);
+  EXPECT_EQ(match_phrases(dictionary, words, &featuriser).size(), 1u);
   dictionary.entries[0].enabled = false;
-  EXPECT_TRUE(match_phrases(dictionary, words, &features).empty());
+  EXPECT_TRUE(match_phrases(dictionary, words, &featuriser).empty());
 }
 
 TEST(PhraseMatching, AMultiWordPhraseIsAsSimilarAsItsLeastSimilarWordWithinOneSpokenPhrase) {
   // "over there" vs "up there", word by word: over and up share axis 2 (leans 0 and 1, cosine
   // 1/sqrt(2)); there is itself (cosine 1). The run's similarity is the lesser, 0.707.
   static const test::AxisFeaturiser featuriser({{"over", {2, 0.f}}, {"up", {2, 1.f}}, {"there", {3, 0.f}}});
-  PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"over there"});
   dictionary.entries[0].threshold = 0.7f;
-  const auto matches = match_phrases(dictionary, spoken({"look", "up", "there"}), &features);
+  const auto matches = match_phrases(dictionary, spoken({"look", "up", "there"}), &featuriser);
   ASSERT_EQ(matches.size(), 1u);
   EXPECT_EQ(matches[0].first_word, 1u);
   EXPECT_NEAR(matches[0].similarity, 1 / std::sqrt(2.f), 1e-5f);
   dictionary.entries[0].threshold = 0.71f;
-  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}), &features).empty());
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}), &featuriser).empty());
   // One word the same is not enough: "over here" shares "over" (cosine 1), but "here" is not
   // "there" (an unrelated axis, cosine 0); the mean of the two words would have given 0.5.
   dictionary.entries[0].threshold = 0.5f;
-  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "over", "here"}), &features).empty());
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "over", "here"}), &featuriser).empty());
   // The same two words across a pause of a phrase's length are two phrases: no run spans them.
-  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}, kPhrasePauseFrames), &features).empty());
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"look", "up", "there"}, kPhrasePauseFrames), &featuriser).empty());
 }
 
 TEST(PhraseMatching, AnEntryMatchesARunOfWordsOnceThoughItIsSaidAndSimilarThere) {
   static const test::AxisFeaturiser featuriser({{"big", {0, 0.f}}, {"large", {0, 0.1f}}});
-  PhraseFeatures features(featuriser);
   const GestureDictionary dictionary = entries({"big"});
-  const auto matches = match_phrases(dictionary, spoken({"big", "large", "big"}), &features);
+  const auto matches = match_phrases(dictionary, spoken({"big", "large", "big"}), &featuriser);
   ASSERT_EQ(matches.size(), 3u);  // three runs of one word each
   EXPECT_TRUE(matches[0].said);
   EXPECT_FALSE(matches[1].said);
   EXPECT_TRUE(matches[2].said);
   // A two-word entry: runs (big large) and (large big) share a word; the said one wins.
   GestureDictionary two = entries({"big large"});
-  const auto runs = match_phrases(two, spoken({"big", "large", "big"}), &features);
+  const auto runs = match_phrases(two, spoken({"big", "large", "big"}), &featuriser);
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_TRUE(runs[0].said);
   EXPECT_EQ(runs[0].first_word, 0u);
@@ -112,16 +109,15 @@ TEST(PhraseMatching, EachDistinctWordIsFeaturisedOnceAndAThresholdOfOneNeedsNoFe
   // Spoken words and entry phrases are compared by their words' features alone, which
   // word_alone_features keeps for the process (the per-frame word features share them).
   static const CountingFeaturiser featuriser;
-  PhraseFeatures features(featuriser);
   GestureDictionary dictionary = entries({"big", "very big"});
   const auto words = spoken({"a", "large", "house"});
-  EXPECT_EQ(match_phrases(dictionary, words, &features).size(), 1u);
+  EXPECT_EQ(match_phrases(dictionary, words, &featuriser).size(), 1u);
   EXPECT_EQ(featuriser.words, 3u + 2u);  // a, large, house; then big, very
-  match_phrases(dictionary, words, &features);
+  match_phrases(dictionary, words, &featuriser);
   EXPECT_EQ(featuriser.words, 5u);  // every word known
   for (DictionaryEntry& entry : dictionary.entries) entry.threshold = 1.f;
   EXPECT_FALSE(looks_for_similar_phrases(dictionary));
-  EXPECT_TRUE(match_phrases(dictionary, spoken({"a", "large", "barn"}), &features).empty());  // "large" is not said "big"
+  EXPECT_TRUE(match_phrases(dictionary, spoken({"a", "large", "barn"}), &featuriser).empty());  // "large" is not said "big"
   EXPECT_EQ(featuriser.words, 5u);  // said phrases only: "barn" is never featurised
 }
 

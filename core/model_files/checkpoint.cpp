@@ -10,6 +10,8 @@ namespace {
 
 const std::string kOptimizerPrefix = "training.";
 
+bool is_inference_table(const std::string& name) { return name.rfind(kInferenceTensorPrefix, 0) == 0; }
+
 struct CheckedFile {
   SafetensorsFile file;
   ModelConfig config;
@@ -37,7 +39,7 @@ CheckpointExtras fill(const std::filesystem::path& path, CheckedFile& checked, G
   const std::string source = path.string();
   auto targets = network_tensors(network);
   for (const auto& [name, tensor] : checked.file.tensors) {
-    if (name.rfind(kOptimizerPrefix, 0) == 0) continue;
+    if (name.rfind(kOptimizerPrefix, 0) == 0 || is_inference_table(name)) continue;
     if (!targets.count(name))
       throw InputError(source, "header." + name, "is not a tensor of the " + checked.config.name + " architecture");
   }
@@ -67,6 +69,7 @@ CheckpointExtras fill(const std::filesystem::path& path, CheckedFile& checked, G
   extras.training_state = checkpoint_metadata_json(checked.file.metadata, source, "training_state");
   for (const auto& [name, tensor] : checked.file.tensors)
     if (name.rfind(kOptimizerPrefix, 0) == 0) extras.training_tensors[name] = tensor;
+    else if (is_inference_table(name)) extras.inference_tensors[name] = tensor;
   if (network->dictionary() && extras.training_state.is_object() && extras.training_state.contains("dictionary_rng")) {
     const nlohmann::json& rng = extras.training_state["dictionary_rng"];
     if (!rng.is_string()) throw InputError(source, "__metadata__.training_state.dictionary_rng", "must be a string");
@@ -89,6 +92,10 @@ void save_checkpoint(const std::filesystem::path& path, GestureNetwork& network,
   file.tensors = network_tensors(network);
   for (const auto& [name, tensor] : extras.training_tensors) {
     if (name.rfind(kOptimizerPrefix, 0) != 0) throw std::invalid_argument("optimizer tensor without prefix: " + name);
+    file.tensors[name] = tensor;
+  }
+  for (const auto& [name, tensor] : extras.inference_tensors) {
+    if (!is_inference_table(name)) throw std::invalid_argument("inference table without prefix: " + name);
     file.tensors[name] = tensor;
   }
   nlohmann::json training_state = extras.training_state;

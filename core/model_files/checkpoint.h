@@ -24,6 +24,7 @@ struct CheckpointExtras {
   nlohmann::json provenance = nlohmann::json::object();
   nlohmann::json training_state = nlohmann::json::object();
   std::map<std::string, torch::Tensor> training_tensors;  // resume-only (optimisers, RNG); names start with "training."
+  std::map<std::string, torch::Tensor> inference_tensors;  // generation-only tables; names start with kInferenceTensorPrefix
 };
 
 // Every parameter and buffer of the network under its checkpoint name; the tensors share the

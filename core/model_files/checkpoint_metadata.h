@@ -15,6 +15,12 @@ constexpr const char* kCheckpointFormat = "gesturegen-checkpoint";
 
 using CheckpointMetadata = std::map<std::string, std::string>;
 
+// Tensors under this prefix are tables derived from the trained network for generation alone
+// (inference.word_vocabulary_features: word retrieval's vocabulary featurised once, by the
+// trainer). The libtorch network holds none of them: loading keeps them aside in the extras, and
+// the runtime reads them where present and works without them.
+constexpr const char* kInferenceTensorPrefix = "inference.";
+
 // format, format_version, skeleton, frame and normalisation (the ted10 mean_dir_vec).
 CheckpointMetadata checkpoint_identity_metadata();
 

@@ -1,7 +1,9 @@
 #include "core/runtime/model_weights.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <mutex>
 
 #include <Eigen/Core>
 
@@ -42,7 +44,54 @@ std::vector<float> float_values(const SafetensorsEntry& entry, const char* data)
   return out;
 }
 
+WholeNumberArray whole_number_values(const SafetensorsEntry& entry, const char* data) {
+  WholeNumberArray array{entry.shape, std::vector<int64_t>(size_t(element_count(entry.shape)))};
+  if (entry.dtype == "I64") {
+    std::memcpy(array.values.data(), data, array.values.size() * sizeof(int64_t));
+  } else {  // I32
+    for (size_t i = 0; i < array.values.size(); ++i) {
+      int32_t v;
+      std::memcpy(&v, data + 4 * i, 4);
+      array.values[i] = v;
+    }
+  }
+  return array;
+}
+
+bool holds_floats(const std::string& dtype) { return dtype == "F32" || dtype == "F16" || dtype == "F64"; }
+bool holds_whole_numbers(const std::string& dtype) { return dtype == "I64" || dtype == "I32"; }
+
 }  // namespace
+
+struct ModelWeights::Arrays {
+  std::shared_ptr<const MappedFile> file;  // null for arrays made in memory
+  const char* data_section = nullptr;
+  // The file's float and whole-number tensors; other dtypes (U8, BOOL, …) hold nothing a network
+  // reads, and asking for one says it is missing.
+  std::map<std::string, SafetensorsEntry> stored;
+  std::map<std::string, std::string> metadata;
+  std::string source;
+  // Arrays made in memory, and the file's tensors once converted (on first request, under
+  // `mutex`). Entries are never erased, so a reference handed out stays valid.
+  mutable std::mutex mutex;
+  mutable std::map<std::string, FloatArray> floats;
+  mutable std::map<std::string, WholeNumberArray> whole_numbers;
+
+  const SafetensorsEntry* entry(const std::string& full) const {
+    const auto found = stored.find(full);
+    return found == stored.end() ? nullptr : &found->second;
+  }
+  bool is_floats(const std::string& full) const {
+    const SafetensorsEntry* e = entry(full);
+    return e ? holds_floats(e->dtype) : floats.count(full) > 0;
+  }
+  bool is_whole_numbers(const std::string& full) const {
+    const SafetensorsEntry* e = entry(full);
+    return e ? holds_whole_numbers(e->dtype) : whole_numbers.count(full) > 0;
+  }
+};
+
+ModelWeights::ModelWeights() : shared_(std::make_shared<Arrays>()) {}
 
 ModelWeights::ModelWeights(std::map<std::string, FloatArray> floats, std::map<std::string, WholeNumberArray> whole_numbers,
                            std::map<std::string, std::string> metadata, std::string source) {
@@ -55,32 +104,21 @@ ModelWeights::ModelWeights(std::map<std::string, FloatArray> floats, std::map<st
 }
 
 ModelWeights ModelWeights::read(const std::filesystem::path& path) {
-  const MappedFile file(path);
-  const std::string source = path.string();
-  const SafetensorsLayout layout = parse_safetensors_layout(file.bytes(), source);
-  std::map<std::string, FloatArray> floats;
-  std::map<std::string, WholeNumberArray> whole_numbers;
-  for (const SafetensorsEntry& entry : layout.tensors) {
-    const char* data = file.as<char>() + layout.data_offset + entry.begin;
-    if (entry.dtype == "F32" || entry.dtype == "F16" || entry.dtype == "F64") {
-      floats[entry.name] = FloatArray{entry.shape, float_values(entry, data)};
-    } else if (entry.dtype == "I64") {
-      WholeNumberArray array{entry.shape, std::vector<int64_t>(size_t(element_count(entry.shape)))};
-      std::memcpy(array.values.data(), data, array.values.size() * sizeof(int64_t));
-      whole_numbers[entry.name] = std::move(array);
-    } else if (entry.dtype == "I32") {
-      WholeNumberArray array{entry.shape, std::vector<int64_t>(size_t(element_count(entry.shape)))};
-      for (size_t i = 0; i < array.values.size(); ++i) {
-        int32_t v;
-        std::memcpy(&v, data + 4 * i, 4);
-        array.values[i] = v;
-      }
-      whole_numbers[entry.name] = std::move(array);
-    }
-    // Other dtypes (U8, BOOL, …) hold nothing a network reads; asking for one says it is missing.
-  }
-  return ModelWeights(std::move(floats), std::move(whole_numbers), layout.metadata, source);
+  auto arrays = std::make_shared<Arrays>();
+  arrays->file = std::make_shared<const MappedFile>(path);
+  arrays->source = path.string();
+  const SafetensorsLayout layout = parse_safetensors_layout(arrays->file->bytes(), arrays->source);
+  arrays->data_section = arrays->file->as<char>() + layout.data_offset;
+  for (const SafetensorsEntry& entry : layout.tensors)
+    if (holds_floats(entry.dtype) || holds_whole_numbers(entry.dtype)) arrays->stored.emplace(entry.name, entry);
+  arrays->metadata = layout.metadata;
+  ModelWeights weights;
+  weights.shared_ = std::move(arrays);
+  return weights;
 }
+
+const std::map<std::string, std::string>& ModelWeights::metadata() const { return shared_->metadata; }
+const std::string& ModelWeights::source() const { return shared_->source; }
 
 ModelWeights ModelWeights::scoped(const std::string& prefix) const {
   ModelWeights view = *this;
@@ -90,7 +128,8 @@ ModelWeights ModelWeights::scoped(const std::string& prefix) const {
 
 bool ModelWeights::contains(const std::string& name) const {
   const std::string full = prefix_ + name;
-  return shared_->floats.count(full) || shared_->whole_numbers.count(full);
+  const std::lock_guard<std::mutex> lock(shared_->mutex);
+  return shared_->is_floats(full) || shared_->is_whole_numbers(full);
 }
 
 std::vector<std::string> ModelWeights::names() const {
@@ -99,14 +138,19 @@ std::vector<std::string> ModelWeights::names() const {
     for (auto it = arrays.lower_bound(prefix_); it != arrays.end() && it->first.compare(0, prefix_.size(), prefix_) == 0; ++it)
       found.push_back(it->first.substr(prefix_.size()));
   };
+  const std::lock_guard<std::mutex> lock(shared_->mutex);
+  take(shared_->stored);
   take(shared_->floats);
   take(shared_->whole_numbers);
   std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());  // converted tensors are listed twice
   return found;
 }
 
 std::vector<int64_t> ModelWeights::shape_of(const std::string& name) const {
   const std::string full = prefix_ + name;
+  const std::lock_guard<std::mutex> lock(shared_->mutex);
+  if (const SafetensorsEntry* e = shared_->entry(full)) return e->shape;
   if (auto f = shared_->floats.find(full); f != shared_->floats.end()) return f->second.shape;
   if (auto w = shared_->whole_numbers.find(full); w != shared_->whole_numbers.end()) return w->second.shape;
   return {};
@@ -114,24 +158,45 @@ std::vector<int64_t> ModelWeights::shape_of(const std::string& name) const {
 
 const FloatArray& ModelWeights::floats(const std::string& name, const std::vector<int64_t>& shape) const {
   const std::string full = prefix_ + name;
-  const auto found = shared_->floats.find(full);
-  if (found == shared_->floats.end())
+  const std::lock_guard<std::mutex> lock(shared_->mutex);
+  if (!shared_->is_floats(full))
     throw InputError(source(), full,
-                     shared_->whole_numbers.count(full) ? "holds whole numbers; the network reads floats here"
-                                                        : "is missing: the file does not hold this network's weights");
-  if (found->second.shape != shape)
-    throw InputError(source(), full, "has shape " + shape_text(found->second.shape) + "; the model config needs " + shape_text(shape));
-  return found->second;
+                     shared_->is_whole_numbers(full) ? "holds whole numbers; the network reads floats here"
+                                                     : "is missing: the file does not hold this network's weights");
+  const SafetensorsEntry* e = shared_->entry(full);
+  auto converted = shared_->floats.find(full);
+  const std::vector<int64_t>& held = e ? e->shape : converted->second.shape;
+  if (held != shape)
+    throw InputError(source(), full, "has shape " + shape_text(held) + "; the model config needs " + shape_text(shape));
+  if (converted == shared_->floats.end())
+    converted = shared_->floats.emplace(full, FloatArray{e->shape, float_values(*e, shared_->data_section + e->begin)}).first;
+  return converted->second;
+}
+
+const float* ModelWeights::float_data(const std::string& name, const std::vector<int64_t>& shape) const {
+  const std::string full = prefix_ + name;
+  {
+    const std::lock_guard<std::mutex> lock(shared_->mutex);
+    const SafetensorsEntry* e = shared_->entry(full);
+    const char* bytes = e ? shared_->data_section + e->begin : nullptr;
+    if (e && e->dtype == "F32" && e->shape == shape && reinterpret_cast<uintptr_t>(bytes) % alignof(float) == 0)
+      return reinterpret_cast<const float*>(bytes);
+  }
+  return floats(name, shape).values.data();  // converted (and the errors named)
 }
 
 const WholeNumberArray& ModelWeights::whole_numbers(const std::string& name, const std::vector<int64_t>& shape) const {
   const std::string full = prefix_ + name;
-  const auto found = shared_->whole_numbers.find(full);
-  if (found == shared_->whole_numbers.end())
-    throw InputError(source(), full, "is missing (whole numbers expected)");
-  if (found->second.shape != shape)
-    throw InputError(source(), full, "has shape " + shape_text(found->second.shape) + "; the model config needs " + shape_text(shape));
-  return found->second;
+  const std::lock_guard<std::mutex> lock(shared_->mutex);
+  if (!shared_->is_whole_numbers(full)) throw InputError(source(), full, "is missing (whole numbers expected)");
+  const SafetensorsEntry* e = shared_->entry(full);
+  auto converted = shared_->whole_numbers.find(full);
+  const std::vector<int64_t>& held = e ? e->shape : converted->second.shape;
+  if (held != shape)
+    throw InputError(source(), full, "has shape " + shape_text(held) + "; the model config needs " + shape_text(shape));
+  if (converted == shared_->whole_numbers.end())
+    converted = shared_->whole_numbers.emplace(full, whole_number_values(*e, shared_->data_section + e->begin)).first;
+  return converted->second;
 }
 
 }  // namespace gesturegen

@@ -4,6 +4,10 @@
 // tensors become float32; I64 and I32 tensors (a memory's bookkeeping) stay whole numbers. A
 // network asks for each tensor by name and shape, and a file that lacks one, or holds it in
 // another shape, is refused naming the file and the tensor.
+//
+// The file stays mapped, and a tensor is converted only when a network first asks for it: a
+// generation that reads a few rows of MiniLM's 47 MB word-embedding table, or none of a model's
+// training-only tensors, never pays for copying the rest (docs/architecture.md "Reading weights").
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -27,7 +31,7 @@ struct WholeNumberArray {
 
 class ModelWeights {
  public:
-  ModelWeights() = default;
+  ModelWeights();
   // Throws InputError naming the file for a file safetensors_layout.h refuses.
   static ModelWeights read(const std::filesystem::path& path);
   // Arrays made in memory (tests; the networks library hands a live network's state over this way).
@@ -38,6 +42,10 @@ class ModelWeights {
   // is missing, holds whole numbers, or has another shape.
   const FloatArray& floats(const std::string& name, const std::vector<int64_t>& shape) const;
   const WholeNumberArray& whole_numbers(const std::string& name, const std::vector<int64_t>& shape) const;
+  // The same float tensor's values, row-major, without a copy where the file holds them as
+  // aligned float32 (otherwise the converted array's): valid as long as any copy of these
+  // weights lives, so a reader that keeps the pointer keeps a copy of the weights too.
+  const float* float_data(const std::string& name, const std::vector<int64_t>& shape) const;
   // A tensor's shape without reading it (empty when absent): for sizes a config does not record.
   std::vector<int64_t> shape_of(const std::string& name) const;
   bool contains(const std::string& name) const;
@@ -48,17 +56,13 @@ class ModelWeights {
   // The same weights with `prefix` put before every name asked for ("generator." + …).
   ModelWeights scoped(const std::string& prefix) const;
 
-  const std::map<std::string, std::string>& metadata() const { return shared_->metadata; }
-  const std::string& source() const { return shared_->source; }
+  const std::map<std::string, std::string>& metadata() const;
+  const std::string& source() const;
 
  private:
-  struct Arrays {
-    std::map<std::string, FloatArray> floats;
-    std::map<std::string, WholeNumberArray> whole_numbers;
-    std::map<std::string, std::string> metadata;
-    std::string source;
-  };
-  std::shared_ptr<const Arrays> shared_ = std::make_shared<Arrays>();
+  struct Arrays;
+  const FloatArray* converted_floats(const std::string& full) const;
+  std::shared_ptr<const Arrays> shared_;
   std::string prefix_;
 };
 

@@ -114,7 +114,7 @@ PoseSequence generate_gestures(const RuntimeModel& model, const std::vector<floa
 
   Sequences word_features;
   if (config.generator.word_feature_dims > 0) {
-    const std::vector<float> values = frame_word_feature_values(featuriser, plan.words, word_retrieval_of(config));
+    const std::vector<float> values = frame_word_feature_values(featuriser, plan.words, model.word_retrieval());
     word_features = {Eigen::Map<const Matrix>(values.data(), kTextFeatureDims, units * kSegmentFrames), units, kSegmentFrames};
   }
   // The dictionary's read for every unit at once, and the retrieved motion moved to its words.

@@ -1,5 +1,7 @@
 #include "core/runtime/runtime_model.h"
 
+#include <algorithm>
+
 #include "core/common/input_error.h"
 #include "core/model_files/checkpoint_metadata.h"
 #include "core/text/text_featuriser.h"
@@ -11,7 +13,27 @@ std::shared_ptr<const RuntimeModel> RuntimeModel::read(const std::filesystem::pa
   return std::make_shared<const RuntimeModel>(weights, check_checkpoint_metadata(weights.metadata(), path.string()));
 }
 
+namespace {
+
+// The vocabulary's features as the trainer recorded them (inference.word_vocabulary_features,
+// one row per vocabulary word), or null in a file from before they were recorded.
+std::shared_ptr<const std::vector<TextFeature>> recorded_vocabulary_features(const ModelWeights& weights,
+                                                                             const WordRetrieval& retrieval) {
+  const std::string name = std::string(kInferenceTensorPrefix) + "word_vocabulary_features";
+  if (!retrieval.enabled() || !weights.contains(name)) return nullptr;
+  const int64_t words = int64_t(retrieval.vocabulary.size());
+  const float* values = weights.float_data(name, {words, kTextFeatureDims});
+  auto features = std::make_shared<std::vector<TextFeature>>(size_t(words));
+  for (int64_t w = 0; w < words; ++w)
+    std::copy(values + w * kTextFeatureDims, values + (w + 1) * kTextFeatureDims, (*features)[size_t(w)].begin());
+  return features;
+}
+
+}  // namespace
+
 RuntimeModel::RuntimeModel(const ModelWeights& weights, const ModelConfig& config) : config_(config) {
+  word_retrieval_ = word_retrieval_of(config);
+  word_retrieval_.vocabulary_features = recorded_vocabulary_features(weights, word_retrieval_);
   if (config.family != ModelFamily::MemoryGan) {
     baseline_ = read_baseline_network(weights.scoped("baseline."), config);
     return;

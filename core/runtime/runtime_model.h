@@ -15,6 +15,7 @@
 #include "core/runtime/model_weights.h"
 #include "core/runtime/pose_autoencoder_decoder.h"
 #include "core/runtime/pose_generator_runtime.h"
+#include "core/runtime/word_features.h"
 
 namespace gesturegen::runtime {
 
@@ -33,6 +34,8 @@ class RuntimeModel {
   const DictionaryMemory* dictionary() const { return dictionary_.get(); }        // null without one
   const PoseAutoencoderDecoder* pose_decoder() const { return pose_decoder_.get(); }  // with retrieved motion only
   const GestureMemoryEntries* gesture_memory() const { return gesture_memory_.get(); }  // null without one
+  // word_retrieval_of(config), with the vocabulary's features where the file records them.
+  const WordRetrieval& word_retrieval() const { return word_retrieval_; }
 
  private:
   ModelConfig config_;
@@ -41,6 +44,7 @@ class RuntimeModel {
   std::unique_ptr<DictionaryMemory> dictionary_;
   std::unique_ptr<PoseAutoencoderDecoder> pose_decoder_;
   std::unique_ptr<GestureMemoryEntries> gesture_memory_;
+  WordRetrieval word_retrieval_;
 };
 
 }  // namespace gesturegen::runtime

@@ -7,11 +7,6 @@ namespace gesturegen::runtime {
 
 namespace {
 
-// A row-major file array (rows × cols) as a column-major matrix.
-Matrix row_major(const std::vector<float>& values, int64_t rows, int64_t cols) {
-  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), rows, cols);
-}
-
 Vector vector_of(const std::vector<float>& values) { return Eigen::Map<const Vector>(values.data(), Eigen::Index(values.size())); }
 
 Vector bias_or_zero(const ModelWeights& weights, const std::string& name, int64_t out, bool with_bias) {
@@ -21,7 +16,8 @@ Vector bias_or_zero(const ModelWeights& weights, const std::string& name, int64_
 }  // namespace
 
 Linear Linear::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, bool with_bias) {
-  return {row_major(weights.floats(name + ".weight", {out, in}).values, out, in), bias_or_zero(weights, name, out, with_bias)};
+  const float* weight = weights.float_data(name + ".weight", {out, in});  // asked first: named first
+  return {Eigen::Map<const RowMajorMatrix>(weight, out, in), bias_or_zero(weights, name, out, with_bias)};
 }
 
 Matrix Linear::operator()(const Matrix& columns) const {

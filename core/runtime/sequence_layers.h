@@ -19,6 +19,8 @@ namespace gesturegen::runtime {
 
 using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;  // column-major
 using Vector = Eigen::VectorXf;
+// torch's own layout for a weight matrix: reading one is a straight copy of the file's bytes.
+using RowMajorMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Sequences {
   Matrix values;  // channels × (batch · frames)
@@ -29,9 +31,10 @@ struct Sequences {
   auto sample(int64_t b) const { return values.middleCols(b * frames, frames); }
 };
 
-// torch::nn::Linear: weight out × in, bias out; applied to every column.
+// torch::nn::Linear: weight out × in, bias out; applied to every column. The weight keeps torch's
+// row-major layout, so reading it copies the file's bytes in order (the BLAS product takes either).
 struct Linear {
-  Matrix weight;
+  RowMajorMatrix weight;
   Vector bias;
   static Linear read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, bool with_bias = true);
   Matrix operator()(const Matrix& columns) const;

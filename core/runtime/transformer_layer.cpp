@@ -9,7 +9,7 @@ namespace gesturegen::runtime {
 namespace {
 
 // Rows [first, first + count) of a packed torch projection as a Linear of its own.
-Linear projection_rows(const Matrix& weight, const Vector& bias, int64_t first, int64_t count) {
+Linear projection_rows(const Eigen::Map<const RowMajorMatrix>& weight, const Eigen::Map<const Vector>& bias, int64_t first, int64_t count) {
   return {weight.middleRows(first, count), bias.segment(first, count)};
 }
 
@@ -22,10 +22,10 @@ TransformerLayer TransformerLayer::read_torch(const ModelWeights& weights, const
   TransformerLayer layer;
   layer.heads = heads;
   // q, k and v packed in one projection (in_proj_weight, in_proj_bias), in that order.
-  const auto& w = weights.floats(name + ".self_attn.in_proj_weight", {3 * dims, dims}).values;
-  const auto& b = weights.floats(name + ".self_attn.in_proj_bias", {3 * dims}).values;
-  const Matrix in_weight = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.data(), 3 * dims, dims);
-  const Vector in_bias = Eigen::Map<const Vector>(b.data(), 3 * dims);
+  const float* w = weights.float_data(name + ".self_attn.in_proj_weight", {3 * dims, dims});
+  const float* b = weights.float_data(name + ".self_attn.in_proj_bias", {3 * dims});
+  const Eigen::Map<const RowMajorMatrix> in_weight(w, 3 * dims, dims);
+  const Eigen::Map<const Vector> in_bias(b, 3 * dims);
   layer.query = projection_rows(in_weight, in_bias, 0, dims);
   layer.key = projection_rows(in_weight, in_bias, dims, dims);
   layer.value = projection_rows(in_weight, in_bias, 2 * dims, dims);

@@ -21,7 +21,11 @@ bool is_pad(const std::string& word) { return word.empty() || word == kPadToken;
 }  // namespace
 
 WordRetrieval word_retrieval_of(const ModelConfig& config) {
-  return {config.generator.word_vocabulary, config.generator.word_retrieval_similarity};
+  return {config.generator.word_vocabulary, config.generator.word_retrieval_similarity, nullptr};
+}
+
+std::vector<TextFeature> word_vocabulary_features(const TextFeaturiser& featuriser, const WordRetrieval& retrieval) {
+  return word_alone_features(featuriser, retrieval.vocabulary);
 }
 
 namespace {
@@ -36,8 +40,9 @@ class WordFeatureTable {
   WordFeatureTable(const TextFeaturiser& featuriser, const WordRetrieval& retrieval)
       : featuriser_(featuriser), retrieval_(retrieval), known_(retrieval.vocabulary.begin(), retrieval.vocabulary.end()) {}
 
-  // Makes sure every word of `words` has its feature.
-  void add(std::vector<std::string> words) {
+  // Makes sure every word of `words` has its feature; `recorded` are the vocabulary's features
+  // from the model file, or null.
+  void add(std::vector<std::string> words, const std::vector<TextFeature>* recorded) {
     words.erase(std::remove_if(words.begin(), words.end(), [&](const std::string& w) { return feature_.count(w) > 0; }),
                 words.end());
     if (words.empty()) return;
@@ -48,7 +53,7 @@ class WordFeatureTable {
     const bool retrieves = retrieval_.enabled() &&
                            std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !known_.count(w); });
     if (retrieves && vocabulary_features_.empty())
-      vocabulary_features_ = word_alone_features(featuriser_, retrieval_.vocabulary);
+      vocabulary_features_ = recorded ? *recorded : word_vocabulary_features(featuriser_, retrieval_);
     const std::vector<TextFeature> own = word_alone_features(featuriser_, words);
     for (size_t i = 0; i < words.size(); ++i) feature_.emplace(words[i], chosen(words[i], own[i]));
   }
@@ -108,7 +113,7 @@ std::vector<float> frame_word_feature_values(const TextFeaturiser& featuriser,
     found = tables.emplace(key, std::make_unique<WordFeatureTable>(featuriser, retrieving ? retrieval : WordRetrieval{}))
                 .first;
   WordFeatureTable& table = *found->second;
-  table.add(std::move(words));
+  table.add(std::move(words), retrieving ? retrieval.vocabulary_features.get() : nullptr);
   float* data = out.data();
   for (int64_t b = 0; b < batch; ++b)
     for (int64_t t = 0; t < frames; ++t) {

@@ -6,6 +6,7 @@
 // word is spoken, which a single 34-frame query cannot. With MiniLM, a word the corpus never
 // said gets a feature near its synonyms'; with the hashed featuriser it gets an unrelated one.
 // Frames are 15 fps pose frames. Torch-free: the runtime and the trainer share it.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,21 @@ namespace gesturegen {
 // vocabulary word whose feature is most similar to its own (cosine; the first in vocabulary
 // order on a tie), when that cosine is at least `min_similarity`; otherwise it keeps its own.
 // An empty vocabulary or min_similarity 0 turns it off.
+// `vocabulary_features`, when given, are the vocabulary's own features in vocabulary order as the
+// trainer recorded them in the model file (inference.word_vocabulary_features): MiniLM over 158
+// words costs 0.13 s on two cores, more than the rest of a short generation. Without them the
+// vocabulary is featurised once per process, when the first word outside it comes.
 struct WordRetrieval {
   std::vector<std::string> vocabulary;
   double min_similarity = 0.0;
+  std::shared_ptr<const std::vector<TextFeature>> vocabulary_features;
   bool enabled() const { return !vocabulary.empty() && min_similarity > 0.0; }
 };
 WordRetrieval word_retrieval_of(const ModelConfig& config);
+
+// Each vocabulary word's feature alone, in vocabulary order: what the trainer records for
+// word_retrieval_of(config) so that generation need not featurise the vocabulary.
+std::vector<TextFeature> word_vocabulary_features(const TextFeaturiser& featuriser, const WordRetrieval& retrieval);
 
 // B × T × 384 floats, row-major (as the runtime's 384 × (B · T) sequences lie in memory):
 // row [b][t] = featuriser.featurise({frame_words[b][t]}) (zeros for a pad, kPadToken or ""), or, with `retrieval` enabled and a word outside its vocabulary, the

@@ -11,6 +11,7 @@
 #include "core/model/compute_device.h"
 #include "core/model_files/checkpoint.h"
 #include "core/model_inputs/text_featuriser_choice.h"
+#include "core/train/inference_tables.h"
 #include "core/train/memory_write.h"
 #include "core/train/pretrained_start.h"
 #include "core/train/rank_agreement.h"
@@ -475,6 +476,8 @@ void TrainingRun::write_network_file(const std::filesystem::path& path, bool wit
     average_.put(extras.training_tensors);
     optimisers_->put(extras.training_tensors);
     extras.training_tensors["training.torch_rng"] = torch_rng_state();
+  } else {
+    extras.inference_tensors = inference_tables(config_);
   }
   gesturegen::save_checkpoint(path, network_, extras);
 }

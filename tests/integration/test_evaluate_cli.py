@@ -295,6 +295,9 @@ class Bench(unittest.TestCase):
         self.assertAlmostEqual(report["end_to_end"]["speech_s"], 60.0)
         self.assertAlmostEqual(report["end_to_end"]["real_time_factor"],
                                60.0 / report["end_to_end"]["wall_s"], places=6)
+        self.assertAlmostEqual(report["end_to_end"]["short_speech_s"], 2.0)
+        self.assertGreater(report["end_to_end"]["with_transcript_wall_s"], 0)
+        self.assertGreater(report["end_to_end"]["short_with_transcript_wall_s"], 0)
         dictionary = report["dictionary"]
         self.assertEqual(dictionary["entries"], 100)
         self.assertGreater(dictionary["played"], 0)  # its phrases are words of the speech

@@ -140,3 +140,21 @@ TEST(FrameWordFeatures, AWordMovesTheOutputOnlyNearItsOwnFrames) {
   }
   EXPECT_GT(change[20].item<float>(), 0.f);
 }
+
+TEST(FrameWordFeatures, RecordedVocabularyFeaturesStandInForFeaturisingTheVocabulary) {
+  // A model file records its vocabulary's features (inference.word_vocabulary_features): an
+  // unknown word is compared with those, the featuriser is asked for the spoken word alone, and
+  // the word takes the recorded row it retrieves. Here the rows are swapped on purpose ("small"
+  // recorded with "big"'s feature), so following the recorded rows is visible.
+  static const CountingFeaturiser featuriser;
+  WordRetrieval retrieval{{"small", "big"}, 0.5, nullptr};
+  TextFeature big_axis{}, small_axis{};
+  big_axis[0] = 1.f;
+  small_axis[1] = 1.f;
+  retrieval.vocabulary_features = std::make_shared<const std::vector<TextFeature>>(std::vector<TextFeature>{big_axis, small_axis});
+  const torch::Tensor f = frame_word_features(featuriser, {{"gigantic"}}, retrieval);
+  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"gigantic"}));
+  // "gigantic" is 0.9 from the row recorded for "small" and takes that row.
+  EXPECT_EQ(f[0][0][0].item<float>(), 1.f);
+  EXPECT_EQ(f[0][0].abs().sum().item<float>(), 1.f);
+}

@@ -10,6 +10,8 @@
 #include "core/common/input_error.h"
 #include "core/model_files/checkpoint.h"
 #include "core/model_files/safetensors.h"
+#include "core/runtime/runtime_model.h"
+#include "core/train/inference_tables.h"
 #include "core/train/segment_batch.h"
 #include "core/train/trainer.h"
 #include "test_support/test_paths.h"
@@ -301,5 +303,62 @@ TEST(Trainer, ACheckpointMissingOneOfItsAverageSumsIsRefused) {
     const std::string message = error.what();
     EXPECT_NE(message.find("checkpoint.safetensors"), std::string::npos) << message;
     EXPECT_NE(message.find("training.average."), std::string::npos) << message;
+  }
+}
+
+namespace {
+// A one-epoch tiny model with per-frame word features and word retrieval, trained on the loudness
+// words ("soft", "loud") with the hashed featuriser, in RUN = scratch folder `name`.
+TrainResult train_with_word_retrieval(const std::string& name) {
+  torch::set_num_threads(1);
+  const test::InMemoryDataset data(8, test::InMemoryDataset::Inputs{true, 1});
+  ModelConfig c = tiny(1, 1);
+  c.generator.word_feature_dims = 8;
+  c.generator.word_retrieval_similarity = 0.5;
+  EXPECT_EQ(c.text_features, TextFeatures::Hashed);
+  TrainOptions options;
+  options.run_dir = test::scratch_dir(name);
+  return train_model(c, data, options);
+}
+}  // namespace
+
+TEST(Trainer, TheModelFileRecordsTheWordVocabularysFeaturesForGeneration) {
+  // Generation retrieves a word outside the vocabulary by comparing it with every vocabulary
+  // word's feature; the trainer records those features in model.safetensors
+  // (inference.word_vocabulary_features), so generation does not featurise the vocabulary.
+  const TrainResult result = train_with_word_retrieval("trainer_inference_tables");
+
+  const auto model = runtime::RuntimeModel::read(result.model);
+  const WordRetrieval& retrieval = model->word_retrieval();
+  ASSERT_EQ(std::set<std::string>(retrieval.vocabulary.begin(), retrieval.vocabulary.end()),
+            (std::set<std::string>{"loud", "soft"}));
+  ASSERT_TRUE(retrieval.vocabulary_features);
+  ASSERT_EQ(retrieval.vocabulary_features->size(), 2u);
+  const HashedTextFeaturiser hashed;
+  for (size_t w = 0; w < 2; ++w)
+    EXPECT_EQ((*retrieval.vocabulary_features)[w], hashed.featurise({retrieval.vocabulary[w]})) << retrieval.vocabulary[w];
+  // libtorch's loader keeps the table aside (the network holds no such tensor), and the resume
+  // checkpoint, which generation never reads, does not carry it.
+  const LoadedCheckpoint loaded = load_checkpoint(result.model);
+  EXPECT_EQ(loaded.extras.inference_tensors.count("inference.word_vocabulary_features"), 1u);
+  EXPECT_EQ(read_safetensors(result.model.parent_path() / "checkpoint.safetensors").tensors.count("inference.word_vocabulary_features"), 0u);
+  // Without word retrieval there is nothing to record.
+  ModelConfig config = loaded.network->config();
+  config.generator.word_retrieval_similarity = 0;
+  EXPECT_TRUE(inference_tables(config).empty());
+}
+
+TEST(Trainer, AModelFileWhoseVocabularyTableHasTheWrongShapeIsRefusedByName) {
+  const TrainResult result = train_with_word_retrieval("trainer_inference_tables_shape");
+  SafetensorsFile file = read_safetensors(result.model);
+  file.tensors["inference.word_vocabulary_features"] = torch::zeros({3, kTextFeatureDims});
+  const auto bad = result.model.parent_path() / "bad.safetensors";
+  write_safetensors(bad, file);
+  try {
+    runtime::RuntimeModel::read(bad);
+    FAIL() << "a 3-row table for a 2-word vocabulary was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("inference.word_vocabulary_features"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[3, 384]"), std::string::npos) << e.what();
   }
 }

@@ -79,7 +79,9 @@ def validate(glb):
           flush=True)
     # Blender's glTF exporter keeps the character's mesh under its armature's node, as Blender
     # parents it, and the validator warns that such a skinned mesh ignores its parents'
-    # transforms (glTF skins by the joints alone). Any other finding fails.
+    # transforms (glTF skins by the joints alone). That is the exporter's own behaviour for every
+    # character parented the usual way (KhronosGroup/glTF-Blender-IO issue 1626, open), not the
+    # add-on's, and the clip plays the same either way. Any other finding fails.
     findings = [m for m in report["messages"] if m["severity"] in ("error", "warning")
                 and m["code"] != "NODE_SKINNED_MESH_NON_ROOT"]
     if report["errors"] or findings:

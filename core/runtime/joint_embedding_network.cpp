@@ -31,10 +31,10 @@ class JointEmbeddingNetwork : public BaselineNetwork {
     // torch flattens each sample's hidden × frames features channel by channel (c · frames + t);
     // the runtime holds them frame by frame (t · hidden + c), so the columns are reordered once.
     const Linear stored = Linear::read(weights, "speech_embedding", c.hidden * frames, c.embedding_dims);
-    speech_embedding_.weight.resize(stored.out(), stored.in());
+    RowMajorMatrix reordered(stored.out(), stored.in());
     for (int64_t ch = 0; ch < c.hidden; ++ch)
-      for (int64_t t = 0; t < frames; ++t) speech_embedding_.weight.col(t * c.hidden + ch) = stored.weight.col(ch * frames + t);
-    speech_embedding_.bias = stored.bias;
+      for (int64_t t = 0; t < frames; ++t) reordered.col(t * c.hidden + ch) = stored.weight.col(ch * frames + t);
+    speech_embedding_ = Linear::owning(std::move(reordered), stored.bias);
     decoder_ = Gru::read(weights, "decoder", c.embedding_dims + ted10::kPoseDims + 1, c.hidden, c.layers, true);
     output_ = Linear::read(weights, "output", c.hidden, ted10::kPoseDims);
   }

@@ -56,6 +56,9 @@ class ModelWeights {
   // The same weights with `prefix` put before every name asked for ("generator." + …).
   ModelWeights scoped(const std::string& prefix) const;
 
+  // What float_data's pointers point into: a reader that keeps one holds this.
+  std::shared_ptr<const void> storage() const { return shared_; }
+
   const std::map<std::string, std::string>& metadata() const;
   const std::string& source() const;
 

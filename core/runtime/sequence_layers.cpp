@@ -1,7 +1,11 @@
 #include "core/runtime/sequence_layers.h"
 
 #include <cmath>
+#include <new>
 #include <stdexcept>
+#include <utility>
+
+#include <unsupported/Eigen/SpecialFunctions>  // the vectorised float erf of gelu()
 
 namespace gesturegen::runtime {
 
@@ -15,9 +19,29 @@ Vector bias_or_zero(const ModelWeights& weights, const std::string& name, int64_
 
 }  // namespace
 
+Linear::Linear(Eigen::Map<const RowMajorMatrix> weight, Vector bias, std::shared_ptr<const void> storage)
+    : weight(weight), bias(std::move(bias)), storage(std::move(storage)) {}
+
+Linear Linear::owning(RowMajorMatrix weight, Vector bias) {
+  auto owned = std::make_shared<const RowMajorMatrix>(std::move(weight));
+  return {Eigen::Map<const RowMajorMatrix>(owned->data(), owned->rows(), owned->cols()), std::move(bias), owned};
+}
+
+Linear::Linear(const Linear& other) : weight(other.weight), bias(other.bias), storage(other.storage) {}
+
+Linear& Linear::operator=(const Linear& other) {
+  // A Map's own assignment would copy the values into the memory it points at; pointing this
+  // one at the other's memory is Eigen's placement-new idiom.
+  new (&weight) Eigen::Map<const RowMajorMatrix>(other.weight.data(), other.weight.rows(), other.weight.cols());
+  bias = other.bias;
+  storage = other.storage;
+  return *this;
+}
+
 Linear Linear::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, bool with_bias) {
   const float* weight = weights.float_data(name + ".weight", {out, in});  // asked first: named first
-  return {Eigen::Map<const RowMajorMatrix>(weight, out, in), bias_or_zero(weights, name, out, with_bias)};
+  return {Eigen::Map<const RowMajorMatrix>(weight, out, in), bias_or_zero(weights, name, out, with_bias),
+          weights.storage()};
 }
 
 Matrix Linear::operator()(const Matrix& columns) const {
@@ -37,9 +61,12 @@ Conv1d Conv1d::from_torch(const std::vector<float>& w, const std::vector<float>&
                           int64_t kernel, int64_t stride, int64_t padding) {
   Conv1d conv;
   conv.weight.resize(out, kernel * in);
+  // Written in its own (row-major) order, reading torch's a few floats apart: a model's
+  // convolutions are read in one pass over their weights.
+  float* row = conv.weight.data();
   for (int64_t o = 0; o < out; ++o)
-    for (int64_t c = 0; c < in; ++c)
-      for (int64_t j = 0; j < kernel; ++j) conv.weight(o, j * in + c) = w[size_t((o * in + c) * kernel + j)];
+    for (int64_t j = 0; j < kernel; ++j)
+      for (int64_t c = 0; c < in; ++c) *row++ = w[size_t((o * in + c) * kernel + j)];
   conv.bias = vector_of(bias);
   conv.kernel = kernel, conv.stride = stride, conv.padding = padding;
   return conv;
@@ -147,7 +174,9 @@ Sequences ConvNorm::operator()(const Sequences& x) const {
 }
 
 void gelu(Matrix& x) {
-  x = x.unaryExpr([](float v) { return 0.5f * v * (1.f + std::erf(v * float(M_SQRT1_2))); });
+  // Eigen's float erf is a rational approximation evaluated on whole SIMD packets, within a few
+  // ulp of std::erf; the scalar erf was an eighth of MiniLM's time on 60 s of speech.
+  x.array() = 0.5f * x.array() * (1.f + (x.array() * float(M_SQRT1_2)).erf());
 }
 
 Sequences resample_frames(const Sequences& x, int64_t frames) {

@@ -9,6 +9,7 @@
 // b · frames + t. So a 1-tap layer is one GEMM over the whole batch, and a convolution one GEMM
 // over its unfolded input.
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -31,11 +32,22 @@ struct Sequences {
   auto sample(int64_t b) const { return values.middleCols(b * frames, frames); }
 };
 
-// torch::nn::Linear: weight out × in, bias out; applied to every column. The weight keeps torch's
-// row-major layout, so reading it copies the file's bytes in order (the BLAS product takes either).
+// torch::nn::Linear: weight out × in, bias out; applied to every column. The weight is torch's
+// row-major matrix read in place from the mapped file (the BLAS product takes either layout), so
+// opening MiniLM copies none of its 42 MB of layer weights; `storage` keeps those bytes alive.
 struct Linear {
-  RowMajorMatrix weight;
+  Eigen::Map<const RowMajorMatrix> weight{nullptr, 0, 0};
   Vector bias;
+  std::shared_ptr<const void> storage;
+
+  Linear() = default;
+  // `weight` points into `storage` (the weights' file or a matrix of the layer's own).
+  Linear(Eigen::Map<const RowMajorMatrix> weight, Vector bias, std::shared_ptr<const void> storage);
+  // A weight made in memory (a reordered copy of one read from a file).
+  static Linear owning(RowMajorMatrix weight, Vector bias);
+  Linear(const Linear& other);
+  Linear& operator=(const Linear& other);
+
   static Linear read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, bool with_bias = true);
   Matrix operator()(const Matrix& columns) const;
   int64_t in() const { return weight.cols(); }
@@ -45,7 +57,7 @@ struct Linear {
 // torch::nn::Conv1d (zero padding, groups 1). `dilation` spaces the taps (the Trimodal text TCN's
 // 2^level); read() leaves it 1, and a dilated layer sets it after reading.
 struct Conv1d {
-  Matrix weight;  // out × (kernel · in): tap j, input channel c in column j · in + c
+  RowMajorMatrix weight;  // out × (kernel · in): tap j, input channel c in column j · in + c
   Vector bias;
   int64_t kernel = 1, stride = 1, padding = 0, dilation = 1;
   static Conv1d read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t kernel,

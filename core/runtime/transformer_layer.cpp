@@ -9,8 +9,11 @@ namespace gesturegen::runtime {
 namespace {
 
 // Rows [first, first + count) of a packed torch projection as a Linear of its own.
-Linear projection_rows(const Eigen::Map<const RowMajorMatrix>& weight, const Eigen::Map<const Vector>& bias, int64_t first, int64_t count) {
-  return {weight.middleRows(first, count), bias.segment(first, count)};
+// Rows of a row-major matrix are contiguous, so the part is a view of the same bytes.
+Linear projection_rows(const Eigen::Map<const RowMajorMatrix>& weight, const Eigen::Map<const Vector>& bias, int64_t first,
+                       int64_t count, std::shared_ptr<const void> storage) {
+  return {Eigen::Map<const RowMajorMatrix>(weight.data() + first * weight.cols(), count, weight.cols()),
+          bias.segment(first, count), std::move(storage)};
 }
 
 }  // namespace
@@ -26,9 +29,9 @@ TransformerLayer TransformerLayer::read_torch(const ModelWeights& weights, const
   const float* b = weights.float_data(name + ".self_attn.in_proj_bias", {3 * dims});
   const Eigen::Map<const RowMajorMatrix> in_weight(w, 3 * dims, dims);
   const Eigen::Map<const Vector> in_bias(b, 3 * dims);
-  layer.query = projection_rows(in_weight, in_bias, 0, dims);
-  layer.key = projection_rows(in_weight, in_bias, dims, dims);
-  layer.value = projection_rows(in_weight, in_bias, 2 * dims, dims);
+  layer.query = projection_rows(in_weight, in_bias, 0, dims, weights.storage());
+  layer.key = projection_rows(in_weight, in_bias, dims, dims, weights.storage());
+  layer.value = projection_rows(in_weight, in_bias, 2 * dims, dims, weights.storage());
   layer.attention_output = Linear::read(weights, name + ".self_attn.out_proj", dims, dims);
   layer.feedforward_in = Linear::read(weights, name + ".linear1", dims, feedforward_dims);
   layer.feedforward_out = Linear::read(weights, name + ".linear2", feedforward_dims, dims);

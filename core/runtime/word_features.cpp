@@ -38,11 +38,17 @@ namespace {
 class WordFeatureTable {
  public:
   WordFeatureTable(const TextFeaturiser& featuriser, const WordRetrieval& retrieval)
-      : featuriser_(featuriser), retrieval_(retrieval), known_(retrieval.vocabulary.begin(), retrieval.vocabulary.end()) {}
+      : featuriser_(featuriser), retrieval_(retrieval) {
+    for (size_t i = 0; i < retrieval.vocabulary.size(); ++i) known_.emplace(retrieval.vocabulary[i], i);  // the first wins
+  }
 
   // Makes sure every word of `words` has its feature; `recorded` are the vocabulary's features
-  // from the model file, or null.
+  // from the model file, or null. A vocabulary word takes its recorded row, which is its own
+  // feature alone: only the words outside the vocabulary go through the featuriser.
   void add(std::vector<std::string> words, const std::vector<TextFeature>* recorded) {
+    if (recorded)
+      for (const std::string& w : words)
+        if (const auto k = known_.find(w); k != known_.end()) feature_.emplace(w, (*recorded)[k->second]);
     words.erase(std::remove_if(words.begin(), words.end(), [&](const std::string& w) { return feature_.count(w) > 0; }),
                 words.end());
     if (words.empty()) return;
@@ -80,7 +86,7 @@ class WordFeatureTable {
 
   const TextFeaturiser& featuriser_;
   const WordRetrieval retrieval_;
-  const std::set<std::string> known_;
+  std::map<std::string, size_t> known_;  // each vocabulary word's row
   std::vector<TextFeature> vocabulary_features_;  // in vocabulary order (the first wins a tie); made on first need
   std::map<std::string, TextFeature> feature_;
 };

@@ -144,7 +144,7 @@ TEST(FrameWordFeatures, AWordMovesTheOutputOnlyNearItsOwnFrames) {
 TEST(FrameWordFeatures, RecordedVocabularyFeaturesStandInForFeaturisingTheVocabulary) {
   // A model file records its vocabulary's features (inference.word_vocabulary_features): an
   // unknown word is compared with those, the featuriser is asked for the spoken word alone, and
-  // the word takes the recorded row it retrieves. Here the rows are swapped on purpose ("small"
+  // the word takes the recorded row it retrieves; a vocabulary word takes its own row. Here the rows are swapped on purpose ("small"
   // recorded with "big"'s feature), so following the recorded rows is visible.
   static const CountingFeaturiser featuriser;
   WordRetrieval retrieval{{"small", "big"}, 0.5, nullptr};
@@ -157,4 +157,9 @@ TEST(FrameWordFeatures, RecordedVocabularyFeaturesStandInForFeaturisingTheVocabu
   // "gigantic" is 0.9 from the row recorded for "small" and takes that row.
   EXPECT_EQ(f[0][0][0].item<float>(), 1.f);
   EXPECT_EQ(f[0][0].abs().sum().item<float>(), 1.f);
+  // A vocabulary word takes its own recorded row without being featurised.
+  const torch::Tensor known = frame_word_features(featuriser, {{"big", "small"}}, retrieval);
+  EXPECT_EQ(featuriser.asked, (std::vector<std::string>{"gigantic"}));
+  EXPECT_EQ(known[0][0][1].item<float>(), 1.f);  // "big" recorded with "small"'s axis
+  EXPECT_EQ(known[0][1][0].item<float>(), 1.f);
 }

@@ -14,13 +14,20 @@ namespace {
 
 constexpr int kTranscriptRuns = 3;
 
-// `generate` on `seconds` of the speech-like signal with the speech_transcript of those seconds
-// (seed 17, as bench long_form's) as its timed transcript: the median wall time.
-double with_transcript(const BenchOptions& options, const std::string& model, const std::filesystem::path& folder,
-                       double seconds) {
-  const std::string name = "speech-" + std::to_string(int(seconds));
-  const auto wav = folder / (name + ".wav"), words = folder / (name + ".words.json"), clip = folder / (name + ".clip.json");
+// `seconds` of the speech-like signal, written once into `folder`.
+std::filesystem::path speech_wav(const std::filesystem::path& folder, double seconds) {
+  const auto wav = folder / ("speech-" + std::to_string(int(seconds)) + ".wav");
   write_wav(wav, speech_like_signal(seconds));
+  return wav;
+}
+
+// `generate` on `wav` (`seconds` long) with the speech_transcript of those seconds (seed 17, as
+// bench long_form's) as its timed transcript: the median wall time.
+double with_transcript(const BenchOptions& options, const std::string& model, const std::filesystem::path& wav,
+                       double seconds) {
+  auto words = wav, clip = wav;
+  words.replace_extension(".words.json");
+  clip.replace_extension(".clip.json");
   write_transcript_json(words, speech_transcript(seconds, 17));
   std::vector<double> walls;
   for (int run = 0; run < kTranscriptRuns; ++run)
@@ -34,8 +41,7 @@ double with_transcript(const BenchOptions& options, const std::string& model, co
 nlohmann::json bench_end_to_end(const BenchOptions& options) {
   constexpr double kSpeechSeconds = 60.0, kShortSpeechSeconds = 2.0;
   const auto folder = scratch_folder();
-  const auto wav = folder / "speech.wav", clip = folder / "speech.clip.json";
-  write_wav(wav, speech_like_signal(kSpeechSeconds));
+  const auto wav = speech_wav(folder, kSpeechSeconds), clip = folder / "speech.clip.json";
   const std::string model = (options.model.empty() ? default_model_path() : options.model).string();
   double wall = 0, long_words = 0, short_words = 0;
   try {
@@ -43,8 +49,8 @@ nlohmann::json bench_end_to_end(const BenchOptions& options) {
     // `generate` does for a WAV without a transcript, docs/transcription.md) is not generation.
     wall = run_child({options.executable.string(), "generate", "--model", model, "--audio", wav.string(), "--out",
                       clip.string(), "--no-transcribe"});
-    long_words = with_transcript(options, model, folder, kSpeechSeconds);
-    short_words = with_transcript(options, model, folder, kShortSpeechSeconds);
+    long_words = with_transcript(options, model, wav, kSpeechSeconds);
+    short_words = with_transcript(options, model, speech_wav(folder, kShortSpeechSeconds), kShortSpeechSeconds);
   } catch (...) {
     std::filesystem::remove_all(folder);
     throw;

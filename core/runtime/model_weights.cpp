@@ -89,6 +89,20 @@ struct ModelWeights::Arrays {
     const SafetensorsEntry* e = entry(full);
     return e ? holds_whole_numbers(e->dtype) : whole_numbers.count(full) > 0;
   }
+
+  // The array `full` of `arrays` (the caller checked it is of that kind), converted from the
+  // file by `convert` on first request; refused by name when it is not of `shape`. Under `mutex`.
+  template <typename Array, typename Convert>
+  const Array& converted(std::map<std::string, Array>& arrays, const std::string& full,
+                         const std::vector<int64_t>& shape, Convert convert) const {
+    const SafetensorsEntry* e = entry(full);
+    auto found = arrays.find(full);
+    const std::vector<int64_t>& held = e ? e->shape : found->second.shape;
+    if (held != shape)
+      throw InputError(source, full, "has shape " + shape_text(held) + "; the model config needs " + shape_text(shape));
+    if (found == arrays.end()) found = arrays.emplace(full, convert(*e, data_section + e->begin)).first;
+    return found->second;
+  }
 };
 
 ModelWeights::ModelWeights() : shared_(std::make_shared<Arrays>()) {}
@@ -163,14 +177,9 @@ const FloatArray& ModelWeights::floats(const std::string& name, const std::vecto
     throw InputError(source(), full,
                      shared_->is_whole_numbers(full) ? "holds whole numbers; the network reads floats here"
                                                      : "is missing: the file does not hold this network's weights");
-  const SafetensorsEntry* e = shared_->entry(full);
-  auto converted = shared_->floats.find(full);
-  const std::vector<int64_t>& held = e ? e->shape : converted->second.shape;
-  if (held != shape)
-    throw InputError(source(), full, "has shape " + shape_text(held) + "; the model config needs " + shape_text(shape));
-  if (converted == shared_->floats.end())
-    converted = shared_->floats.emplace(full, FloatArray{e->shape, float_values(*e, shared_->data_section + e->begin)}).first;
-  return converted->second;
+  return shared_->converted(shared_->floats, full, shape, [](const SafetensorsEntry& e, const char* data) {
+    return FloatArray{e.shape, float_values(e, data)};
+  });
 }
 
 const float* ModelWeights::float_data(const std::string& name, const std::vector<int64_t>& shape) const {
@@ -189,14 +198,7 @@ const WholeNumberArray& ModelWeights::whole_numbers(const std::string& name, con
   const std::string full = prefix_ + name;
   const std::lock_guard<std::mutex> lock(shared_->mutex);
   if (!shared_->is_whole_numbers(full)) throw InputError(source(), full, "is missing (whole numbers expected)");
-  const SafetensorsEntry* e = shared_->entry(full);
-  auto converted = shared_->whole_numbers.find(full);
-  const std::vector<int64_t>& held = e ? e->shape : converted->second.shape;
-  if (held != shape)
-    throw InputError(source(), full, "has shape " + shape_text(held) + "; the model config needs " + shape_text(shape));
-  if (converted == shared_->whole_numbers.end())
-    converted = shared_->whole_numbers.emplace(full, whole_number_values(*e, shared_->data_section + e->begin)).first;
-  return converted->second;
+  return shared_->converted(shared_->whole_numbers, full, shape, whole_number_values);
 }
 
 }  // namespace gesturegen

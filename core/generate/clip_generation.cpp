@@ -1,6 +1,7 @@
 #include "core/generate/clip_generation.h"
 
 #include <cstdlib>
+#include <future>
 #include <mutex>
 
 #include "core/audio/audio_io.h"
@@ -8,6 +9,7 @@
 #include "core/gesture_dictionary/dictionary_compositing.h"
 #include "core/gesture_dictionary/dictionary_playback.h"
 #include "core/gesture_dictionary/phrase_matching.h"
+#include "core/model_files/checkpoint_metadata.h"
 #include "core/model_inputs/text_featuriser_choice.h"
 #include "core/runtime/generation_units.h"
 #include "core/runtime/runtime_long_form.h"
@@ -30,11 +32,18 @@ class GenerationModel {
  public:
   GenerationModel(std::filesystem::path path, const std::string& device) : path_(std::move(path)) {
     check_generation_device(device);
-    model_ = runtime::RuntimeModel::read(path_);
-    const ModelConfig& config = model_->config();
-    // A model that reads no text feature needs no featuriser's weights.
-    featuriser_ = text_featuriser_for(reads_text_features(config) ? config.text_features : TextFeatures::Hashed,
-                                      path_.string());
+    const ModelWeights weights = ModelWeights::read(path_);
+    const ModelConfig config = check_checkpoint_metadata(weights.metadata(), path_.string());
+    // The text featuriser is opened on a second thread while the networks are read: the two are
+    // independent, and opening MiniLM (its header and tokenizer) is as long as reading the
+    // networks, together most of a short clip's time. A model that reads no text feature needs no
+    // featuriser's weights. A bad model file is reported first, as when the two ran in turn
+    // (the future waits for its thread however this returns).
+    std::future<std::shared_ptr<const TextFeaturiser>> featuriser = std::async(std::launch::async, [this, &config] {
+      return text_featuriser_for(reads_text_features(config) ? config.text_features : TextFeatures::Hashed, path_.string());
+    });
+    model_ = std::make_shared<const runtime::RuntimeModel>(weights, config);
+    featuriser_ = featuriser.get();
   }
 
   Clip generate(const Speech& speech, const GenerationSettings& settings) {

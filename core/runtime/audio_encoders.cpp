@@ -102,8 +102,8 @@ class ASTAudioEncoder : public AudioEncoder {
   ASTAudioEncoder(const ModelWeights& weights, const TransformerConfig& c, int64_t feature_dims) {
     // The patch embedding is a Conv2d whose kernel spans all 128 mels: along time, a Conv1d over
     // the mels as channels (kernel 4, stride 2: (70 − 4) / 2 + 1 = 34 tokens).
-    patches_ = Conv1d::from_torch(weights.floats("patch_embedding.weight", {c.model_dims, 1, kMels, 4}).values,
-                                  weights.floats("patch_embedding.bias", {c.model_dims}).values, kMels, c.model_dims, 4, 2, 0);
+    patches_ = Conv1d::from_torch(weights.float_data("patch_embedding.weight", {c.model_dims, 1, kMels, 4}),
+                                  weights.float_data("patch_embedding.bias", {c.model_dims}), kMels, c.model_dims, 4, 2, 0);
     transformer_ = TokenTransformer::read(weights.scoped("transformer."), c.model_dims, feature_dims, kSegmentFrames, c);
   }
 

@@ -20,8 +20,8 @@ DictionaryMemory::DictionaryMemory(const ModelWeights& weights, const Dictionary
   const int64_t slots = config.memory_size;
   query_encoder_ = Linear::read(weights, "query_encoder", text_dims, config.key_dims);
   // Slot-major in the file: each slot's key (value) is one column here.
-  keys_ = Eigen::Map<const Matrix>(weights.floats("keys", {slots, config.key_dims}).values.data(), config.key_dims, slots);
-  values_ = Eigen::Map<const Matrix>(weights.floats("values", {slots, value_dims}).values.data(), value_dims, slots);
+  keys_ = Eigen::Map<const Matrix>(weights.float_data("keys", {slots, config.key_dims}), config.key_dims, slots);
+  values_ = Eigen::Map<const Matrix>(weights.float_data("values", {slots, value_dims}), value_dims, slots);
   // A model file from before slots recorded their writer and words: every slot was written (by
   // an unknown clip, with unknown words), so every slot may answer, as it did then.
   unwritten_penalty_ = Vector::Zero(slots);

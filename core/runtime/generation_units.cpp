@@ -7,6 +7,7 @@
 #include "core/data/dataset.h"
 #include "core/skeleton/ted10.h"
 #include "core/text/frame_alignment.h"
+#include "core/text/word_alone_features.h"
 
 namespace gesturegen {
 
@@ -61,14 +62,15 @@ std::vector<float> samples_covering(const std::vector<float>& samples, const Uni
 }
 
 std::vector<TextFeature> unit_text_features(const ModelConfig& config, const TextFeaturiser& featuriser,
-                                            const UnitPlan& plan, bool batched) {
+                                            const UnitPlan& plan, bool batched,
+                                            const std::vector<std::string>& words_alone) {
   if (reads_text_features(config) && to_string(config.text_features) != featuriser.name())
     throw InputError("model", "text_features",
                      "was trained with the \"" + to_string(config.text_features) + "\" text featuriser; it cannot run with \"" +
                          featuriser.name() + "\" features");
   std::vector<TextFeature> features(size_t(plan.units), TextFeature{});
   if (!reads_text_features(config)) return features;
-  if (batched) return featuriser.featurise_all(plan.words);
+  if (batched) return featurise_all_with_words_alone(featuriser, plan.words, words_alone);
   for (int u = 0; u < plan.units; ++u) features[size_t(u)] = featuriser.featurise(plan.words[size_t(u)]);
   return features;
 }

@@ -41,11 +41,14 @@ UnitPlan plan_units(size_t sample_count, const Transcript& words);
 // real spectrogram (silence is the honest answer for speech that has ended).
 std::vector<float> samples_covering(const std::vector<float>& samples, const UnitPlan& plan);
 
-// Each unit's text feature (zeros for a model that reads none). Batched: every unit at once;
-// else unit by unit, as a lone unit is featurised. Throws InputError("model", "text_features", …)
-// for a featuriser that is not the one the model was trained with (naming both).
+// Each unit's text feature (zeros for a model that reads none). Batched: every unit at once, with
+// `words_alone` featurised alone in the same pass and kept for the per-frame word features
+// (word_alone_features.h); else unit by unit, as a lone unit is featurised. Throws
+// InputError("model", "text_features", …) for a featuriser that is not the one the model was
+// trained with (naming both).
 std::vector<TextFeature> unit_text_features(const ModelConfig& config, const TextFeaturiser& featuriser,
-                                            const UnitPlan& plan, bool batched);
+                                            const UnitPlan& plan, bool batched,
+                                            const std::vector<std::string>& words_alone = {});
 
 // The join rule on its own, in the model's mean-subtracted space: units (each 34 × 27) placed at
 // stride 30 with the 4-frame smoothstep cross-fade; the result has `frames` rows.

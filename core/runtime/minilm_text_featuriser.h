@@ -12,9 +12,12 @@ namespace gesturegen::runtime {
 
 class MiniLmTextFeaturiser : public SentenceEncoderFeaturiser {
  public:
-  // batch_size: sentences per pass of the encoder. Its hidden size must be kTextFeatureDims.
+  // batch_size: sentences per pass of the encoder. Its hidden size must be kTextFeatureDims. The
+  // encoder packs a pass's real tokens, so a large pass costs no padding, and each pass streams
+  // every layer's weights again, the larger cost of a short clip's few dozen tokens. 256
+  // sentences of a unit's ~15 tokens hold ~25 MB of activations.
   MiniLmTextFeaturiser(std::shared_ptr<const MiniLmEncoder> encoder, std::shared_ptr<const WordPieceTokenizer> tokenizer,
-                       int64_t batch_size = 64);
+                       int64_t batch_size = 256);
 
  protected:
   std::vector<float> sentence_embeddings(const WordPieceBatch& batch) const override;

@@ -106,7 +106,11 @@ PoseSequence generate_gestures(const RuntimeModel& model, const std::vector<floa
   const ModelConfig& config = model.config();
   const UnitPlan plan = plan_units(samples.size(), words);
   const int64_t units = plan.units;
-  const std::vector<TextFeature> text_features = unit_text_features(config, featuriser, plan, true);
+  // The per-frame words' own features come in the units' pass: one MiniLM pass, not two.
+  const bool per_frame_words = config.generator.word_feature_dims > 0 && !model.baseline();
+  const std::vector<TextFeature> text_features = unit_text_features(
+      config, featuriser, plan, true,
+      per_frame_words ? words_featurised_alone(plan.words, model.word_retrieval()) : std::vector<std::string>{});
   const std::vector<float> covering = samples_covering(samples, plan);
   const Sequences log_mel_db = unit_log_mels(covering, plan);
   if (const BaselineNetwork* baseline = model.baseline())

@@ -11,10 +11,13 @@ namespace gesturegen::runtime {
 
 namespace {
 
-Vector vector_of(const std::vector<float>& values) { return Eigen::Map<const Vector>(values.data(), Eigen::Index(values.size())); }
+// A 1-d tensor of `size` floats, copied from where the file holds it.
+Vector vector_read(const ModelWeights& weights, const std::string& name, int64_t size) {
+  return Eigen::Map<const Vector>(weights.float_data(name, {size}), size);
+}
 
 Vector bias_or_zero(const ModelWeights& weights, const std::string& name, int64_t out, bool with_bias) {
-  return with_bias ? vector_of(weights.floats(name + ".bias", {out}).values) : Vector::Zero(out);
+  return with_bias ? vector_read(weights, name + ".bias", out) : Vector::Zero(out);
 }
 
 }  // namespace
@@ -53,12 +56,13 @@ Matrix Linear::operator()(const Matrix& columns) const {
 
 Conv1d Conv1d::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t kernel,
                     int64_t stride, int64_t padding) {
-  const std::vector<float>& weight = weights.floats(name + ".weight", {out, in, kernel}).values;  // asked first: named first
-  return from_torch(weight, weights.floats(name + ".bias", {out}).values, in, out, kernel, stride, padding);
+  // Reordered straight from the mapped file: no converted copy of the weights is made first.
+  const float* weight = weights.float_data(name + ".weight", {out, in, kernel});  // asked first: named first
+  return from_torch(weight, weights.float_data(name + ".bias", {out}), in, out, kernel, stride, padding);
 }
 
-Conv1d Conv1d::from_torch(const std::vector<float>& w, const std::vector<float>& bias, int64_t in, int64_t out,
-                          int64_t kernel, int64_t stride, int64_t padding) {
+Conv1d Conv1d::from_torch(const float* w, const float* bias, int64_t in, int64_t out, int64_t kernel, int64_t stride,
+                          int64_t padding) {
   Conv1d conv;
   conv.weight.resize(out, kernel * in);
   // Written in its own (row-major) order, reading torch's a few floats apart: a model's
@@ -66,8 +70,8 @@ Conv1d Conv1d::from_torch(const std::vector<float>& w, const std::vector<float>&
   float* row = conv.weight.data();
   for (int64_t o = 0; o < out; ++o)
     for (int64_t j = 0; j < kernel; ++j)
-      for (int64_t c = 0; c < in; ++c) *row++ = w[size_t((o * in + c) * kernel + j)];
-  conv.bias = vector_of(bias);
+      for (int64_t c = 0; c < in; ++c) *row++ = w[(o * in + c) * kernel + j];
+  conv.bias = Eigen::Map<const Vector>(bias, out);
   conv.kernel = kernel, conv.stride = stride, conv.padding = padding;
   return conv;
 }
@@ -96,13 +100,13 @@ Sequences Conv1d::operator()(const Sequences& x) const {
 
 ConvTranspose1d ConvTranspose1d::read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out,
                                       int64_t kernel, int64_t stride, int64_t padding) {
-  const std::vector<float>& w = weights.floats(name + ".weight", {in, out, kernel}).values;
+  const float* w = weights.float_data(name + ".weight", {in, out, kernel});
   ConvTranspose1d conv;
   conv.weight.resize(kernel * out, in);
   for (int64_t c = 0; c < in; ++c)
     for (int64_t o = 0; o < out; ++o)
-      for (int64_t j = 0; j < kernel; ++j) conv.weight(j * out + o, c) = w[size_t((c * out + o) * kernel + j)];
-  conv.bias = vector_of(weights.floats(name + ".bias", {out}).values);
+      for (int64_t j = 0; j < kernel; ++j) conv.weight(j * out + o, c) = w[(c * out + o) * kernel + j];
+  conv.bias = vector_read(weights, name + ".bias", out);
   conv.out_channels = out, conv.kernel = kernel, conv.stride = stride, conv.padding = padding;
   return conv;
 }
@@ -144,8 +148,7 @@ void BatchNorm::apply(Matrix& x) const {
 }
 
 LayerNorm LayerNorm::read(const ModelWeights& weights, const std::string& name, int64_t dims, double eps) {
-  return {vector_of(weights.floats(name + ".weight", {dims}).values), vector_of(weights.floats(name + ".bias", {dims}).values),
-          eps};
+  return {vector_read(weights, name + ".weight", dims), vector_read(weights, name + ".bias", dims), eps};
 }
 
 void LayerNorm::apply(Matrix& x) const {

@@ -62,10 +62,11 @@ struct Conv1d {
   int64_t kernel = 1, stride = 1, padding = 0, dilation = 1;
   static Conv1d read(const ModelWeights& weights, const std::string& name, int64_t in, int64_t out, int64_t kernel,
                      int64_t stride, int64_t padding);
-  // From torch's weight values (out × in × kernel, row-major) and bias: for a layer stored in
-  // another shape with the same numbers (a Conv2d whose kernel spans every input row).
-  static Conv1d from_torch(const std::vector<float>& weight, const std::vector<float>& bias, int64_t in, int64_t out,
-                           int64_t kernel, int64_t stride, int64_t padding);
+  // From torch's weight values (out × in × kernel, row-major) and its out biases, read where they
+  // lie (ModelWeights::float_data): for a layer stored in another shape with the same numbers (a
+  // Conv2d whose kernel spans every input row).
+  static Conv1d from_torch(const float* weight, const float* bias, int64_t in, int64_t out, int64_t kernel,
+                           int64_t stride, int64_t padding);
   int64_t output_frames(int64_t frames) const { return (frames + 2 * padding - dilation * (kernel - 1) - 1) / stride + 1; }
   Sequences operator()(const Sequences& x) const;
 };

@@ -101,14 +101,16 @@ Matrix TransformerLayer::forward(const Matrix& x, const std::vector<SampleSpan>&
       const auto kh = k.block(h * head_dims, sample.first, head_dims, sample.keys);
       const auto vh = v.block(h * head_dims, sample.first, head_dims, sample.keys);
       auto s = scores.topLeftCorner(sample.keys, sample.queries);
-      s.noalias() = kh.transpose() * qh;
+      // A sentence's heads are products of a few dozen numbers a side: Eigen's own loops, where
+      // a BLAS call each (12 heads × 2 per sentence and layer) cost more in calls than in sums.
+      s.noalias() = kh.transpose().lazyProduct(qh);
       s *= scale;
       for (int64_t t = 0; t < sample.queries; ++t) {
         auto column = s.col(t);
         column = (column.array() - column.maxCoeff()).exp().matrix();
         column /= column.sum();
       }
-      context.block(h * head_dims, sample.first, head_dims, sample.queries).noalias() = vh * s;
+      context.block(h * head_dims, sample.first, head_dims, sample.queries).noalias() = vh.lazyProduct(s);
     }
   }
   Matrix attended = attention_output(context) + x;

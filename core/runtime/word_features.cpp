@@ -1,6 +1,7 @@
 #include "core/runtime/word_features.h"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -128,6 +129,25 @@ std::vector<float> frame_word_feature_values(const TextFeaturiser& featuriser,
       std::copy(f.begin(), f.end(), data + (b * frames + t) * kTextFeatureDims);
     }
   return out;
+}
+
+std::vector<std::string> words_featurised_alone(const std::vector<std::vector<std::string>>& frame_words,
+                                                const WordRetrieval& retrieval) {
+  const bool recorded = retrieval.enabled() && retrieval.vocabulary_features;
+  std::vector<std::string> words;
+  for (const auto& segment : frame_words)
+    for (const std::string& word : segment)
+      if (!is_pad(word)) words.push_back(word);
+  std::sort(words.begin(), words.end());
+  words.erase(std::unique(words.begin(), words.end()), words.end());
+  if (recorded) {
+    std::vector<std::string> vocabulary = retrieval.vocabulary;
+    std::sort(vocabulary.begin(), vocabulary.end());
+    std::vector<std::string> outside;
+    std::set_difference(words.begin(), words.end(), vocabulary.begin(), vocabulary.end(), std::back_inserter(outside));
+    words = std::move(outside);
+  }
+  return words;
 }
 
 }  // namespace gesturegen

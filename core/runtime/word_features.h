@@ -46,4 +46,11 @@ std::vector<float> frame_word_feature_values(const TextFeaturiser& featuriser,
                                              const std::vector<std::vector<std::string>>& frame_words,
                                              const WordRetrieval& retrieval = {});
 
+// The distinct words of `frame_words` whose own feature frame_word_feature_values takes from the
+// featuriser (word_alone_features.h): all but the pads and, where the model file records the
+// vocabulary's features, the vocabulary words. Sorted. A caller that featurises them in its own
+// pass beforehand (featurise_all_with_words_alone) saves frame_word_feature_values a pass.
+std::vector<std::string> words_featurised_alone(const std::vector<std::vector<std::string>>& frame_words,
+                                                const WordRetrieval& retrieval = {});
+
 }  // namespace gesturegen

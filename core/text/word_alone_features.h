@@ -19,4 +19,13 @@ namespace gesturegen {
 // known go through the featuriser in one featurise_all call. Thread-safe.
 std::vector<TextFeature> word_alone_features(const TextFeaturiser& featuriser, const std::vector<std::string>& words);
 
+// featurise_all(segments), with the features alone of `words` made in the same featurise_all call
+// and kept as word_alone_features keeps its own: one encoder pass where a caller needs both, as
+// generation does for its units and its per-frame words. Each MiniLM pass streams every layer's
+// weights (42 MB) again, which costs more than a short clip's few dozen tokens themselves.
+// Words already known are not featurised again. Thread-safe.
+std::vector<TextFeature> featurise_all_with_words_alone(const TextFeaturiser& featuriser,
+                                                        const std::vector<std::vector<std::string>>& segments,
+                                                        const std::vector<std::string>& words);
+
 }  // namespace gesturegen

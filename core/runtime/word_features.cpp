@@ -9,6 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include <Eigen/Dense>
+
 #include "core/text/frame_alignment.h"
 #include "core/text/word_alone_features.h"
 
@@ -58,36 +60,46 @@ class WordFeatureTable {
     // of known words (or none) never pays for featurising the whole vocabulary.
     const bool retrieves = retrieval_.enabled() &&
                            std::any_of(words.begin(), words.end(), [&](const std::string& w) { return !known_.count(w); });
-    if (retrieves && vocabulary_features_.empty())
+    if (retrieves && vocabulary_features_.empty()) {
       vocabulary_features_ = recorded ? *recorded : word_vocabulary_features(featuriser_, retrieval_);
+      vocabulary_columns_.resize(kTextFeatureDims, Eigen::Index(vocabulary_features_.size()));
+      for (size_t v = 0; v < vocabulary_features_.size(); ++v)
+        vocabulary_columns_.col(Eigen::Index(v)) =
+            Eigen::Map<const Eigen::VectorXf>(vocabulary_features_[v].data(), kTextFeatureDims).cast<double>();
+    }
     const std::vector<TextFeature> own = word_alone_features(featuriser_, words);
-    for (size_t i = 0; i < words.size(); ++i) feature_.emplace(words[i], chosen(words[i], own[i]));
+    // Every new word's cosine with every vocabulary word in one product (the features are unit
+    // length or zero, so a dot product is the cosine): 81 words of a minute's speech against 158
+    // vocabulary words took 7 ms word by word.
+    Eigen::MatrixXd cosines;
+    if (retrieves) {
+      Eigen::MatrixXd spoken(kTextFeatureDims, Eigen::Index(words.size()));
+      for (size_t i = 0; i < words.size(); ++i)
+        spoken.col(Eigen::Index(i)) = Eigen::Map<const Eigen::VectorXf>(own[i].data(), kTextFeatureDims).cast<double>();
+      cosines = vocabulary_columns_.transpose() * spoken;
+    }
+    for (size_t i = 0; i < words.size(); ++i)
+      feature_.emplace(words[i], retrieves ? chosen(words[i], own[i], cosines.col(Eigen::Index(i))) : own[i]);
   }
 
   const TextFeature& at(const std::string& word) const { return feature_.at(word); }
 
  private:
-  // The feature a word is gestured with: its own, or that of the known word it retrieves.
-  TextFeature chosen(const std::string& word, const TextFeature& own) const {
-    if (!retrieval_.enabled() || known_.count(word)) return own;
-    // The features are unit length (or zero), so a dot product is the cosine.
-    double best = -2.0;
-    const TextFeature* nearest = nullptr;
-    for (const TextFeature& candidate : vocabulary_features_) {
-      double cosine = 0.0;
-      for (size_t i = 0; i < candidate.size(); ++i) cosine += double(own[i]) * double(candidate[i]);
-      if (cosine > best) {
-        best = cosine;
-        nearest = &candidate;
-      }
-    }
-    return nearest && best >= retrieval_.min_similarity ? *nearest : own;
+  // The feature a word is gestured with: its own, or that of the known word it retrieves, from
+  // its cosine with each vocabulary word.
+  TextFeature chosen(const std::string& word, const TextFeature& own, const Eigen::VectorXd& cosines) const {
+    if (known_.count(word)) return own;
+    Eigen::Index nearest = -1;
+    for (Eigen::Index v = 0; v < cosines.size(); ++v)
+      if (nearest < 0 || cosines[v] > cosines[nearest]) nearest = v;  // the first in vocabulary order wins a tie
+    return nearest >= 0 && cosines[nearest] >= retrieval_.min_similarity ? vocabulary_features_[size_t(nearest)] : own;
   }
 
   const TextFeaturiser& featuriser_;
   const WordRetrieval retrieval_;
   std::map<std::string, size_t> known_;  // each vocabulary word's row
   std::vector<TextFeature> vocabulary_features_;  // in vocabulary order (the first wins a tie); made on first need
+  Eigen::MatrixXd vocabulary_columns_;  // the same, one column each, for the cosines' product
   std::map<std::string, TextFeature> feature_;
 };
 

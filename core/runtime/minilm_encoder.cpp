@@ -20,7 +20,7 @@ Matrix embedding_columns(const ModelWeights& weights, const std::string& name, i
 MiniLmEncoder::MiniLmEncoder(const MiniLmConfig& config, const ModelWeights& weights) : config_(config) {
   const int64_t h = config.hidden;
   weights_ = weights;
-  word_embeddings_ = weights.float_data("embeddings.word_embeddings.weight", {config.vocab_size, h});
+  word_embeddings_ = weights.float_rows("embeddings.word_embeddings.weight", {config.vocab_size, h});
   position_embeddings_ = embedding_columns(weights, "embeddings.position_embeddings.weight", config.max_positions, h);
   token_type_embedding_ = embedding_columns(weights, "embeddings.token_type_embeddings.weight", config.type_vocab, h).col(0);
   embedding_norm_ = LayerNorm::read(weights, "embeddings.LayerNorm", h, config.layer_norm_eps);
@@ -42,13 +42,14 @@ Matrix MiniLmEncoder::packed_states(const std::vector<int64_t>& ids, int64_t tok
     real += length;
   }
   Matrix x(config_.hidden, real);
+  Vector piece(config_.hidden);
   int64_t column = 0;
   for (int64_t b = 0; b < batch; ++b)
     for (int64_t t = 0; t < lengths[size_t(b)]; ++t) {
       const int64_t id = ids[size_t(b * tokens + t)];
       if (id < 0 || id >= config_.vocab_size)
         throw std::invalid_argument("MiniLmEncoder: id " + std::to_string(id) + " is not in the vocabulary");
-      const Eigen::Map<const Vector> piece(word_embeddings_ + id * config_.hidden, config_.hidden);
+      word_embeddings_.read_row(id, piece.data());
       x.col(column++) = piece + position_embeddings_.col(t) + token_type_embedding_;
     }
   embedding_norm_.apply(x);

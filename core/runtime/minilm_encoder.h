@@ -44,10 +44,11 @@ class MiniLmEncoder {
   Matrix packed_states(const std::vector<int64_t>& ids, int64_t tokens, const std::vector<int64_t>& lengths) const;
 
   MiniLmConfig config_;
-  // hidden × vocab, one column per piece: torch's vocab × hidden rows read in place, since a
-  // sentence reads a handful of its 30,522 columns. `weights_` keeps the bytes alive.
+  // vocab × hidden, one row per piece, read where the file holds it (widened row by row from a
+  // float16 file), since a sentence reads a handful of its 30,522 rows. `weights_` keeps the
+  // bytes alive.
   ModelWeights weights_;
-  const float* word_embeddings_ = nullptr;
+  FloatRows word_embeddings_;
   Matrix position_embeddings_;  // hidden × max_positions
   Vector token_type_embedding_;  // type 0's: every sentence is one segment
   LayerNorm embedding_norm_;

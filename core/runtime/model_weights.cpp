@@ -4,8 +4,12 @@
 #include <cstdint>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 
 #include <Eigen/Core>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include "core/common/input_error.h"
 #include "core/common/mapped_file.h"
@@ -21,6 +25,35 @@ int64_t element_count(const std::vector<int64_t>& shape) {
   return n;
 }
 
+void widen_halves_portably(const char* data, int64_t n, float* out) {
+  for (int64_t i = 0; i < n; ++i) {
+    uint16_t bits;
+    std::memcpy(&bits, data + 2 * i, 2);
+    out[i] = static_cast<float>(Eigen::half(Eigen::half_impl::raw_uint16_to_half(bits)));
+  }
+}
+
+#if defined(__x86_64__)
+// The CPU's own conversion (F16C, every x86-64 CPU since 2012), eight values an instruction: the
+// float16 MiniLM's 10.6 M layer weights in 6 ms instead of 20. Both conversions are exact.
+__attribute__((target("avx,f16c"))) void widen_halves_f16c(const char* data, int64_t n, float* out) {
+  const int64_t whole = n - n % 8;
+  for (int64_t i = 0; i < whole; i += 8)
+    _mm256_storeu_ps(out + i, _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(data + 2 * i))));
+  widen_halves_portably(data + 2 * whole, n - whole, out + whole);
+}
+#endif
+
+// n little-endian float16 values from `data` as float32. The build targets the baseline x86-64,
+// so the faster conversion is chosen when the CPU running it has one.
+void widen_halves(const char* data, int64_t n, float* out) {
+#if defined(__x86_64__)
+  static const bool has_f16c = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  if (has_f16c) return widen_halves_f16c(data, n, out);
+#endif
+  widen_halves_portably(data, n, out);
+}
+
 // The file's little-endian bytes as float32 (the machines gesturegen runs on are little-endian,
 // as safetensors is).
 std::vector<float> float_values(const SafetensorsEntry& entry, const char* data) {
@@ -29,11 +62,7 @@ std::vector<float> float_values(const SafetensorsEntry& entry, const char* data)
   if (entry.dtype == "F32") {
     std::memcpy(out.data(), data, size_t(n) * sizeof(float));
   } else if (entry.dtype == "F16") {
-    for (int64_t i = 0; i < n; ++i) {
-      uint16_t bits;
-      std::memcpy(&bits, data + 2 * i, 2);
-      out[size_t(i)] = static_cast<float>(Eigen::half(Eigen::half_impl::raw_uint16_to_half(bits)));
-    }
+    widen_halves(data, n, out.data());
   } else {  // F64
     for (int64_t i = 0; i < n; ++i) {
       double v;
@@ -192,6 +221,26 @@ const float* ModelWeights::float_data(const std::string& name, const std::vector
       return reinterpret_cast<const float*>(bytes);
   }
   return floats(name, shape).values.data();  // converted (and the errors named)
+}
+
+void FloatRows::read_row(int64_t row, float* out) const {
+  const char* bytes = static_cast<const char*>(data_) + row * columns_ * (half_ ? 2 : int64_t(sizeof(float)));
+  if (half_)
+    widen_halves(bytes, columns_, out);
+  else
+    std::memcpy(out, bytes, size_t(columns_) * sizeof(float));
+}
+
+FloatRows ModelWeights::float_rows(const std::string& name, const std::vector<int64_t>& shape) const {
+  if (shape.size() != 2) throw std::logic_error("ModelWeights::float_rows: a table of rows is 2-d");
+  const std::string full = prefix_ + name;
+  {
+    const std::lock_guard<std::mutex> lock(shared_->mutex);
+    const SafetensorsEntry* e = shared_->entry(full);
+    if (e && (e->dtype == "F16" || e->dtype == "F32") && e->shape == shape)
+      return {shared_->data_section + e->begin, e->dtype == "F16", shape[0], shape[1]};
+  }
+  return {float_data(name, shape), false, shape[0], shape[1]};  // converted (and the errors named)
 }
 
 const WholeNumberArray& ModelWeights::whole_numbers(const std::string& name, const std::vector<int64_t>& shape) const {

@@ -29,6 +29,26 @@ struct WholeNumberArray {
   std::vector<int64_t> values;
 };
 
+// A float tensor read a row at a time, from where the file holds it: a float32 row in place, a
+// float16 row widened as it is read. For a large table of which a reader takes a few rows (a
+// word-embedding table): the float16 MiniLM's 30,522 × 384 table would otherwise be widened whole
+// (47 MB) by every process that opens it. Valid while a copy of its weights lives.
+class FloatRows {
+ public:
+  FloatRows() = default;
+  FloatRows(const void* data, bool half, int64_t rows, int64_t columns)
+      : data_(data), half_(half), rows_(rows), columns_(columns) {}
+  int64_t rows() const { return rows_; }
+  int64_t columns() const { return columns_; }
+  // Writes row `row` (0 … rows − 1, not checked) as `columns` floats.
+  void read_row(int64_t row, float* out) const;
+
+ private:
+  const void* data_ = nullptr;
+  bool half_ = false;
+  int64_t rows_ = 0, columns_ = 0;
+};
+
 class ModelWeights {
  public:
   ModelWeights();
@@ -46,6 +66,9 @@ class ModelWeights {
   // aligned float32 (otherwise the converted array's): valid as long as any copy of these
   // weights lives, so a reader that keeps the pointer keeps a copy of the weights too.
   const float* float_data(const std::string& name, const std::vector<int64_t>& shape) const;
+  // The same 2-d float tensor as rows read on demand (FloatRows): nothing is converted for a
+  // float16 or float32 tensor; another float type is converted whole, as float_data does.
+  FloatRows float_rows(const std::string& name, const std::vector<int64_t>& shape) const;
   // A tensor's shape without reading it (empty when absent): for sizes a config does not record.
   std::vector<int64_t> shape_of(const std::string& name) const;
   bool contains(const std::string& name) const;

@@ -4,6 +4,9 @@
 // listed once, and the same errors naming the file and the tensor.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+
 #include "core/common/input_error.h"
 #include "core/model_files/safetensors.h"
 #include "core/runtime/model_weights.h"
@@ -66,4 +69,52 @@ TEST(ModelWeights, AWrongShapeAMissingTensorOrAWrongKindIsRefusedByName) {
             std::string::npos);
   // A refused request converts nothing that a later right one would see differently.
   EXPECT_EQ(weights.floats("a.f32", {2, 3}).values.size(), 6u);
+}
+
+namespace {
+
+// An IEEE 754 half's value from its bits, by the format's definition.
+float half_value(uint16_t bits) {
+  const int sign = bits >> 15, exponent = (bits >> 10) & 0x1f, mantissa = bits & 0x3ff;
+  const double magnitude = exponent == 0 ? std::ldexp(mantissa, -24) : std::ldexp(1024 + mantissa, exponent - 25);
+  return float(sign ? -magnitude : magnitude);
+}
+
+}  // namespace
+
+TEST(ModelWeights, RowsAreReadWhereTheFileHoldsThemAndFloat16RowsWidenExactly) {
+  // 3 rows of 11 halves (neither a row nor the whole a multiple of the eight values one
+  // conversion instruction takes): ones, a negative, the smallest subnormal, the largest finite.
+  std::vector<int16_t> bits;
+  for (int i = 0; i < 33; ++i) {
+    const uint16_t pattern[] = {0x3c00, 0xc000, 0x0001, 0x7bff, 0x3555, 0x8400, 0x2e66};
+    bits.push_back(int16_t(pattern[i % 7] ^ (i / 7)));
+  }
+  SafetensorsFile file;
+  file.tensors["table.f16"] = torch::tensor(bits, torch::kInt16).view(torch::kFloat16).reshape({3, 11});
+  file.tensors["table.f32"] = torch::arange(12, torch::kFloat32).reshape({4, 3}) / 8;
+  const auto path = test::scratch_dir("model_weights_rows") / "rows.safetensors";
+  write_safetensors(path, file);
+  const ModelWeights weights = ModelWeights::read(path);
+
+  const FloatRows halves = weights.float_rows("table.f16", {3, 11});
+  EXPECT_EQ(halves.rows(), 3);
+  EXPECT_EQ(halves.columns(), 11);
+  std::vector<float> row(11);
+  for (int r = 0; r < 3; ++r) {
+    halves.read_row(r, row.data());
+    for (int c = 0; c < 11; ++c) EXPECT_EQ(row[size_t(c)], half_value(uint16_t(bits[size_t(r * 11 + c)]))) << r << ", " << c;
+  }
+  // The whole tensor widened at once agrees value for value.
+  const std::vector<float>& whole = weights.floats("table.f16", {3, 11}).values;
+  for (size_t i = 0; i < whole.size(); ++i) EXPECT_EQ(whole[i], half_value(uint16_t(bits[i]))) << i;
+
+  const FloatRows singles = weights.float_rows("table.f32", {4, 3});
+  std::vector<float> three(3);
+  singles.read_row(2, three.data());
+  EXPECT_EQ(three, (std::vector<float>{0.75f, 0.875f, 1.f}));
+  // Another shape is refused naming the file and the tensor, as every other read is.
+  const std::string refused = error_of([&] { weights.float_rows("table.f16", {11, 3}); });
+  EXPECT_NE(refused.find(path.string()), std::string::npos) << refused;
+  EXPECT_NE(refused.find("table.f16"), std::string::npos) << refused;
 }

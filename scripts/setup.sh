@@ -60,11 +60,18 @@ fi
 #   oracles       librosa, lmdb, pyarrow: reference implementations the tests compare against
 #   minilm        numpy, safetensors: converting the MiniLM weights (scripts/setup_minilm.sh)
 #   packaging     pybind11 (the modules' bindings), auditwheel and patchelf (the extension zip)
-# A venv is remade only when its requirements file changed (the copy kept inside it differs).
+# A venv is remade when its requirements file changed (the copy kept inside it differs), or when
+# its scripts no longer start: each names its python by absolute path, so a checkout that was
+# moved or renamed has venvs whose auditwheel or pip fails with "No such file or directory".
+venv_scripts_start() {
+  local first_line
+  first_line=$(head -n 1 "$1/bin/pip" 2>/dev/null) || return 1
+  [[ -x "${first_line#\#!}" ]]
+}
 for requirements in tools/requirements/*.txt; do
   name=$(basename "$requirements" .txt)
   venv="tools/venvs/$name"
-  if [[ -x "$venv/bin/python" ]] && cmp -s "$requirements" "$venv/requirements.txt"; then
+  if [[ -x "$venv/bin/python" ]] && venv_scripts_start "$venv" && cmp -s "$requirements" "$venv/requirements.txt"; then
     continue
   fi
   echo "setup: making $venv from $requirements"

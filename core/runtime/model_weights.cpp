@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #if defined(__x86_64__)
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -48,7 +49,12 @@ __attribute__((target("avx,f16c"))) void widen_halves_f16c(const char* data, int
 // so the faster conversion is chosen when the CPU running it has one.
 void widen_halves(const char* data, int64_t n, float* out) {
 #if defined(__x86_64__)
-  static const bool has_f16c = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  // F16C from CPUID leaf 1 (clang 14's __builtin_cpu_supports does not know "f16c"); "avx" also
+  // asks whether the system saves the registers it uses.
+  static const bool has_f16c = [] {
+    unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+    return __builtin_cpu_supports("avx") && __get_cpuid(1, &eax, &ebx, &ecx, &edx) && (ecx & bit_F16C) != 0;
+  }();
   if (has_f16c) return widen_halves_f16c(data, n, out);
 #endif
   widen_halves_portably(data, n, out);

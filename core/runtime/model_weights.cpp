@@ -35,8 +35,9 @@ void widen_halves_portably(const char* data, int64_t n, float* out) {
 }
 
 #if defined(__x86_64__)
-// The CPU's own conversion (F16C, every x86-64 CPU since 2012), eight values an instruction: the
-// float16 MiniLM's 10.6 M layer weights in 6 ms instead of 20. Both conversions are exact.
+// The CPU's own conversion (F16C, on nearly every x86-64 CPU since 2012), eight values an
+// instruction: the float16 MiniLM's 10.6 M layer weights in 6 ms instead of 20. Both
+// conversions are exact.
 __attribute__((target("avx,f16c"))) void widen_halves_f16c(const char* data, int64_t n, float* out) {
   const int64_t whole = n - n % 8;
   for (int64_t i = 0; i < whole; i += 8)

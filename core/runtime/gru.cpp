@@ -6,12 +6,10 @@ namespace gesturegen::runtime {
 
 namespace {
 
-Matrix row_major_matrix(const FloatArray& array) {
-  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      array.values.data(), array.shape[0], array.shape[1]);
+// torch's row-major rows × columns matrix `name`, copied from where the file holds it.
+Matrix read_matrix(const ModelWeights& weights, const std::string& name, int64_t rows, int64_t columns) {
+  return Eigen::Map<const RowMajorMatrix>(weights.float_data(name, {rows, columns}), rows, columns);
 }
-
-Vector vector_of(const FloatArray& array) { return Eigen::Map<const Vector>(array.values.data(), array.shape[0]); }
 
 Matrix sigmoid(const Matrix& x) { return (1.f / (1.f + (-x.array()).exp())).matrix(); }
 
@@ -40,10 +38,10 @@ Gru Gru::read(const ModelWeights& weights, const std::string& name, int64_t inpu
     for (int64_t direction = 0; direction < gru.directions(); ++direction) {
       const std::string suffix = "_l" + std::to_string(layer) + (direction == 1 ? "_reverse" : "");
       GruCell cell;
-      cell.input_weight = row_major_matrix(weights.floats(name + ".weight_ih" + suffix, {3 * hidden, in}));
-      cell.hidden_weight = row_major_matrix(weights.floats(name + ".weight_hh" + suffix, {3 * hidden, hidden}));
-      cell.input_bias = vector_of(weights.floats(name + ".bias_ih" + suffix, {3 * hidden}));
-      cell.hidden_bias = vector_of(weights.floats(name + ".bias_hh" + suffix, {3 * hidden}));
+      cell.input_weight = read_matrix(weights, name + ".weight_ih" + suffix, 3 * hidden, in);
+      cell.hidden_weight = read_matrix(weights, name + ".weight_hh" + suffix, 3 * hidden, hidden);
+      cell.input_bias = read_vector(weights, name + ".bias_ih" + suffix, 3 * hidden);
+      cell.hidden_bias = read_vector(weights, name + ".bias_hh" + suffix, 3 * hidden);
       gru.cells_.push_back(std::move(cell));
     }
   }

@@ -9,15 +9,14 @@
 
 namespace gesturegen::runtime {
 
-namespace {
-
-// A 1-d tensor of `size` floats, copied from where the file holds it.
-Vector vector_read(const ModelWeights& weights, const std::string& name, int64_t size) {
+Vector read_vector(const ModelWeights& weights, const std::string& name, int64_t size) {
   return Eigen::Map<const Vector>(weights.float_data(name, {size}), size);
 }
 
+namespace {
+
 Vector bias_or_zero(const ModelWeights& weights, const std::string& name, int64_t out, bool with_bias) {
-  return with_bias ? vector_read(weights, name + ".bias", out) : Vector::Zero(out);
+  return with_bias ? read_vector(weights, name + ".bias", out) : Vector::Zero(out);
 }
 
 }  // namespace
@@ -106,7 +105,7 @@ ConvTranspose1d ConvTranspose1d::read(const ModelWeights& weights, const std::st
   for (int64_t c = 0; c < in; ++c)
     for (int64_t o = 0; o < out; ++o)
       for (int64_t j = 0; j < kernel; ++j) conv.weight(j * out + o, c) = w[(c * out + o) * kernel + j];
-  conv.bias = vector_read(weights, name + ".bias", out);
+  conv.bias = read_vector(weights, name + ".bias", out);
   conv.out_channels = out, conv.kernel = kernel, conv.stride = stride, conv.padding = padding;
   return conv;
 }
@@ -130,15 +129,15 @@ Sequences ConvTranspose1d::operator()(const Sequences& x) const {
 
 BatchNorm BatchNorm::read(const ModelWeights& weights, const std::string& name, int64_t channels) {
   constexpr double kEps = 1e-5;  // torch::nn::BatchNorm1d's default, which gesturegen trains with
-  const auto& gamma = weights.floats(name + ".weight", {channels}).values;
-  const auto& beta = weights.floats(name + ".bias", {channels}).values;
-  const auto& mean = weights.floats(name + ".running_mean", {channels}).values;
-  const auto& var = weights.floats(name + ".running_var", {channels}).values;
+  const Vector gamma = read_vector(weights, name + ".weight", channels);
+  const Vector beta = read_vector(weights, name + ".bias", channels);
+  const Vector mean = read_vector(weights, name + ".running_mean", channels);
+  const Vector var = read_vector(weights, name + ".running_var", channels);
   BatchNorm norm{Vector(channels), Vector(channels)};
   for (int64_t c = 0; c < channels; ++c) {
-    const double scale = gamma[size_t(c)] / std::sqrt(double(var[size_t(c)]) + kEps);
+    const double scale = gamma[c] / std::sqrt(double(var[c]) + kEps);
     norm.scale[c] = float(scale);
-    norm.shift[c] = float(beta[size_t(c)] - mean[size_t(c)] * scale);
+    norm.shift[c] = float(beta[c] - mean[c] * scale);
   }
   return norm;
 }
@@ -148,7 +147,7 @@ void BatchNorm::apply(Matrix& x) const {
 }
 
 LayerNorm LayerNorm::read(const ModelWeights& weights, const std::string& name, int64_t dims, double eps) {
-  return {vector_read(weights, name + ".weight", dims), vector_read(weights, name + ".bias", dims), eps};
+  return {read_vector(weights, name + ".weight", dims), read_vector(weights, name + ".bias", dims), eps};
 }
 
 void LayerNorm::apply(Matrix& x) const {

@@ -32,6 +32,10 @@ struct Sequences {
   auto sample(int64_t b) const { return values.middleCols(b * frames, frames); }
 };
 
+// The 1-d tensor `name` of `size` floats (a bias, a norm's scale), copied from where the file
+// holds it. Throws InputError(weights.source(), name, …) as ModelWeights::float_data does.
+Vector read_vector(const ModelWeights& weights, const std::string& name, int64_t size);
+
 // torch::nn::Linear: weight out × in, bias out; applied to every column. The weight is torch's
 // row-major matrix read in place from the mapped file (the BLAS product takes either layout), so
 // opening MiniLM copies none of its 42 MB of layer weights; `storage` keeps those bytes alive.
